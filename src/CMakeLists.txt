@@ -1,0 +1,21 @@
+# The host side: parameters, simulation loop, I/O, sweeps. Owns the Views, calls kernels/.
+add_library(shearjam_core STATIC
+  config/Params.cpp
+  app/Commands.cpp
+  app/Version.cpp
+)
+target_include_directories(shearjam_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(shearjam_core PUBLIC shearjam_kernels tomlplusplus::tomlplusplus fmt::fmt)
+target_compile_definitions(shearjam_core PRIVATE SHEARJAM_VERSION="${PROJECT_VERSION}")
+if(SHEARJAM_ENABLE_HDF5)
+  target_link_libraries(shearjam_core PUBLIC HDF5::HDF5)
+  target_compile_definitions(shearjam_core PUBLIC SHEARJAM_HAVE_HDF5)
+endif()
+if(SHEARJAM_ENABLE_MPI)
+  target_link_libraries(shearjam_core PUBLIC MPI::MPI_CXX)
+  target_compile_definitions(shearjam_core PUBLIC SHEARJAM_HAVE_MPI)
+endif()
+
+add_executable(shearjam app/main.cpp)
+target_link_libraries(shearjam PRIVATE shearjam_core CLI11::CLI11)
+set_target_properties(shearjam PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

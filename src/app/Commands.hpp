@@ -1,0 +1,24 @@
+#pragma once
+/// \file Commands.hpp
+/// The subcommands of the `shearjam` CLI (INTERFACE.md). Each returns the process exit status.
+#include <string>
+#include <vector>
+
+namespace shearjam {
+
+struct RunOptions {
+  std::string input;                   ///< INPUT.toml
+  std::string out;                     ///< output directory ("" = runs/<input stem>)
+  std::vector<std::string> overrides;  ///< --set section.key=value
+  std::string restart;                 ///< --restart CHECKPOINT ("" = fresh run)
+  bool force = false;                  ///< --force: overwrite a finished run
+};
+
+int runCommand(const RunOptions& options);
+int initCommand(const RunOptions& options);
+int sweepCommand(const std::string& sweepFile, const std::string& out);
+
+/// The output directory for an input when --out is not given: runs/<stem of INPUT>.
+std::string defaultOutputDir(const std::string& input);
+
+}  // namespace shearjam

@@ -1,0 +1,40 @@
+#include "app/Version.hpp"
+
+#include <fmt/format.h>
+
+#include "KokkosCompat.hpp"
+#include "Spaces.hpp"
+
+#ifndef SHEARJAM_VERSION
+#define SHEARJAM_VERSION "unknown"
+#endif
+
+namespace shearjam {
+
+std::string versionText() {
+  std::string spaces;
+  auto add = [&](const char* s) { spaces += spaces.empty() ? s : std::string(", ") + s; };
+#ifdef KOKKOS_ENABLE_SERIAL
+  add("Serial");
+#endif
+#ifdef KOKKOS_ENABLE_OPENMP
+  add("OpenMP");
+#endif
+#ifdef KOKKOS_ENABLE_THREADS
+  add("Threads");
+#endif
+#ifdef KOKKOS_ENABLE_CUDA
+  add("Cuda");
+#endif
+#ifdef KOKKOS_ENABLE_HIP
+  add("HIP");
+#endif
+#ifdef KOKKOS_ENABLE_SYCL
+  add("SYCL");
+#endif
+  return fmt::format(
+      "shearjam {}\nKokkos {}\nexecution spaces: {} (default: {})\nhost threads: {}\n",
+      SHEARJAM_VERSION, kokkosVersionString(), spaces, ExecSpace::name(), hostConcurrency());
+}
+
+}  // namespace shearjam

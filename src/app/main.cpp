@@ -1,0 +1,79 @@
+// shearjam: the command-line driver. Thin: parse, initialize Kokkos, hand over to a command.
+#include <CLI/CLI.hpp>
+#include <Kokkos_Core.hpp>
+#include <cstdlib>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include "app/Commands.hpp"
+#include "app/Version.hpp"
+#include "config/Params.hpp"
+
+int main(int argc, char* argv[]) {
+  // Without OMP_PROC_BIND, Kokkos 3.4 warns on every start; unbound threads are the safe default
+  // when several MPI ranks share a node. Users who want binding set it themselves.
+  setenv("OMP_PROC_BIND", "false", 0);
+  // --kokkos-* arguments go to Kokkos only (Kokkos 3.4 would also grab our --help).
+  std::vector<char*> kokkosArgs{argv[0]}, ourArgs{argv[0]};
+  for (int i = 1; i < argc; ++i)
+    (std::string(argv[i]).rfind("--kokkos-", 0) == 0 ? kokkosArgs : ourArgs).push_back(argv[i]);
+  int kokkosArgc = static_cast<int>(kokkosArgs.size());
+  kokkosArgs.push_back(nullptr);
+  Kokkos::ScopeGuard kokkos(kokkosArgc, kokkosArgs.data());
+
+  CLI::App app{
+      "shearjam: overdamped dense-suspension simulator (lubrication, repulsion, sliding and "
+      "rolling friction) under Lees-Edwards shear at imposed rate or stress."};
+  app.footer("Input keys (section.key, default, meaning, allowed values):\n" +
+             shearjam::describeKeys() +
+             "\nThreads: OMP_NUM_THREADS or --kokkos-threads=N. Exit status 0 on success, "
+             "1 on bad input or a failed run.");
+  app.set_version_flag("--version", [] { return shearjam::versionText(); });
+  app.require_subcommand(1);
+
+  shearjam::RunOptions runOpts;
+  auto* run = app.add_subcommand("run", "run one simulation");
+  run->add_option("input", runOpts.input, "input file (TOML)")
+      ->required()
+      ->check(CLI::ExistingFile);
+  run->add_option("--out", runOpts.out, "output directory (default runs/<input name>)");
+  run->add_option("--set", runOpts.overrides, "override an input key: section.key=value")
+      ->take_all();
+  run->add_option("--restart", runOpts.restart, "continue from this checkpoint");
+  run->add_flag("--force", runOpts.force, "overwrite a finished run in the output directory");
+
+  shearjam::RunOptions initOpts;
+  auto* init = app.add_subcommand("init", "build and write the initial configuration only");
+  init->add_option("input", initOpts.input, "input file (TOML)")
+      ->required()
+      ->check(CLI::ExistingFile);
+  init->add_option("--out", initOpts.out, "output directory (default runs/<input name>)");
+  init->add_option("--set", initOpts.overrides, "override an input key: section.key=value")
+      ->take_all();
+
+  std::string sweepFile, sweepOut;
+  auto* sweep = app.add_subcommand("sweep",
+                                   "many runs from one sweep file; under mpirun, "
+                                   "spread over ranks");
+  sweep->add_option("sweep", sweepFile, "sweep file (TOML)")->required()->check(CLI::ExistingFile);
+  sweep->add_option("--out", sweepOut, "output directory (default runs/<sweep name>)");
+
+  try {
+    app.parse(static_cast<int>(ourArgs.size()), ourArgs.data());
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  }
+  try {
+    if (*run) return shearjam::runCommand(runOpts);
+    if (*init) return shearjam::initCommand(initOpts);
+    if (*sweep) return shearjam::sweepCommand(sweepFile, sweepOut);
+  } catch (const shearjam::InputError& e) {
+    std::cerr << "error: " << e.what() << '\n';
+    return 1;
+  } catch (const std::exception& e) {
+    std::cerr << "error: " << e.what() << '\n';
+    return 1;
+  }
+  return 0;
+}

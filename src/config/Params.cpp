@@ -1,0 +1,384 @@
+#include "config/Params.hpp"
+
+#include <fmt/format.h>
+
+#include <toml++/toml.h>
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <sstream>
+
+namespace shearjam {
+namespace {
+
+enum class Kind { Integer, Real, Word };
+
+/// An allowed numeric interval; open ends exclude the bound.
+struct Range {
+  double lo, hi;
+  bool loOpen = false, hiOpen = false;
+  bool contains(double v) const {
+    return (loOpen ? v > lo : v >= lo) && (hiOpen ? v < hi : v <= hi);
+  }
+  std::string text() const {
+    auto num = [](double x) { return std::isinf(x) ? std::string("inf") : fmt::format("{:g}", x); };
+    return fmt::format("{}{}, {}{}", loOpen ? '(' : '[', num(lo), num(hi), hiOpen ? ')' : ']');
+  }
+};
+
+/// One input key: where it lives, what it accepts, how to read and write it in Params.
+struct KeySpec {
+  std::string section, name;
+  Kind kind;
+  Range range{0, 0};
+  std::vector<std::pair<std::string, double>> words;  // Real: words standing for values
+  std::vector<std::string> choices;                   // Word: allowed values
+  std::string doc;
+  std::function<void(Params&, double)> setNumber;
+  std::function<double(const Params&)> getNumber;
+  std::function<void(Params&, const std::string&)> setWord;
+  std::function<std::string(const Params&)> getWord;
+
+  std::string full() const { return section + "." + name; }
+
+  std::string allowed() const {
+    if (kind == Kind::Word) {
+      if (choices.empty()) return "a string";
+      std::string s = "one of";
+      for (const auto& c : choices) s += " \"" + c + "\"";
+      return s;
+    }
+    std::string s =
+        fmt::format("{} in {}", kind == Kind::Integer ? "an integer" : "a number", range.text());
+    for (const auto& w : words) s += " or \"" + w.first + "\"";
+    return s;
+  }
+};
+
+template <class S, class T>
+KeySpec numberKey(S Params::*sec, T S::*member, std::string section, std::string name, Range range,
+                  std::string doc, std::vector<std::pair<std::string, double>> words = {}) {
+  KeySpec k;
+  k.section = std::move(section);
+  k.name = std::move(name);
+  k.kind = std::is_integral<T>::value ? Kind::Integer : Kind::Real;
+  k.range = range;
+  k.words = std::move(words);
+  k.doc = std::move(doc);
+  k.setNumber = [sec, member](Params& p, double v) { (p.*sec).*member = static_cast<T>(v); };
+  k.getNumber = [sec, member](const Params& p) { return static_cast<double>((p.*sec).*member); };
+  return k;
+}
+
+template <class S>
+KeySpec wordKey(S Params::*sec, std::string S::*member, std::string section, std::string name,
+                std::vector<std::string> choices, std::string doc) {
+  KeySpec k;
+  k.section = std::move(section);
+  k.name = std::move(name);
+  k.kind = Kind::Word;
+  k.choices = std::move(choices);
+  k.doc = std::move(doc);
+  k.setWord = [sec, member](Params& p, const std::string& v) { (p.*sec).*member = v; };
+  k.getWord = [sec, member](const Params& p) { return (p.*sec).*member; };
+  return k;
+}
+
+const std::vector<KeySpec>& keySpecs() {
+  using P = Params;
+  const double inf = kInfinity;
+  static const std::vector<KeySpec> specs = {
+      numberKey(&P::system, &P::System::N, "system", "N", {2, 1e8}, "number of particles"),
+      numberKey(&P::system, &P::System::phi, "system", "phi", {0, 0.74, true, true},
+                "solid volume fraction"),
+      numberKey(&P::system, &P::System::size_ratio, "system", "size_ratio", {1, 10},
+                "large/small radius"),
+      numberKey(&P::system, &P::System::small_volume_fraction, "system", "small_volume_fraction",
+                {0, 1}, "share of the solid volume in small particles"),
+      numberKey(&P::system, &P::System::seed, "system", "seed", {0, 9.0e15},
+                "random seed of the initial configuration"),
+      wordKey(&P::system, &P::System::configuration, "system", "configuration", {},
+              "start from this file (our checkpoint.h5 or LF_DEM text); \"\" = generate"),
+
+      numberKey(&P::physics, &P::Physics::mu_s, "physics", "mu_s", {0, inf},
+                "sliding friction coefficient", {{"inf", inf}}),
+      numberKey(&P::physics, &P::Physics::mu_r, "physics", "mu_r", {0, inf},
+                "rolling friction coefficient", {{"inf", inf}}),
+      numberKey(&P::physics, &P::Physics::F0, "physics", "F0", {0, 1e12},
+                "repulsion amplitude [F0]; 0 = none (rate control only)"),
+      numberKey(&P::physics, &P::Physics::debye_length, "physics", "debye_length",
+                {0, 10, true, false}, "repulsion screening length lambda [a]"),
+      numberKey(&P::physics, &P::Physics::kn, "physics", "kn", {0, 1e15, true, false},
+                "normal contact stiffness [force unit/a]", {{"auto", 0.0}}),
+      numberKey(&P::physics, &P::Physics::kt_ratio, "physics", "kt_ratio", {0, 100},
+                "sliding stiffness k_t/k_n"),
+      numberKey(&P::physics, &P::Physics::kr_ratio, "physics", "kr_ratio", {0, 100},
+                "rolling stiffness k_r/k_n"),
+      numberKey(&P::physics, &P::Physics::lub_cutoff, "physics", "lub_cutoff", {0, 10, true, false},
+                "lubrication range xi_max of 2h/(a_i+a_j)"),
+      numberKey(&P::physics, &P::Physics::lub_regularization, "physics", "lub_regularization",
+                {0, 1, true, true}, "lubrication regularization delta"),
+      wordKey(&P::physics, &P::Physics::repulsion_scaling, "physics", "repulsion_scaling",
+              {"plain", "derjaguin"}, "repulsion amplitude F0, or F0 a_ij/a (Derjaguin)"),
+      numberKey(&P::physics, &P::Physics::overlap_target, "physics", "overlap_target",
+                {0, 0.5, true, false}, "largest overlap/a that kn = \"auto\" holds"),
+
+      wordKey(&P::shear, &P::Shear::control, "shear", "control", {"stress", "rate"},
+              "imposed shear stress or imposed shear rate"),
+      numberKey(&P::shear, &P::Shear::stress, "shear", "stress", {0, 1e12, true, false},
+                "imposed shear stress [sigma0]"),
+      numberKey(&P::shear, &P::Shear::rate, "shear", "rate", {0, 1e12, true, false},
+                "imposed shear rate [gammadot0]"),
+
+      numberKey(&P::run, &P::Run::strain, "run", "strain", {0, 1e9, true, false}, "total strain"),
+      numberKey(&P::run, &P::Run::transient_strain, "run", "transient_strain", {0, 1e9},
+                "strain excluded from averages"),
+      numberKey(&P::run, &P::Run::output_strain, "run", "output_strain", {0, 1e9, true, false},
+                "strain between time-series rows and frames"),
+      numberKey(&P::run, &P::Run::checkpoint_strain, "run", "checkpoint_strain",
+                {0, 1e9, true, false}, "strain between checkpoints"),
+      numberKey(&P::run, &P::Run::overlap_abort, "run", "overlap_abort", {0, 2, true, false},
+                "stop with a diagnostic when an overlap exceeds this [a]"),
+
+      wordKey(&P::integrator, &P::Integrator::method, "integrator", "method", {"euler", "midpoint"},
+              "time stepping scheme"),
+      numberKey(&P::integrator, &P::Integrator::disp_max, "integrator", "disp_max",
+                {0, 0.1, true, false}, "largest non-affine displacement per step [a]"),
+
+      numberKey(&P::solver, &P::Solver::tolerance, "solver", "tolerance", {0, 1e-2, true, false},
+                "PCG relative residual"),
+      numberKey(&P::solver, &P::Solver::max_iterations, "solver", "max_iterations", {1, 1e7},
+                "PCG iteration cap"),
+
+      numberKey(&P::neighbor, &P::Neighbor::skin, "neighbor", "skin", {0, 10, true, false},
+                "Verlet skin [a]"),
+  };
+  return specs;
+}
+
+const KeySpec* findKey(const std::string& full) {
+  for (const auto& k : keySpecs())
+    if (k.full() == full) return &k;
+  return nullptr;
+}
+
+std::size_t editDistance(const std::string& a, const std::string& b) {
+  std::vector<std::size_t> row(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t diag = row[0];
+    row[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t up = row[j];
+      const bool same = std::tolower(a[i - 1]) == std::tolower(b[j - 1]);
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diag + (same ? 0 : 1)});
+      diag = up;
+    }
+  }
+  return row[b.size()];
+}
+
+std::string unknownKeyMessage(const std::string& origin, const std::string& full) {
+  std::string best;
+  std::size_t bestDist = std::string::npos;
+  for (const auto& k : keySpecs()) {
+    const std::size_t d = editDistance(full, k.full());
+    if (d < bestDist) bestDist = d, best = k.full();
+  }
+  std::string msg = fmt::format("{}: unknown key '{}'", origin, full);
+  if (bestDist <= std::max<std::size_t>(3, full.size() / 3))
+    msg += fmt::format(" (did you mean '{}'?)", best);
+  return msg;
+}
+
+std::string describeNode(const toml::node& node) {
+  std::ostringstream os;
+  if (node.is_string())
+    os << '"' << node.as_string()->get() << '"';
+  else if (node.is_floating_point())
+    os << fmt::format("{}", node.as_floating_point()->get());  // shortest round-trip form
+  else if (node.is_value())
+    node.visit([&](auto&& v) { os << v; });
+  else
+    os << (node.is_table() ? "a table" : "an array");
+  return os.str();
+}
+
+void assign(Params& p, const KeySpec& k, const toml::node& node, const std::string& origin) {
+  auto bad = [&](const char* why) {
+    return InputError(fmt::format("{}: {} = {}: {}; allowed: {}", origin, k.full(),
+                                  describeNode(node), why, k.allowed()));
+  };
+  if (k.kind == Kind::Word) {
+    if (!node.is_string()) throw bad("expected a string");
+    const std::string v = node.as_string()->get();
+    if (!k.choices.empty() && std::find(k.choices.begin(), k.choices.end(), v) == k.choices.end())
+      throw bad("not an allowed value");
+    k.setWord(p, v);
+    return;
+  }
+  double v = 0;
+  if (node.is_string()) {
+    const std::string w = node.as_string()->get();
+    auto it = std::find_if(k.words.begin(), k.words.end(), [&](auto& e) { return e.first == w; });
+    if (it == k.words.end()) throw bad("expected a number");
+    k.setNumber(p, it->second);
+    return;
+  } else if (node.is_integer()) {
+    v = static_cast<double>(node.as_integer()->get());
+  } else if (node.is_floating_point()) {
+    if (k.kind == Kind::Integer) throw bad("expected an integer");
+    v = node.as_floating_point()->get();
+  } else {
+    throw bad("expected a number");
+  }
+  if (std::isnan(v) || !k.range.contains(v)) throw bad("out of range");
+  k.setNumber(p, v);
+}
+
+void applyTable(Params& p, const toml::table& root, const std::string& origin) {
+  for (const auto& [section, node] : root) {
+    const std::string sec(section.str());
+    const toml::table* tbl = node.as_table();
+    if (!tbl) {
+      const bool known = std::any_of(keySpecs().begin(), keySpecs().end(),
+                                     [&](const KeySpec& k) { return k.section == sec; });
+      throw InputError(known ? fmt::format("{}: '{}' must be a [{}] table", origin, sec, sec)
+                             : unknownKeyMessage(origin, sec));
+    }
+    for (const auto& [key, value] : *tbl) {
+      const std::string full = sec + "." + std::string(key.str());
+      const KeySpec* k = findKey(full);
+      if (!k) throw InputError(unknownKeyMessage(origin, full));
+      assign(p, *k, value, origin);
+    }
+  }
+}
+
+toml::table toTable(const Params& p) {
+  toml::table root;
+  for (const auto& k : keySpecs()) {
+    if (!root.contains(k.section)) root.insert(k.section, toml::table{});
+    toml::table& sec = *root[k.section].as_table();
+    if (k.kind == Kind::Word) {
+      sec.insert(k.name, k.getWord(p));
+      continue;
+    }
+    const double v = k.getNumber(p);
+    auto word =
+        std::find_if(k.words.begin(), k.words.end(), [&](auto& e) { return e.second == v; });
+    if (word != k.words.end())
+      sec.insert(k.name, word->first);
+    else if (k.kind == Kind::Integer)
+      sec.insert(k.name, static_cast<std::int64_t>(v));
+    else
+      sec.insert(k.name, v);
+  }
+  return root;
+}
+
+}  // namespace
+
+void applyOverride(Params& p, const std::string& assignment) {
+  const std::string origin = fmt::format("--set {}", assignment);
+  const auto eq = assignment.find('=');
+  if (eq == std::string::npos || eq == 0)
+    throw InputError(fmt::format("{}: expected section.key=value", origin));
+  const std::string full = assignment.substr(0, eq);
+  const std::string value = assignment.substr(eq + 1);
+  const KeySpec* k = findKey(full);
+  if (!k) throw InputError(unknownKeyMessage(origin, full));
+  // The value in TOML syntax (numbers, inf, "quoted"); anything else is taken as a bare word.
+  toml::table parsed;
+  try {
+    parsed = toml::parse("v = " + value);
+  } catch (const toml::parse_error&) {
+    parsed = toml::table{{"v", value}};
+  }
+  assign(p, *k, *parsed.get("v"), origin);
+}
+
+void validate(const Params& p, const std::string& origin) {
+  auto fail = [&](const std::string& what) {
+    return InputError(fmt::format("{}: {}", origin, what));
+  };
+  if (p.physics.F0 == 0 && p.shear.stressControlled())
+    throw fail("physics.F0 = 0 needs shear.control = \"rate\" (the stress unit F0/6pi a^2 is 0)");
+  if (p.physics.mu_r > 0 && p.physics.kr_ratio == 0)
+    throw fail("physics.mu_r > 0 needs physics.kr_ratio in (0, 100] (no rolling spring)");
+  if (p.physics.mu_s > 0 && p.physics.kt_ratio == 0)
+    throw fail("physics.mu_s > 0 needs physics.kt_ratio in (0, 100] (no sliding spring)");
+  if (p.run.transient_strain >= p.run.strain)
+    throw fail(fmt::format("run.transient_strain = {:g} must be < run.strain = {:g}",
+                           p.run.transient_strain, p.run.strain));
+  if (p.run.output_strain > p.run.strain)
+    throw fail(fmt::format("run.output_strain = {:g} must be <= run.strain = {:g}",
+                           p.run.output_strain, p.run.strain));
+  if (p.run.overlap_abort <= p.physics.overlap_target)
+    throw fail(fmt::format("run.overlap_abort = {:g} must exceed physics.overlap_target = {:g}",
+                           p.run.overlap_abort, p.physics.overlap_target));
+}
+
+Params parseParams(const std::string& text, const std::string& origin,
+                   const std::vector<std::string>& overrides) {
+  Params p;
+  toml::table root;
+  try {
+    root = toml::parse(text, origin);
+  } catch (const toml::parse_error& e) {
+    const auto& where = e.source().begin;
+    throw InputError(fmt::format("{}:{}:{}: TOML syntax error: {}", origin, where.line,
+                                 where.column, e.description()));
+  }
+  applyTable(p, root, origin);
+  for (const auto& o : overrides) applyOverride(p, o);
+  validate(p, overrides.empty() ? origin : origin + " (with --set overrides)");
+  return p;
+}
+
+Params loadParams(const std::string& path, const std::vector<std::string>& overrides) {
+  std::ifstream in(path);
+  if (!in) throw InputError(fmt::format("{}: cannot open the input file", path));
+  std::stringstream text;
+  text << in.rdbuf();
+  Params p = parseParams(text.str(), path, overrides);
+  // A configuration path is relative to the input file, like every path in an input.
+  namespace fs = std::filesystem;
+  if (!p.system.configuration.empty() && fs::path(p.system.configuration).is_relative())
+    p.system.configuration =
+        (fs::path(path).parent_path() / p.system.configuration).lexically_normal().string();
+  return p;
+}
+
+std::string toToml(const Params& p) {
+  std::ostringstream os;
+  os << toTable(p) << '\n';
+  return os.str();
+}
+
+std::string toJson(const Params& p) {
+  std::ostringstream os;
+  os << toml::json_formatter{toTable(p)};
+  return os.str();
+}
+
+std::vector<std::string> knownKeys() {
+  std::vector<std::string> keys;
+  for (const auto& k : keySpecs()) keys.push_back(k.full());
+  return keys;
+}
+
+std::string describeKeys() {
+  const Params defaults;
+  const toml::table table = toTable(defaults);
+  std::string out;
+  for (const auto& k : keySpecs()) {
+    out += fmt::format("  {:<34} {:<10} {}; {}\n", k.full(),
+                       describeNode(*table.at_path(k.full()).node()), k.doc, k.allowed());
+  }
+  return out;
+}
+
+}  // namespace shearjam

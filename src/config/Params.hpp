@@ -1,0 +1,102 @@
+#pragma once
+/// \file Params.hpp
+/// Every input key of a run, parsed once into plain data. Lengths in units of the small radius a;
+/// forces in F0 (or 6πη0a²γ̇ when F0 = 0); stresses in σ0 = F0/(6πa²); rates in γ̇0 = F0/(6πη0a²).
+#include <cstdint>
+#include <limits>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace shearjam {
+
+/// Bad input: the message names the file, the key and the allowed values.
+class InputError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+constexpr double kInfinity = std::numeric_limits<double>::infinity();
+
+struct Params {
+  struct System {
+    std::int64_t N = 500;                ///< number of particles
+    double phi = 0.50;                   ///< solid volume fraction
+    double size_ratio = 1.4;             ///< large/small radius
+    double small_volume_fraction = 0.5;  ///< share of the solid volume in small particles
+    std::int64_t seed = 1;               ///< random seed of the initial configuration
+    std::string configuration;           ///< start from this file instead ("" = generate)
+  } system;
+
+  struct Physics {
+    double mu_s = 1.0;                 ///< sliding friction coefficient (kInfinity = never slides)
+    double mu_r = 0.0;                 ///< rolling friction coefficient (kInfinity = never rolls)
+    double F0 = 1.0;                   ///< repulsion amplitude [F0]; 0 = none (rate control only)
+    double debye_length = 0.01;        ///< repulsion screening length λ [a]
+    double kn = 0.0;                   ///< normal stiffness [force unit / a]; 0 = "auto"
+    double kt_ratio = 0.5;             ///< k_t / k_n
+    double kr_ratio = 0.5;             ///< k_r / k_n
+    double lub_cutoff = 0.5;           ///< ξ_max: lubrication acts for 2h/(a_i+a_j) < ξ_max
+    double lub_regularization = 1e-3;  ///< δ in 1/(ξ+δ) and log(1/(ξ+δ))
+    std::string repulsion_scaling = "plain";  ///< "plain" F0 e^{-h/λ} or "derjaguin" (× a_ij/a)
+    double overlap_target = 0.03;             ///< largest overlap/a that kn = "auto" aims to hold
+
+    bool knAuto() const { return kn == 0.0; }
+  } physics;
+
+  struct Shear {
+    std::string control = "stress";  ///< "stress" or "rate"
+    double stress = 10.0;            ///< imposed σ_xy [σ0] (stress control)
+    double rate = 1.0;               ///< imposed γ̇ [γ̇0] (rate control)
+
+    bool stressControlled() const { return control == "stress"; }
+  } shear;
+
+  struct Run {
+    double strain = 5.0;             ///< total strain
+    double transient_strain = 1.0;   ///< strain excluded from averages
+    double output_strain = 0.05;     ///< strain between series rows / trajectory frames
+    double checkpoint_strain = 0.5;  ///< strain between checkpoints
+    double overlap_abort = 0.25;     ///< stop with a diagnostic when an overlap exceeds this [a]
+  } run;
+
+  struct Integrator {
+    std::string method = "euler";  ///< "euler" or "midpoint" (predictor–corrector)
+    double disp_max = 1e-3;        ///< largest non-affine displacement per step [a]
+  } integrator;
+
+  struct Solver {
+    double tolerance = 1e-8;             ///< relative residual of the PCG solve
+    std::int64_t max_iterations = 2000;  ///< PCG iteration cap (error beyond it)
+  } solver;
+
+  struct Neighbor {
+    double skin = 0.3;  ///< Verlet skin [a]; rebuild when a particle moved skin/2
+  } neighbor;
+};
+
+/// Reads a TOML input file, applies `--set section.key=value` overrides, validates everything.
+/// Throws InputError naming the file (or "--set"), the key and the allowed values.
+Params loadParams(const std::string& path, const std::vector<std::string>& overrides = {});
+
+/// Parses TOML text (origin names it in errors) on top of the defaults.
+Params parseParams(const std::string& tomlText, const std::string& origin,
+                   const std::vector<std::string>& overrides = {});
+
+/// Applies one "section.key=value" assignment (value in TOML syntax, or a bare word).
+void applyOverride(Params& params, const std::string& assignment);
+
+/// Cross-key checks (F0 = 0 needs rate control, μ_r > 0 needs k_r > 0, ...).
+void validate(const Params& params, const std::string& origin);
+
+/// The fully resolved input, as TOML text and as a JSON object.
+std::string toToml(const Params& params);
+std::string toJson(const Params& params);
+
+/// "section.key" of every known key (for --help and did-you-mean).
+std::vector<std::string> knownKeys();
+
+/// One line per key: name, default, allowed range, meaning (for `shearjam --help`).
+std::string describeKeys();
+
+}  // namespace shearjam

@@ -1,0 +1,19 @@
+# One test file per module; every test runs on the default execution space with 1 and 2 threads.
+include(GoogleTest)
+
+add_executable(shearjam_tests
+  TestMain.cpp
+  ParamsTest.cpp
+  CompatTest.cpp
+)
+target_link_libraries(shearjam_tests PRIVATE shearjam_core GTest::gtest)
+target_compile_definitions(shearjam_tests PRIVATE
+  SHEARJAM_SOURCE_DIR="${PROJECT_SOURCE_DIR}" SHEARJAM_BINARY="$<TARGET_FILE:shearjam>")
+add_dependencies(shearjam_tests shearjam)
+
+foreach(threads 1 2)
+  gtest_discover_tests(shearjam_tests
+    TEST_SUFFIX ".threads${threads}"
+    PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=${threads};OMP_PROC_BIND=false"
+    DISCOVERY_TIMEOUT 60)
+endforeach()

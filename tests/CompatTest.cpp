@@ -1,0 +1,53 @@
+// The compatibility shim and space aliases: device math equals std math; ScatterAdd sums exactly.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "KokkosCompat.hpp"
+#include "Spaces.hpp"
+
+using namespace shearjam;
+
+TEST(Compat, DeviceMathMatchesStd) {
+  const int n = 64;
+  View1<double> out("CompatTest::out", 5 * n);
+  Kokkos::parallel_for(
+      "CompatTest::math", RangePolicy(0, n), KOKKOS_LAMBDA(const int i) {
+        const double x = 0.1 + 0.37 * i;
+        out(5 * i + 0) = math::sqrt(x);
+        out(5 * i + 1) = math::exp(-x);
+        out(5 * i + 2) = math::log(x);
+        out(5 * i + 3) = math::fabs(-x);
+        out(5 * i + 4) = math::min(x, 3.0) + math::max(x, 3.0);
+      });
+  auto host = Kokkos::create_mirror_view_and_copy(HostSpace(), out);
+  for (int i = 0; i < n; ++i) {
+    const double x = 0.1 + 0.37 * i;
+    EXPECT_DOUBLE_EQ(host(5 * i + 0), std::sqrt(x));
+    EXPECT_DOUBLE_EQ(host(5 * i + 1), std::exp(-x));
+    EXPECT_DOUBLE_EQ(host(5 * i + 2), std::log(x));
+    EXPECT_DOUBLE_EQ(host(5 * i + 3), x);
+    EXPECT_DOUBLE_EQ(host(5 * i + 4), std::min(x, 3.0) + std::max(x, 3.0));
+  }
+}
+
+TEST(Compat, ScatterAddCountsEveryContribution) {
+  const int bins = 7, n = 10007;
+  View1<long> hist("CompatTest::hist", bins);
+  ScatterAdd<View1<long>> scatter(hist);
+  Kokkos::parallel_for(
+      "CompatTest::scatter", RangePolicy(0, n), KOKKOS_LAMBDA(const int i) {
+        auto access = scatter.access();
+        access(i % bins) += 1;
+      });
+  Kokkos::Experimental::contribute(hist, scatter);
+  auto host = Kokkos::create_mirror_view_and_copy(HostSpace(), hist);
+  for (int b = 0; b < bins; ++b) EXPECT_EQ(host(b), n / bins + (b < n % bins ? 1 : 0));
+}
+
+TEST(Compat, ThreadsMatchEnvironment) {
+  if (const char* env = std::getenv("OMP_NUM_THREADS")) {
+    EXPECT_EQ(hostConcurrency(), std::atoi(env));
+  }
+  EXPECT_FALSE(kokkosVersionString().empty());
+}

@@ -1,0 +1,214 @@
+// Input parsing: every key, defaults, overrides, and errors that name file, key and allowed range.
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+
+#include "config/Params.hpp"
+
+using namespace shearjam;
+
+namespace {
+std::string errorOf(const std::string& text, const std::vector<std::string>& overrides = {}) {
+  try {
+    parseParams(text, "in.toml", overrides);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+}  // namespace
+
+TEST(Params, InterfaceExampleParses) {
+  const Params p = parseParams(R"(
+[system]
+N = 250
+phi = 0.45
+size_ratio = 1.4
+small_volume_fraction = 0.5
+seed = 7
+[physics]
+mu_s = "inf"
+mu_r = 0.5
+F0 = 1.0
+debye_length = 0.01
+kn = 2000
+kt_ratio = 0.5
+kr_ratio = 0.5
+lub_cutoff = 0.5
+lub_regularization = 1e-3
+[shear]
+control = "stress"
+stress = 100.0
+rate = 1.0
+[run]
+strain = 3.0
+transient_strain = 1.0
+output_strain = 0.05
+checkpoint_strain = 0.5
+)",
+                               "in.toml");
+  EXPECT_EQ(p.system.N, 250);
+  EXPECT_DOUBLE_EQ(p.system.phi, 0.45);
+  EXPECT_EQ(p.system.seed, 7);
+  EXPECT_EQ(p.physics.mu_s, kInfinity);
+  EXPECT_DOUBLE_EQ(p.physics.mu_r, 0.5);
+  EXPECT_DOUBLE_EQ(p.physics.kn, 2000.0);
+  EXPECT_FALSE(p.physics.knAuto());
+  EXPECT_TRUE(p.shear.stressControlled());
+  EXPECT_DOUBLE_EQ(p.shear.stress, 100.0);
+  EXPECT_DOUBLE_EQ(p.run.strain, 3.0);
+}
+
+TEST(Params, DefaultsAreValidAndAutoStiffness) {
+  const Params p = parseParams("", "empty.toml");
+  EXPECT_EQ(p.system.N, 500);
+  EXPECT_TRUE(p.physics.knAuto());
+  EXPECT_EQ(p.integrator.method, "euler");
+}
+
+TEST(Params, BareTomlInfinityAccepted) {
+  const Params p = parseParams("[physics]\nmu_s = inf\nmu_r = inf\n", "in.toml");
+  EXPECT_EQ(p.physics.mu_s, kInfinity);
+  EXPECT_EQ(p.physics.mu_r, kInfinity);
+}
+
+TEST(Params, UnknownKeySuggestsTheNearest) {
+  const std::string e = errorOf("[physics]\nmu_S = 1\n");
+  EXPECT_NE(e.find("in.toml"), std::string::npos) << e;
+  EXPECT_NE(e.find("unknown key 'physics.mu_S'"), std::string::npos) << e;
+  EXPECT_NE(e.find("did you mean 'physics.mu_s'"), std::string::npos) << e;
+  EXPECT_NE(errorOf("[sytem]\nN = 3\n").find("did you mean"), std::string::npos);
+}
+
+TEST(Params, WrongTypeNamesKeyAndExpectation) {
+  const std::string e = errorOf("[system]\nN = \"many\"\n");
+  EXPECT_NE(e.find("system.N"), std::string::npos) << e;
+  EXPECT_NE(e.find("an integer in [2, 1e+08]"), std::string::npos) << e;
+  EXPECT_NE(errorOf("[system]\nN = 2.5\n").find("expected an integer"), std::string::npos);
+  EXPECT_NE(errorOf("[shear]\ncontrol = 3\n").find("one of \"stress\" \"rate\""),
+            std::string::npos);
+}
+
+TEST(Params, OutOfRangeNamesTheInterval) {
+  const std::string e = errorOf("[system]\nphi = 0.9\n");
+  EXPECT_NE(e.find("in.toml: system.phi = 0.9: out of range"), std::string::npos) << e;
+  EXPECT_NE(e.find("(0, 0.74)"), std::string::npos) << e;
+  EXPECT_NE(errorOf("[physics]\nmu_s = -1\n").find("or \"inf\""), std::string::npos);
+  EXPECT_NE(errorOf("[physics]\nkn = \"soft\"\n").find("or \"auto\""), std::string::npos);
+  EXPECT_NE(errorOf("[integrator]\nmethod = \"rk4\"\n").find("\"euler\" \"midpoint\""),
+            std::string::npos);
+}
+
+TEST(Params, SyntaxErrorGivesLine) {
+  const std::string e = errorOf("[system]\nN = = 3\n");
+  EXPECT_NE(e.find("in.toml:2:"), std::string::npos) << e;
+}
+
+TEST(Params, CrossKeyChecks) {
+  EXPECT_NE(errorOf("[physics]\nF0 = 0\n").find("shear.control = \"rate\""), std::string::npos);
+  EXPECT_EQ(errorOf("[physics]\nF0 = 0\n[shear]\ncontrol = \"rate\"\n"), "");
+  EXPECT_NE(errorOf("[physics]\nmu_r = 0.5\nkr_ratio = 0\n").find("physics.kr_ratio"),
+            std::string::npos);
+  EXPECT_NE(errorOf("[run]\nstrain = 1\ntransient_strain = 2\n").find("run.transient_strain"),
+            std::string::npos);
+}
+
+TEST(Params, OverridesApplyInOrder) {
+  const Params p = parseParams("[physics]\nmu_r = 0.1\n", "in.toml",
+                               {"physics.mu_r=0.5", "shear.control=rate", "physics.mu_s=inf",
+                                "system.N=2000", "physics.kn=auto", "shear.control=\"stress\""});
+  EXPECT_DOUBLE_EQ(p.physics.mu_r, 0.5);
+  EXPECT_EQ(p.physics.mu_s, kInfinity);
+  EXPECT_EQ(p.system.N, 2000);
+  EXPECT_TRUE(p.physics.knAuto());
+  EXPECT_TRUE(p.shear.stressControlled());
+}
+
+TEST(Params, BadOverridesAreNamed) {
+  EXPECT_NE(errorOf("", {"physics.mu=1"}).find("--set physics.mu=1: unknown key 'physics.mu'"),
+            std::string::npos);
+  EXPECT_NE(errorOf("", {"physics.mu_s"}).find("expected section.key=value"), std::string::npos);
+  EXPECT_NE(errorOf("", {"system.phi=1.5"}).find("out of range"), std::string::npos);
+  EXPECT_NE(errorOf("", {"physics.F0=0"}).find("with --set overrides"), std::string::npos);
+}
+
+TEST(Params, ResolvedInputRoundTrips) {
+  const Params p = parseParams("", "in.toml", {"physics.mu_s=inf", "system.N=123"});
+  const std::string toml = toToml(p);
+  const Params q = parseParams(toml, "resolved.toml");
+  EXPECT_EQ(toToml(q), toml);
+  EXPECT_EQ(q.system.N, 123);
+  EXPECT_EQ(q.physics.mu_s, kInfinity);
+  const std::string json = toJson(p);
+  EXPECT_NE(json.find("\"mu_s\" : \"inf\""), std::string::npos) << json;
+  EXPECT_NE(json.find("\"kn\" : \"auto\""), std::string::npos) << json;
+}
+
+TEST(Params, EveryKeyIsDescribed) {
+  const std::string help = describeKeys();
+  for (const auto& k : knownKeys()) EXPECT_NE(help.find(k), std::string::npos) << k;
+}
+
+TEST(Params, ShippedInputsAreValid) {
+  namespace fs = std::filesystem;
+  int count = 0;
+  for (const auto& entry :
+       fs::recursive_directory_iterator(fs::path(SHEARJAM_SOURCE_DIR) / "inputs")) {
+    if (entry.path().extension() != ".toml" ||
+        entry.path().filename().string().rfind("sweep", 0) == 0)
+      continue;
+    EXPECT_NO_THROW(loadParams(entry.path().string())) << entry.path();
+    ++count;
+  }
+  EXPECT_GE(count, 1);
+}
+
+// --- the command-line contract: exit status and one-line errors ---------------------------------
+namespace {
+struct Outcome {
+  int status;
+  std::string output;
+};
+Outcome shell(const std::string& args) {
+  const std::string cmd = std::string(SHEARJAM_BINARY) + " " + args + " 2>&1";
+  std::unique_ptr<FILE, int (*)(FILE*)> pipe(popen(cmd.c_str(), "r"), pclose);
+  std::string out;
+  std::array<char, 256> buf{};
+  while (fgets(buf.data(), buf.size(), pipe.get())) out += buf.data();
+  const int raw = pclose(pipe.release());
+  return {WEXITSTATUS(raw), out};
+}
+}  // namespace
+
+TEST(Cli, VersionNamesKokkosAndSpaces) {
+  const Outcome r = shell("--version");
+  EXPECT_EQ(r.status, 0);
+  EXPECT_NE(r.output.find("shearjam "), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("Kokkos "), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("execution spaces:"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("host threads:"), std::string::npos) << r.output;
+}
+
+TEST(Cli, HelpListsCommandsAndKeys) {
+  const Outcome r = shell("--help");
+  EXPECT_EQ(r.status, 0);
+  for (const char* word : {"run", "init", "sweep", "physics.mu_s", "--version"})
+    EXPECT_NE(r.output.find(word), std::string::npos) << word;
+}
+
+TEST(Cli, BadInputExitsNonZeroWithOneLine) {
+  const auto dir = std::filesystem::temp_directory_path() / "shearjam_cli_test";
+  std::filesystem::create_directories(dir);
+  const auto input = dir / "bad.toml";
+  std::ofstream(input) << "[system]\nphi = 2\n";
+  const Outcome r = shell("run " + input.string() + " --out " + (dir / "out").string());
+  EXPECT_NE(r.status, 0);
+  EXPECT_NE(r.output.find("error: " + input.string() + ": system.phi = 2"), std::string::npos)
+      << r.output;
+  EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << r.output;
+  EXPECT_FALSE(std::filesystem::exists(dir / "out")) << "bad input must not create output";
+}
