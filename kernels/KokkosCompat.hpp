@@ -63,14 +63,11 @@ class ProfilingRegion {
 
 }  // namespace shearjam
 
-#include <string>
-
 namespace shearjam {
 
-/// "3.4.1"-style version of the Kokkos we were built against.
-inline std::string kokkosVersionString() {
-  return std::to_string(KOKKOS_VERSION / 10000) + "." + std::to_string(KOKKOS_VERSION / 100 % 100) +
-         "." + std::to_string(KOKKOS_VERSION % 100);
+/// KOKKOS_VERSION as a number (major·10000 + minor·100 + patch) for the host to print.
+constexpr int kokkosVersionNumber() {
+  return KOKKOS_VERSION;
 }
 
 /// Threads (or, on a GPU, concurrency) of the default host execution space.

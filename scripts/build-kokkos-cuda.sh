@@ -21,10 +21,13 @@ SUDO=""; [ "$(id -u)" = 0 ] || SUDO="sudo"
 STAMP=$PREFIX/.shearjam-stamp-cuda-v1
 if [ -f "$STAMP" ]; then log "cached at $PREFIX"; echo "$PREFIX"; exit 0; fi
 
+# shellcheck source=/dev/null
 . /etc/os-release
 [ "${VERSION_CODENAME:-}" = bookworm ] || die "needs Debian 12 (bookworm); this is ${PRETTY_NAME:-unknown}"
-[ -d "$TREE/packages/kokkos" ] && [ -d "$TREE/packages/kokkos-kernels" ] \
-  || die "no Kokkos source at $TREE: run scripts/install-deps.sh first (it fetches Debian's trilinos source)"
+for d in kokkos kokkos-kernels; do
+  [ -d "$TREE/packages/$d" ] \
+    || die "no $d source in $TREE: run scripts/install-deps.sh first (it fetches Debian's trilinos source)"
+done
 
 # ---- 1. CUDA 11.8 from Debian non-free (contrib is needed too: glx-alternative-* live there) -----
 installed() { dpkg-query -W -f='${Status}' "$1" 2>/dev/null | grep -q "install ok installed"; }
@@ -52,7 +55,7 @@ unset CUDA_HOME CUDA_ROOT CUDA_PATH LIBRARY_PATH CPATH
 export NVCC_WRAPPER_DEFAULT_COMPILER=g++-11 # CUDA 11.8 rejects g++-12; clang-14 + libstdc++12 fails
 /usr/bin/nvcc --version | grep -q 'release 11\.8' || die "/usr/bin/nvcc is not CUDA 11.8"
 command -v g++-11 >/dev/null || die "g++-11 missing (package g++-11)"
-command -v cmake >/dev/null && command -v ninja >/dev/null || die "cmake/ninja missing in /usr/bin"
+for t in cmake ninja; do command -v $t >/dev/null || die "$t missing in /usr/bin (run scripts/install-deps.sh)"; done
 
 # ---- 2. Kokkos + Kokkos Kernels ---------------------------------------------------------------
 BUILD=$CACHE/build-cuda

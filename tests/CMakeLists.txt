@@ -5,6 +5,9 @@ add_executable(shearjam_tests
   TestMain.cpp
   ParamsTest.cpp
   CompatTest.cpp
+  NeighborListTest.cpp
+  LubricationTest.cpp
+  ResistanceOperatorTest.cpp
 )
 target_link_libraries(shearjam_tests PRIVATE shearjam_core GTest::gtest)
 target_compile_definitions(shearjam_tests PRIVATE

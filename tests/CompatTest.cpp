@@ -49,5 +49,5 @@ TEST(Compat, ThreadsMatchEnvironment) {
   if (const char* env = std::getenv("OMP_NUM_THREADS")) {
     EXPECT_EQ(hostConcurrency(), std::atoi(env));
   }
-  EXPECT_FALSE(kokkosVersionString().empty());
+  EXPECT_GE(kokkosVersionNumber(), 30400);
 }

@@ -11,6 +11,11 @@
 
 namespace shearjam {
 
+std::string kokkosVersionString() {
+  const int v = kokkosVersionNumber();
+  return fmt::format("{}.{}.{}", v / 10000, v / 100 % 100, v % 100);
+}
+
 std::string versionText() {
   std::string spaces;
   auto add = [&](const char* s) { spaces += spaces.empty() ? s : std::string(", ") + s; };

@@ -7,4 +7,7 @@ namespace shearjam {
 /// threads. Kokkos must be initialized.
 std::string versionText();
 
+/// "3.4.1"-style version of the Kokkos we were built against.
+std::string kokkosVersionString();
+
 }  // namespace shearjam

@@ -1,0 +1,52 @@
+#pragma once
+/// \file Box.hpp
+/// The Lees–Edwards sheared periodic box: flow x, gradient y, vorticity z, u∞ = γ̇ y e_x.
+/// The periodic image above the box (y + Ly) is shifted by +offset in x, offset = γ Ly mod Lx,
+/// and moves with +γ̇ Ly e_x relative to the primary cell.
+#include "Vec3.hpp"
+
+namespace shearjam {
+
+struct Box {
+  double Lx = 1, Ly = 1, Lz = 1;
+  double offset = 0;  ///< Lees–Edwards x shift of the upper image, kept in [0, Lx)
+
+  KOKKOS_INLINE_FUNCTION double volume() const { return Lx * Ly * Lz; }
+
+  /// Minimum-image separation r_i − r_j (y first: crossing y shifts x by the offset).
+  KOKKOS_INLINE_FUNCTION Vec3 separation(const Vec3& ri, const Vec3& rj) const {
+    Vec3 d = ri - rj;
+    if (d.y > 0.5 * Ly) {  // j's upper image is nearer
+      d.y -= Ly;
+      d.x -= offset;
+    } else if (d.y < -0.5 * Ly) {
+      d.y += Ly;
+      d.x += offset;
+    }
+    d.x -= Lx * math::floor(d.x / Lx + 0.5);
+    d.z -= Lz * math::floor(d.z / Lz + 0.5);
+    return d;
+  }
+
+  /// Brings a position back into [0,Lx)×[0,Ly)×[0,Lz); crossing y shifts x by ∓offset.
+  KOKKOS_INLINE_FUNCTION Vec3 wrap(Vec3 r) const {
+    const double ny = math::floor(r.y / Ly);
+    r.y -= ny * Ly;
+    r.x -= ny * offset;
+    r.x -= Lx * math::floor(r.x / Lx);
+    r.z -= Lz * math::floor(r.z / Lz);
+    // Round-off can leave a coordinate exactly at L: fold it to 0.
+    if (r.x >= Lx) r.x -= Lx;
+    if (r.y >= Ly) r.y -= Ly;
+    if (r.z >= Lz) r.z -= Lz;
+    return r;
+  }
+
+  /// Advances the strain-dependent offset by Δγ (kept modulo Lx for strains far past 1).
+  KOKKOS_INLINE_FUNCTION void shear(double dStrain) {
+    offset += dStrain * Ly;
+    offset -= Lx * math::floor(offset / Lx);
+  }
+};
+
+}  // namespace shearjam

@@ -1,0 +1,108 @@
+#pragma once
+/// \file ResistanceOperator.hpp
+/// The 6N×6N resistance R_FU = Stokes drag (6πη a, 8πη a³ on the diagonal) + pair lubrication,
+/// applied matrix-free from per-entry coefficients; each particle writes only its own rows.
+/// Generalized vectors are 6N-long columns: (U_x, U_y, U_z, Ω_x, Ω_y, Ω_z) per particle.
+#include "Lubrication.hpp"
+#include "PairGeometry.hpp"
+
+namespace shearjam {
+
+using PairResistances = View1<PairResistance>;
+using BlockMatrices = Kokkos::View<double* [6][6], MemSpace>;
+
+KOKKOS_INLINE_FUNCTION Vec3 load3(const View2<double>& v, int row, int col) {
+  return {v(row, col), v(row + 1, col), v(row + 2, col)};
+}
+KOKKOS_INLINE_FUNCTION void store3(const View2<double>& v, int row, int col, const Vec3& a) {
+  v(row, col) = a.x, v(row + 1, col) = a.y, v(row + 2, col) = a.z;
+}
+
+struct ResistanceOperator {
+  View1<double> radius;
+  NeighborList list;
+  PairResistances pairs;  ///< one per neighbor entry
+  double sixPiEta = 1;    ///< 6πη0 in simulation units
+
+  int rows() const { return 6 * static_cast<int>(radius.extent(0)); }
+
+  /// Fills the per-entry coefficients from the current geometry.
+  void update(const PairGeometries& geom, double xiMax, double delta) {
+    const int N = static_cast<int>(radius.extent(0));
+    if (static_cast<int>(pairs.extent(0)) < list.pairs)
+      pairs = PairResistances("ResistanceOperator::pairs", list.pairs);
+    auto a = radius;
+    auto offsets = list.offsets;
+    auto nbr = list.neighbors;
+    auto p = pairs;
+    const double eta6 = sixPiEta;
+    Kokkos::parallel_for(
+        "ResistanceOperator::coefficients", RangePolicy(0, N), KOKKOS_LAMBDA(const int i) {
+          for (int k = offsets(i); k < offsets(i + 1); ++k)
+            p(k) = pairResistance(a(i), a(nbr(k)), geom(k).d, geom(k).h, eta6, xiMax, delta);
+        });
+  }
+
+  /// y = R x, column by column.
+  void apply(const View2<double>& x, const View2<double>& y) const {
+    const int N = static_cast<int>(radius.extent(0));
+    const int ncol = static_cast<int>(x.extent(1));
+    auto a = radius;
+    auto offsets = list.offsets;
+    auto nbr = list.neighbors;
+    auto p = pairs;
+    const double eta6 = sixPiEta;
+    Kokkos::parallel_for(
+        "ResistanceOperator::apply", RangePolicy(0, N), KOKKOS_LAMBDA(const int i) {
+          const double ai = a(i);
+          for (int c = 0; c < ncol; ++c) {
+            const Vec3 ui = load3(x, 6 * i, c), wi = load3(x, 6 * i + 3, c);
+            Vec3 f = (eta6 * ai) * ui;                        // 6πη a U
+            Vec3 t = ((4.0 / 3) * eta6 * ai * ai * ai) * wi;  // 8πη a³ Ω
+            for (int k = offsets(i); k < offsets(i + 1); ++k) {
+              const int j = nbr(k);
+              Vec3 fk, tk;
+              p(k).apply(ui - load3(x, 6 * j, c), wi, load3(x, 6 * j + 3, c), fk, tk);
+              f += fk;
+              t += tk;
+            }
+            store3(y, 6 * i, c, f);
+            store3(y, 6 * i + 3, c, t);
+          }
+        });
+  }
+
+  /// Each particle's 6×6 diagonal block (drag + the self parts of its pairs).
+  void diagonalBlocks(const BlockMatrices& blocks) const {
+    const int N = static_cast<int>(radius.extent(0));
+    auto a = radius;
+    auto offsets = list.offsets;
+    auto p = pairs;
+    const double eta6 = sixPiEta;
+    Kokkos::parallel_for(
+        "ResistanceOperator::diagonalBlocks", RangePolicy(0, N), KOKKOS_LAMBDA(const int i) {
+          double m[6][6] = {};
+          const double ai = a(i);
+          for (int q = 0; q < 3; ++q)
+            m[q][q] = eta6 * ai, m[q + 3][q + 3] = (4.0 / 3) * eta6 * ai * ai * ai;
+          for (int k = offsets(i); k < offsets(i + 1); ++k) {
+            const PairResistance& r = p(k);
+            const double d[3] = {r.d.x, r.d.y, r.d.z};
+            // [d]× (cross-product matrix): [d]× v = d × v
+            const double dx[3][3] = {{0, -d[2], d[1]}, {d[2], 0, -d[0]}, {-d[1], d[0], 0}};
+            for (int q = 0; q < 3; ++q)
+              for (int s = 0; s < 3; ++s) {
+                const double dd = d[q] * d[s], id = (q == s ? 1.0 : 0.0) - dd;
+                m[q][s] += r.XA * dd + r.YA * id;  // F from U_i
+                m[q][s + 3] += r.YBi * dx[q][s];   // F from Ω_i: −YB_i Ω×d = YB_i [d]× Ω
+                m[q + 3][s] -= r.YBi * dx[q][s];   // T from U_i: YB_i U×d = −YB_i [d]× U
+                m[q + 3][s + 3] += r.YCii * id;    // T from Ω_i
+              }
+          }
+          for (int q = 0; q < 6; ++q)
+            for (int s = 0; s < 6; ++s) blocks(i, q, s) = m[q][s];
+        });
+  }
+};
+
+}  // namespace shearjam

@@ -1,0 +1,88 @@
+#pragma once
+/// \file Stress.hpp
+/// Particle stress by part, as sums over pairs (divide by the volume for σ):
+///   hydrodynamic  Σ_pairs −sym(r_ij ⊗ F^lub_i) + Σ_i (20/3)πη a_i³ E∞
+///   repulsion     Σ_pairs −sym(r_ij ⊗ F^R_ij),   contact  Σ_pairs −sym(r_ij ⊗ F^C_ij)
+/// F^lub_i = −R_pair·(V − 0) uses absolute velocities V = W + V∞ (W: non-affine solution).
+/// The lubrication stresslet as a force dipole is exact for the singular terms: it reproduces
+/// Jeffrey's (1992) X^M, Y^M and Y^H sums (tests/LubricationTest.cpp), and, unlike a per-function
+/// assembly, cannot mix up Y^H and Y^M.
+#include "PairForces.hpp"
+#include "ResistanceOperator.hpp"
+
+namespace shearjam {
+
+enum StressPart { kHydro = 0, kRepulsion = 1, kContact = 2, kStressParts = 3 };
+
+/// Array reduction: 6 components (xx, yy, zz, xy, xz, yz) per part.
+struct StressSum {
+  using value_type = double[];
+  int value_count = 6 * kStressParts;
+
+  View1<double> radius;
+  NeighborList list;
+  PairGeometries geom;
+  PairResistances lub;
+  PairForceModel forces;
+  View2<double> W;  ///< non-affine velocities
+  int column = 0;
+  double rate = 0;  ///< γ̇ of the affine part of V
+  double sixPiEta = 1;
+  bool nonHydro = true;  ///< include repulsion and contact
+
+  KOKKOS_INLINE_FUNCTION void add(double* s, int part, const Sym3& t) const {
+    double* o = s + 6 * part;
+    o[0] += t.xx, o[1] += t.yy, o[2] += t.zz, o[3] += t.xy, o[4] += t.xz, o[5] += t.yz;
+  }
+
+  KOKKOS_INLINE_FUNCTION void operator()(const int i, double* s) const {
+    const Vec3 wInf{0, 0, -0.5 * rate};  // Ω∞ = −(γ̇/2) e_z
+    const Vec3 ui = load3(W, 6 * i, column), wi = load3(W, 6 * i + 3, column) + wInf;
+    const double ai = radius(i);
+    // Einstein stresslet (20/3)πη a³ E∞, E∞_xy = γ̇/2.
+    Sym3 einstein;
+    einstein.xy = (20.0 / 3) / 6 * sixPiEta * ai * ai * ai * 0.5 * rate;
+    add(s, kHydro, einstein);
+    for (int k = list.offsets(i); k < list.offsets(i + 1); ++k) {
+      const int j = list.neighbors(k);
+      const PairGeometry& g = geom(k);
+      // Each pair is visited from both ends: weight 1/2.
+      const Vec3 dU = ui - load3(W, 6 * j, column) + Vec3{rate * g.rij.y, 0, 0};
+      Vec3 f, t;
+      lub(k).apply(dU, wi, load3(W, 6 * j + 3, column) + wInf, f, t);
+      add(s, kHydro, symOuter(g.rij, f) * 0.5);  // −sym(r ⊗ F^lub), F^lub = −f
+      if (nonHydro) {
+        const Vec3 away = -g.d;
+        add(s, kRepulsion, symOuter(g.rij, away) * (-0.5 * forces.repulsion(ai, radius(j), g.h)));
+        add(s, kContact, symOuter(g.rij, away) * (-0.5 * forces.contact(g.h)));
+      }
+    }
+  }
+  KOKKOS_INLINE_FUNCTION void init(double* s) const {
+    for (int q = 0; q < 6 * kStressParts; ++q) s[q] = 0;
+  }
+  KOKKOS_INLINE_FUNCTION void join(double* dst, const double* src) const {
+    for (int q = 0; q < 6 * kStressParts; ++q) dst[q] += src[q];
+  }
+  KOKKOS_INLINE_FUNCTION void join(volatile double* dst, const volatile double* src) const {
+    for (int q = 0; q < 6 * kStressParts; ++q) dst[q] += src[q];
+  }
+};
+
+/// Sums of the three parts (not yet divided by the volume).
+struct StressParts {
+  Sym3 part[kStressParts];
+};
+
+inline StressParts computeStress(const StressSum& functor) {
+  double s[6 * kStressParts] = {};
+  Kokkos::parallel_reduce("Stress::sum", RangePolicy(0, static_cast<int>(functor.radius.extent(0))),
+                          functor, s);
+  StressParts out;
+  for (int p = 0; p < kStressParts; ++p)
+    out.part[p] =
+        Sym3{s[6 * p], s[6 * p + 1], s[6 * p + 2], s[6 * p + 3], s[6 * p + 4], s[6 * p + 5]};
+  return out;
+}
+
+}  // namespace shearjam

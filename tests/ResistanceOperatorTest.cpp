@@ -1,0 +1,170 @@
+// The matrix-free resistance operator against a dense assembly; SPD; PCG with several RHS.
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "BlockJacobi.hpp"
+#include "ConjugateGradient.hpp"
+#include "TestSystems.hpp"
+
+using namespace shearjam;
+
+namespace {
+struct Fixture {
+  test::HostSystem sys;
+  ResistanceOperator op;
+  PairGeometries geom;
+  int n = 0;
+  explicit Fixture(int N, double phi = 0.3) : sys(test::randomSystem(N, phi, 0.6, 21, 0.002)) {
+    op.radius = sys.radius;
+    op.sixPiEta = 1.0;
+    buildNeighborList(sys.box, sys.x, sys.radius, 0.5, 0.2, op.list);
+    computePairGeometry(sys.box, sys.x, sys.radius, op.list, geom);
+    op.update(geom, 0.5, 1e-3);
+    n = op.rows();
+  }
+  // Dense R by brute force over all pairs (independent of the neighbor list and apply()).
+  std::vector<double> dense() const {
+    auto x = Kokkos::create_mirror_view_and_copy(HostSpace(), sys.x);
+    auto a = Kokkos::create_mirror_view_and_copy(HostSpace(), sys.radius);
+    const int N = n / 6;
+    std::vector<double> R(n * n, 0.0);
+    auto at = [&](int r, int c) -> double& { return R[r * n + c]; };
+    for (int i = 0; i < N; ++i) {
+      for (int q = 0; q < 3; ++q) at(6 * i + q, 6 * i + q) += a(i);
+      for (int q = 3; q < 6; ++q) at(6 * i + q, 6 * i + q) += 4.0 / 3 * a(i) * a(i) * a(i);
+      for (int j = 0; j < N; ++j) {
+        if (j == i) continue;
+        const Vec3 rij =
+            sys.box.separation(Vec3{x(i, 0), x(i, 1), x(i, 2)}, Vec3{x(j, 0), x(j, 1), x(j, 2)});
+        const double dist = norm(rij);
+        const PairResistance p =
+            pairResistance(a(i), a(j), rij * (-1 / dist), dist - a(i) - a(j), 1.0, 0.5, 1e-3);
+        // Column by column: the response of row i to unit motions of i and j.
+        for (int c = 0; c < 12; ++c) {
+          double e[12] = {};
+          e[c] = 1;
+          const Vec3 Ui{e[0], e[1], e[2]}, Wi{e[3], e[4], e[5]}, Uj{e[6], e[7], e[8]},
+              Wj{e[9], e[10], e[11]};
+          Vec3 f, t;
+          p.apply(Ui - Uj, Wi, Wj, f, t);
+          const int col = c < 6 ? 6 * i + c : 6 * j + c - 6;
+          const double v[6] = {f.x, f.y, f.z, t.x, t.y, t.z};
+          for (int q = 0; q < 6; ++q) at(6 * i + q, col) += v[q];
+        }
+      }
+    }
+    return R;
+  }
+};
+
+View2<double> randomColumns(int n, int ncol, unsigned seed) {
+  View2<double> v("test::v", n, ncol);
+  auto h = Kokkos::create_mirror_view(v);
+  std::mt19937_64 g(seed);
+  std::normal_distribution<double> d;
+  for (int c = 0; c < ncol; ++c)
+    for (int i = 0; i < n; ++i) h(i, c) = d(g);
+  Kokkos::deep_copy(v, h);
+  return v;
+}
+}  // namespace
+
+TEST(ResistanceOperator, MatrixFreeApplyEqualsDenseAssembly) {
+  Fixture f(80);
+  const auto R = f.dense();
+  const View2<double> x = randomColumns(f.n, 2, 1), y("y", f.n, 2);
+  f.op.apply(x, y);
+  auto hx = Kokkos::create_mirror_view_and_copy(HostSpace(), x);
+  auto hy = Kokkos::create_mirror_view_and_copy(HostSpace(), y);
+  for (int c = 0; c < 2; ++c)
+    for (int r = 0; r < f.n; ++r) {
+      double s = 0;
+      for (int k = 0; k < f.n; ++k) s += R[r * f.n + k] * hx(k, c);
+      ASSERT_NEAR(hy(r, c), s, 1e-10 * (1 + std::fabs(s))) << "row " << r;
+    }
+}
+
+TEST(ResistanceOperator, SymmetricPositiveDefinite) {
+  Fixture f(80, 0.33);
+  const View2<double> x = randomColumns(f.n, 1, 2), y = randomColumns(f.n, 1, 3);
+  View2<double> Rx("Rx", f.n, 1), Ry("Ry", f.n, 1);
+  f.op.apply(x, Rx);
+  f.op.apply(y, Ry);
+  auto hx = Kokkos::create_mirror_view_and_copy(HostSpace(), x);
+  auto hy = Kokkos::create_mirror_view_and_copy(HostSpace(), y);
+  auto hRx = Kokkos::create_mirror_view_and_copy(HostSpace(), Rx);
+  auto hRy = Kokkos::create_mirror_view_and_copy(HostSpace(), Ry);
+  double xRy = 0, yRx = 0, xRx = 0;
+  for (int k = 0; k < f.n; ++k)
+    xRy += hx(k, 0) * hRy(k, 0), yRx += hy(k, 0) * hRx(k, 0), xRx += hx(k, 0) * hRx(k, 0);
+  EXPECT_NEAR(xRy, yRx, 1e-10 * std::fabs(xRy));
+  EXPECT_GT(xRx, 0);
+  // Dense Cholesky succeeds: positive definite.
+  auto R = f.dense();
+  const int n = f.n;
+  for (int j = 0; j < n; ++j) {
+    double s = R[j * n + j];
+    for (int k = 0; k < j; ++k) s -= R[j * n + k] * R[j * n + k];
+    ASSERT_GT(s, 0) << "pivot " << j;
+    const double l = std::sqrt(s);
+    R[j * n + j] = l;
+    for (int i = j + 1; i < n; ++i) {
+      double t = R[i * n + j];
+      for (int k = 0; k < j; ++k) t -= R[i * n + k] * R[j * n + k];
+      R[i * n + j] = t / l;
+    }
+  }
+}
+
+TEST(ResistanceOperator, BlockJacobiInvertsTheDiagonal) {
+  Fixture f(40);
+  BlockJacobi M;
+  ASSERT_EQ(M.update(f.op), 0);
+  BlockMatrices blocks("blocks", f.n / 6);
+  f.op.diagonalBlocks(blocks);
+  auto hb = Kokkos::create_mirror_view_and_copy(HostSpace(), blocks);
+  auto hi = Kokkos::create_mirror_view_and_copy(HostSpace(), M.inverse);
+  for (int i = 0; i < f.n / 6; ++i)
+    for (int q = 0; q < 6; ++q)
+      for (int s = 0; s < 6; ++s) {
+        double p = 0;
+        for (int t = 0; t < 6; ++t) p += hb(i, q, t) * hi(i, t, s);
+        ASSERT_NEAR(p, q == s ? 1.0 : 0.0, 1e-9);
+      }
+}
+
+TEST(ConjugateGradient, SolvesSeveralRightHandSidesToTolerance) {
+  Fixture f(120, 0.33);
+  BlockJacobi M;
+  ASSERT_EQ(M.update(f.op), 0);
+  const View2<double> b = randomColumns(f.n, 2, 9), x("x", f.n, 2), r("r", f.n, 2);
+  const CgResult res = conjugateGradient(f.op, M, b, x, 1e-10, 1000);
+  EXPECT_TRUE(res.converged);
+  EXPECT_LE(res.residual, 1e-10);
+  EXPECT_GT(res.iterations, 0);
+  // Independent residual check.
+  f.op.apply(x, r);
+  auto hb = Kokkos::create_mirror_view_and_copy(HostSpace(), b);
+  auto hr = Kokkos::create_mirror_view_and_copy(HostSpace(), r);
+  for (int c = 0; c < 2; ++c) {
+    double num = 0, den = 0;
+    for (int k = 0; k < f.n; ++k)
+      num += std::pow(hr(k, c) - hb(k, c), 2), den += hb(k, c) * hb(k, c);
+    EXPECT_LT(std::sqrt(num / den), 1e-9) << "column " << c;
+  }
+  // A warm start from the solution converges at once.
+  const CgResult again = conjugateGradient(f.op, M, b, x, 1e-8, 1000);
+  EXPECT_EQ(again.iterations, 0);
+}
+
+TEST(ConjugateGradient, ReportsNonConvergence) {
+  Fixture f(60, 0.33);
+  BlockJacobi M;
+  M.update(f.op);
+  const View2<double> b = randomColumns(f.n, 1, 4), x("x", f.n, 1);
+  const CgResult res = conjugateGradient(f.op, M, b, x, 1e-14, 2);
+  EXPECT_FALSE(res.converged);
+  EXPECT_EQ(res.iterations, 2);
+  EXPECT_GT(res.residual, 1e-14);
+}

@@ -1,0 +1,54 @@
+#pragma once
+// Small random systems shared by the tests (host-built, copied to device Views).
+#include <random>
+
+#include "NeighborList.hpp"
+
+namespace shearjam::test {
+
+struct HostSystem {
+  Box box;
+  Positions x;
+  View1<double> radius;
+};
+
+/// N bidisperse spheres (radii 1 and 1.4) placed by rejection at volume fraction phi (≤ 0.35),
+/// with a minimum gap minGap; box offset set from the strain.
+inline HostSystem randomSystem(int N, double phi, double strain, unsigned seed,
+                               double minGap = 0.01) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> u(0, 1);
+  std::vector<double> a(N);
+  double vol = 0;
+  for (int i = 0; i < N; ++i) vol += 4.18879020478639 * std::pow(a[i] = (i % 2 ? 1.4 : 1.0), 3);
+  HostSystem s;
+  const double L = std::cbrt(vol / phi);
+  s.box.Lx = L;
+  s.box.Ly = 0.9 * L;
+  s.box.Lz = L / 0.9;
+  s.box.shear(strain);
+  s.x = Positions("test::x", N);
+  s.radius = View1<double>("test::radius", N);
+  auto hx = Kokkos::create_mirror_view(s.x);
+  auto ha = Kokkos::create_mirror_view(s.radius);
+  for (int i = 0; i < N; ++i) {
+    ha(i) = a[i];
+    for (int tries = 0;; ++tries) {
+      const Vec3 r{u(rng) * s.box.Lx, u(rng) * s.box.Ly, u(rng) * s.box.Lz};
+      bool ok = true;
+      for (int j = 0; j < i && ok; ++j) {
+        const Vec3 d = s.box.separation(r, Vec3{hx(j, 0), hx(j, 1), hx(j, 2)});
+        ok = norm(d) > a[i] + a[j] + minGap;
+      }
+      if (ok) {
+        hx(i, 0) = r.x, hx(i, 1) = r.y, hx(i, 2) = r.z;
+        break;
+      }
+    }
+  }
+  Kokkos::deep_copy(s.x, hx);
+  Kokkos::deep_copy(s.radius, ha);
+  return s;
+}
+
+}  // namespace shearjam::test
