@@ -72,6 +72,29 @@ struct ResistanceOperator {
         });
   }
 
+  /// Column `col` of b = R_FE:E∞ = −R_lub·V∞ (the singular terms see only the relative motion
+  /// of the surfaces, so the ambient shear enters through the affine pair velocities):
+  /// ΔU∞ = γ̇ (r_ij)_y e_x (Lees–Edwards minimum image), Ω∞ = −(γ̇/2) e_z.
+  void affineForcing(const PairGeometries& geom, double rate, const View2<double>& b,
+                     int col) const {
+    const int N = static_cast<int>(radius.extent(0));
+    auto offsets = list.offsets;
+    auto p = pairs;
+    Kokkos::parallel_for(
+        "ResistanceOperator::affineForcing", RangePolicy(0, N), KOKKOS_LAMBDA(const int i) {
+          const Vec3 wInf{0, 0, -0.5 * rate};
+          Vec3 f, t;
+          for (int k = offsets(i); k < offsets(i + 1); ++k) {
+            Vec3 fk, tk;
+            p(k).apply(Vec3{rate * geom(k).rij.y, 0, 0}, wInf, wInf, fk, tk);
+            f -= fk;
+            t -= tk;
+          }
+          store3(b, 6 * i, col, f);
+          store3(b, 6 * i + 3, col, t);
+        });
+  }
+
   /// Each particle's 6×6 diagonal block (drag + the self parts of its pairs).
   void diagonalBlocks(const BlockMatrices& blocks) const {
     const int N = static_cast<int>(radius.extent(0));

@@ -3,6 +3,10 @@ add_library(shearjam_core STATIC
   config/Params.cpp
   app/Commands.cpp
   app/Version.cpp
+  sim/Configuration.cpp
+  sim/Simulation.cpp
+  sim/Statistics.cpp
+  sim/Run.cpp
 )
 target_include_directories(shearjam_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(shearjam_core PUBLIC shearjam_kernels tomlplusplus::tomlplusplus fmt::fmt)

@@ -1,0 +1,149 @@
+#include "sim/Configuration.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <fstream>
+#include <random>
+#include <sstream>
+#include <stdexcept>
+#include <vector>
+
+#include "Packing.hpp"
+
+namespace shearjam {
+namespace {
+constexpr double kFourPiOver3 = 4.18879020478639098;
+
+Configuration allocate(int N) {
+  Configuration c;
+  c.x = Positions("Configuration::x", N);
+  c.radius = View1<double>("Configuration::radius", N);
+  return c;
+}
+}  // namespace
+
+Configuration generatePacking(const Params::System& s, double tolerance) {
+  const int N = static_cast<int>(s.N);
+  const double r3 = s.size_ratio * s.size_ratio * s.size_ratio;
+  // n_s / (n_s + n_l r³) = small_volume_fraction
+  const double fSmall = s.small_volume_fraction * r3 /
+                        (s.small_volume_fraction * r3 + (1 - s.small_volume_fraction));
+  const int nSmall = static_cast<int>(std::lround(fSmall * N));
+  Configuration c = allocate(N);
+  auto ha = Kokkos::create_mirror_view(c.radius);
+  auto hx = Kokkos::create_mirror_view(c.x);
+  double solid = 0;
+  for (int i = 0; i < N; ++i) {
+    ha(i) = i < nSmall ? 1.0 : s.size_ratio;
+    solid += kFourPiOver3 * ha(i) * ha(i) * ha(i);
+  }
+  const double L = std::cbrt(solid / s.phi);
+  c.box = Box{L, L, L, 0};
+  std::mt19937_64 rng(static_cast<std::uint64_t>(s.seed));
+  std::uniform_real_distribution<double> u(0, 1);
+  for (int i = 0; i < N; ++i)
+    for (int d = 0; d < 3; ++d) hx(i, d) = u(rng) * L;
+  Kokkos::deep_copy(c.x, hx);
+
+  // Compress: radii grow from φ0 to φ in stages; each stage relaxes its overlaps.
+  View1<double> scaled("Configuration::scaledRadius", N);
+  Positions moved("Configuration::moved", N);
+  NeighborList list;
+  PairGeometries geom;
+  const double phi0 = std::min(s.phi, 0.3);
+  const int stages = s.phi > phi0 ? 30 : 1;
+  const double skin = 0.4, maxStep = 0.05;
+  for (int stage = 1; stage <= stages; ++stage) {
+    const double phi = phi0 * std::pow(s.phi / phi0, static_cast<double>(stage) / stages);
+    const double scale = std::cbrt(phi / s.phi);
+    auto a = c.radius;
+    Kokkos::parallel_for(
+        "Configuration::scale", RangePolicy(0, N),
+        KOKKOS_LAMBDA(const int i) { scaled(i) = scale * a(i); });
+    const double tol = stage == stages ? tolerance : 10 * tolerance;
+    double worst = 1;
+    for (int sweep = 0; worst > tol; ++sweep) {
+      if (sweep % 4 == 0) buildNeighborList(c.box, c.x, scaled, 0, skin, list);  // ≤ 4·maxStep moved
+      computePairGeometry(c.box, c.x, scaled, list, geom);
+      worst = relaxOverlaps(c.box, c.x, list, geom, maxStep, moved);
+      if (sweep > 200000)
+        throw std::runtime_error(fmt::format(
+            "system.phi = {}: the packing generator could not remove overlaps (largest {:.2e} a at "
+            "phi = {:.4f}); lower phi", s.phi, worst, phi));
+    }
+  }
+  return c;
+}
+
+Configuration readLfDemConfiguration(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw InputError(fmt::format("{}: cannot open the configuration file", path));
+  std::string header, values;
+  std::getline(in, header);
+  std::getline(in, values);
+  if (header.rfind('#', 0) != 0 || header.find("lx") == std::string::npos)
+    throw InputError(fmt::format(
+        "{}: not an LF_DEM configuration (expected a header '# np1 np2 vf lx ly lz vf1 vf2 dispx "
+        "dispy')", path));
+  std::istringstream v(values);
+  double np1, np2, vf, lx, ly, lz, vf1, vf2, dispx = 0;
+  if (!(v >> np1 >> np2 >> vf >> lx >> ly >> lz >> vf1 >> vf2))
+    throw InputError(fmt::format("{}:2: expected 'np1 np2 vf lx ly lz vf1 vf2 dispx dispy'", path));
+  v >> dispx;
+  const int N = static_cast<int>(np1 + np2);
+  Configuration c = allocate(N);
+  c.box = Box{lx, lz, ly, 0};  // LF_DEM (flow x, vorticity y, gradient z) → ours (x, y=z, z=y)
+  c.box.offset = dispx - lx * std::floor(dispx / lx);
+  c.strain = dispx / lz;
+  auto hx = Kokkos::create_mirror_view(c.x);
+  auto ha = Kokkos::create_mirror_view(c.radius);
+  for (int i = 0; i < N; ++i) {
+    double px, py, pz, a;
+    if (!(in >> px >> py >> pz >> a) || !(a > 0))
+      throw InputError(fmt::format("{}: particle {} of {}: expected 'x y z radius'", path, i + 1, N));
+    const Vec3 r = c.box.wrap(Vec3{px, pz, py});
+    hx(i, 0) = r.x, hx(i, 1) = r.y, hx(i, 2) = r.z;
+    ha(i) = a;
+  }
+  Kokkos::deep_copy(c.x, hx);
+  Kokkos::deep_copy(c.radius, ha);
+  return c;
+}
+
+void writeLfDemConfiguration(const std::string& path, const Configuration& c) {
+  auto hx = Kokkos::create_mirror_view_and_copy(HostSpace(), c.x);
+  auto ha = Kokkos::create_mirror_view_and_copy(HostSpace(), c.radius);
+  const int N = static_cast<int>(ha.extent(0));
+  int n1 = 0;
+  double v1 = 0, v2 = 0;
+  for (int i = 0; i < N; ++i) {
+    const double v = kFourPiOver3 * ha(i) * ha(i) * ha(i);
+    (ha(i) == ha(0) ? v1 : v2) += v;
+    n1 += ha(i) == ha(0) ? 1 : 0;
+  }
+  const double V = c.box.volume();
+  std::ofstream out(path);
+  out << "# np1 np2 vf lx ly lz vf1 vf2 dispx dispy\n";
+  // Ours (x, y gradient, z) → LF_DEM (x, y vorticity, z gradient).
+  out << fmt::format("{} {} {:.10g} {:.17g} {:.17g} {:.17g} {:.10g} {:.10g} {:.17g} 0\n", n1, N - n1,
+                     (v1 + v2) / V, c.box.Lx, c.box.Lz, c.box.Ly, v1 / V, v2 / V, c.box.offset);
+  for (int i = 0; i < N; ++i)
+    out << fmt::format("{:.17g} {:.17g} {:.17g} {:.17g}\n", hx(i, 0), hx(i, 2), hx(i, 1), ha(i));
+  if (!out) throw std::runtime_error(fmt::format("{}: cannot write the configuration", path));
+}
+
+double largestOverlap(const Configuration& c) {
+  NeighborList list;
+  PairGeometries geom;
+  buildNeighborList(c.box, c.x, c.radius, 0, 0.5, list);
+  computePairGeometry(c.box, c.x, c.radius, list, geom);
+  double worst = -1e300;
+  Kokkos::parallel_reduce(
+      "Configuration::largestOverlap", RangePolicy(0, list.pairs),
+      KOKKOS_LAMBDA(const int k, double& w) { w = math::max(w, -geom(k).h); },
+      Kokkos::Max<double>(worst));
+  return worst;
+}
+
+}  // namespace shearjam

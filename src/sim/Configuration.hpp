@@ -1,0 +1,34 @@
+#pragma once
+/// \file Configuration.hpp
+/// Initial configurations: generated random bidisperse packings, or LF_DEM text files.
+#include <string>
+
+#include "Box.hpp"
+#include "NeighborList.hpp"
+#include "config/Params.hpp"
+
+namespace shearjam {
+
+struct Configuration {
+  Box box;
+  Positions x;
+  View1<double> radius;
+  double strain = 0;  ///< accumulated strain of the file's box (0 for generated packings)
+};
+
+/// Random non-overlapping bidisperse packing (radii 1 and size_ratio, small_volume_fraction of
+/// the solid volume in small particles) in a cubic box at volume fraction phi, seeded.
+/// Compresses from φ ≤ 0.3 in stages, relaxing overlaps below tolerance (in a) at each stage.
+Configuration generatePacking(const Params::System& system, double tolerance = 1e-4);
+
+/// LF_DEM's text format: "# np1 np2 vf lx ly lz vf1 vf2 dispx dispy", a line of those values,
+/// then "x y z radius" per particle. LF_DEM's gradient axis is z, ours y: (x, y, z) → (x, z, y).
+Configuration readLfDemConfiguration(const std::string& path);
+
+/// Writes a configuration in LF_DEM's text format (readable by readLfDemConfiguration).
+void writeLfDemConfiguration(const std::string& path, const Configuration& c);
+
+/// Largest overlap (a) of a configuration; negative means the smallest gap.
+double largestOverlap(const Configuration& c);
+
+}  // namespace shearjam

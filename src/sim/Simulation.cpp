@@ -1,0 +1,204 @@
+#include "sim/Simulation.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+
+#include "ConjugateGradient.hpp"
+#include "Rattlers.hpp"
+
+namespace shearjam {
+namespace {
+constexpr double kSixPi = 18.849555921538759;
+}
+
+Simulation::Simulation(const Params& p, Configuration c) : params_(p), config_(std::move(c)) {
+  const auto& ph = params_.physics;
+  const int N = static_cast<int>(config_.radius.extent(0));
+  strain_ = config_.strain;
+  // Units (MODEL.md): F0 > 0: force F0, rate γ̇0 = F0/(6πη0a²), stress σ0 = F0/(6πa²).
+  // F0 = 0: force 6πη0a²γ̇, the rate is the imposed one, stress η0γ̇ = γ̇/(6π).
+  rate_ = params_.shear.rate;
+  const double forceUnit = ph.F0 > 0 ? 1.0 : rate_;
+  stressUnit_ = (ph.F0 > 0 ? ph.F0 : rate_) / kSixPi;
+  forceModel_.F0 = ph.F0;
+  forceModel_.debyeLength = ph.debye_length;
+  forceModel_.derjaguin = ph.repulsion_scaling == "derjaguin";
+  forceModel_.xiMax = ph.lub_cutoff;
+  // k_n "auto": start where the typical force (the larger of F0 and the shear force scale)
+  // overlaps by the target, then adapt per output interval (adaptStiffness).
+  const double forceScale = ph.F0 > 0 ? std::max(ph.F0, 10 * rate_) : 10 * rate_;
+  forceModel_.kn = ph.knAuto() ? forceScale / ph.overlap_target : ph.kn * forceUnit;
+  op_.radius = config_.radius;
+  op_.sixPiEta = 1.0;
+  forces_ = PartForces("Simulation::forces", N);
+  W_ = View2<double>("Simulation::W", 6 * N, 1);
+  rhs_ = View2<double>("Simulation::rhs", 6 * N, 1);
+  x0_ = Positions("Simulation::x0", N);
+  double aMax = 0;
+  auto a = config_.radius;
+  Kokkos::parallel_reduce(
+      "Simulation::maxRadius", RangePolicy(0, N),
+      KOKKOS_LAMBDA(const int i, double& m) { m = math::max(m, a(i)); }, Kokkos::Max<double>(aMax));
+  cutoffMax_ = 2 * aMax * (1 + 0.5 * ph.lub_cutoff) + params_.neighbor.skin;
+  const Box& b = config_.box;
+  if (std::min({b.Lx, b.Ly, b.Lz}) < 2 * cutoffMax_)
+    throw InputError(fmt::format(
+        "system.N = {}: the box ({:.2f} x {:.2f} x {:.2f} a) is narrower than twice the "
+        "interaction range {:.2f} a; use more particles", N, b.Lx, b.Ly, b.Lz, cutoffMax_));
+}
+
+void Simulation::refreshNeighbors() {
+  // Relative displacement of two neighbors since the build: ≤ 2·drift + Δγ·(their y distance).
+  if (!needBuild_ && 2 * driftSinceBuild_ + strainSinceBuild_ * cutoffMax_ < params_.neighbor.skin)
+    return;
+  buildNeighborList(config_.box, config_.x, config_.radius, params_.physics.lub_cutoff,
+                    params_.neighbor.skin, op_.list);
+  driftSinceBuild_ = strainSinceBuild_ = 0;
+  needBuild_ = false;
+}
+
+StepInfo Simulation::solve() {
+  ProfilingRegion region("Simulation::solve");
+  refreshNeighbors();
+  const auto& ph = params_.physics;
+  computePairGeometry(config_.box, config_.x, config_.radius, op_.list, geom_);
+  op_.update(geom_, ph.lub_cutoff, ph.lub_regularization);
+  computePairForces(forceModel_, config_.radius, op_.list, geom_, forces_);
+  // b = R_FE:E∞ + F_R + F_C
+  op_.affineForcing(geom_, rate_, rhs_, 0);
+  auto b = rhs_;
+  auto f = forces_;
+  Kokkos::parallel_for(
+      "Simulation::addPairForces", RangePolicy(0, static_cast<int>(f.extent(0))),
+      KOKKOS_LAMBDA(const int i) {
+        for (int q = 0; q < 3; ++q) b(6 * i + q, 0) += f(i, q) + f(i, 3 + q);
+      });
+  const int bad = precond_.update(op_);
+  if (bad > 0)
+    throw SimulationError(fmt::format("strain {:.6f}: {} diagonal resistance blocks are not "
+                                      "positive definite", strain_, bad));
+  const CgResult cg = conjugateGradient(op_, precond_, rhs_, W_, params_.solver.tolerance,
+                                        static_cast<int>(params_.solver.max_iterations));
+  if (!cg.converged)
+    throw SimulationError(fmt::format(
+        "strain {:.6f}, step {}: PCG did not reach solver.tolerance = {:g} in "
+        "solver.max_iterations = {} (relative residual {:.3e})",
+        strain_, steps_, params_.solver.tolerance, params_.solver.max_iterations, cg.residual));
+  StepInfo info;
+  info.cgIterations = cg.iterations;
+  info.cgResidual = cg.residual;
+  double worst = -1e300;
+  auto g = geom_;
+  Kokkos::parallel_reduce(
+      "Simulation::maxOverlap", RangePolicy(0, op_.list.pairs),
+      KOKKOS_LAMBDA(const int k, double& w) { w = math::max(w, -g(k).h); },
+      Kokkos::Max<double>(worst));
+  info.maxOverlap = worst;
+  if (worst > params_.run.overlap_abort)
+    throw SimulationError(fmt::format(
+        "strain {:.6f}, step {}: overlap {:.4f} a exceeds run.overlap_abort = {:g} (k_n = {:.4g}); "
+        "raise physics.kn or lower integrator.disp_max", strain_, steps_, worst,
+        params_.run.overlap_abort, forceModel_.kn));
+  StressSum sum;
+  sum.radius = config_.radius;
+  sum.list = op_.list;
+  sum.geom = geom_;
+  sum.lub = op_.pairs;
+  sum.forces = forceModel_;
+  sum.W = W_;
+  sum.rate = rate_;
+  sum.sixPiEta = op_.sixPiEta;
+  info.stress = report(computeStress(sum));
+  return info;
+}
+
+StressReport Simulation::report(const StressParts& s) const {
+  const double scale = 1 / (config_.box.volume() * stressUnit_);
+  return {s.part[kHydro] * scale, s.part[kRepulsion] * scale, s.part[kContact] * scale};
+}
+
+double Simulation::relativeViscosity(const Sym3& particleStress) const {
+  // σ_xy/(η0γ̇) = 1 (solvent) + σ_p,xy·unit/(η0γ̇), η0 = 1/(6π).
+  return 1 + particleStress.xy * stressUnit_ * kSixPi / rate_;
+}
+
+StepInfo Simulation::evaluate() { return solve(); }
+
+void Simulation::advance(const View2<double>& W, double dt) {
+  // Exact for constant W in u∞ = γ̇ y e_x: x += (W_x + γ̇(y + W_y dt/2)) dt.
+  const double rate = rate_;
+  Box after = config_.box;
+  after.shear(rate * dt);
+  auto x = config_.x;
+  auto x0 = x0_;
+  Kokkos::parallel_for(
+      "Simulation::advance", RangePolicy(0, static_cast<int>(x.extent(0))),
+      KOKKOS_LAMBDA(const int i) {
+        const Vec3 w = load3(W, 6 * i, 0);
+        const Vec3 r{x0(i, 0) + (w.x + rate * (x0(i, 1) + 0.5 * w.y * dt)) * dt,
+                     x0(i, 1) + w.y * dt, x0(i, 2) + w.z * dt};
+        const Vec3 wrapped = after.wrap(r);
+        x(i, 0) = wrapped.x, x(i, 1) = wrapped.y, x(i, 2) = wrapped.z;
+      });
+  config_.box = after;
+}
+
+StepInfo Simulation::step() {
+  ProfilingRegion region("Simulation::step");
+  const Box start = config_.box;
+  Kokkos::deep_copy(x0_, config_.x);
+  StepInfo info = solve();
+  double wMax = 0;
+  auto W = W_;
+  Kokkos::parallel_reduce(
+      "Simulation::maxVelocity", RangePolicy(0, static_cast<int>(x0_.extent(0))),
+      KOKKOS_LAMBDA(const int i, double& m) { m = math::max(m, norm(load3(W, 6 * i, 0))); },
+      Kokkos::Max<double>(wMax));
+  if (!std::isfinite(wMax) || !std::isfinite(info.stress.total().xy))
+    throw SimulationError(fmt::format("strain {:.6f}, step {}: velocities are not finite",
+                                      strain_, steps_));
+  // Largest non-affine displacement ≤ disp_max, and strain per step ≤ disp_max.
+  const double dMax = params_.integrator.disp_max;
+  double dt = dMax / rate_;
+  if (wMax > 0) dt = std::min(dt, dMax / wMax);
+  if (params_.integrator.method == "midpoint") {
+    advance(W_, 0.5 * dt);  // predictor to t + dt/2
+    strainSinceBuild_ += 0.5 * rate_ * dt;
+    driftSinceBuild_ += 0.5 * wMax * dt;
+    const int predictorIterations = info.cgIterations;
+    info = solve();  // corrector velocities (and the stress of the step)
+    info.cgIterations += predictorIterations;
+    config_.box = start;
+    strainSinceBuild_ -= 0.5 * rate_ * dt;
+    driftSinceBuild_ -= 0.5 * wMax * dt;
+    Kokkos::parallel_reduce(
+        "Simulation::maxVelocity", RangePolicy(0, static_cast<int>(x0_.extent(0))),
+        KOKKOS_LAMBDA(const int i, double& m) { m = math::max(m, norm(load3(W, 6 * i, 0))); },
+        Kokkos::Max<double>(wMax));
+  }
+  advance(W_, dt);
+  info.dt = dt;
+  time_ += dt;
+  strain_ += rate_ * dt;
+  strainSinceBuild_ += rate_ * dt;
+  driftSinceBuild_ += wMax * dt;
+  ++steps_;
+  return info;
+}
+
+ContactNetwork Simulation::network(int threshold) {
+  computePairGeometry(config_.box, config_.x, config_.radius, op_.list, geom_);
+  return contactNetwork(op_.list, geom_, static_cast<int>(config_.radius.extent(0)), threshold);
+}
+
+void Simulation::adaptStiffness(double maxOverlapSeen) {
+  if (!params_.physics.knAuto() || !(maxOverlapSeen > 0)) return;
+  const double ratio = maxOverlapSeen / params_.physics.overlap_target;
+  if (ratio > 1)
+    forceModel_.kn *= std::min(ratio, 2.0);  // too soft: stiffen at once
+  else if (ratio < 0.5)
+    forceModel_.kn *= 0.9;  // much too stiff: relax slowly (stiff springs cost small steps)
+}
+
+}  // namespace shearjam

@@ -1,0 +1,92 @@
+#pragma once
+/// \file Simulation.hpp
+/// The host loop of one run: neighbors → geometry → forces → resistance → PCG → stress → advance.
+/// Internal units: lengths a (small radius), 6πη0 = 1, forces F0 (or 6πη0a²γ̇ when F0 = 0).
+#include <stdexcept>
+#include <string>
+
+#include "BlockJacobi.hpp"
+#include "Rattlers.hpp"
+#include "Stress.hpp"
+#include "config/Params.hpp"
+#include "sim/Configuration.hpp"
+
+namespace shearjam {
+
+/// A run that cannot go on (NaN, overlap beyond the limit, PCG not converging): the message is
+/// the diagnostic.
+class SimulationError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// Stress by part in units of the run's stress unit (σ0, or η0γ̇ for F0 = 0), particle parts only.
+struct StressReport {
+  Sym3 hydro, repulsion, contact;
+  Sym3 total() const {
+    Sym3 t = hydro;
+    t += repulsion;
+    t += contact;
+    return t;
+  }
+};
+
+struct StepInfo {
+  double dt = 0;
+  int cgIterations = 0;
+  double cgResidual = 0;
+  double maxOverlap = 0;  ///< largest overlap [a] (negative: smallest gap)
+  StressReport stress;    ///< instantaneous, at the velocity evaluation used for the step
+};
+
+class Simulation {
+ public:
+  Simulation(const Params& params, Configuration configuration);
+
+  /// One time step (Euler or midpoint); returns what it measured.
+  StepInfo step();
+
+  /// Solves for the velocities at the current positions (no motion): fills velocities().
+  StepInfo evaluate();
+
+  double strain() const { return strain_; }
+  double time() const { return time_; }
+  double rate() const { return rate_; }
+  long steps() const { return steps_; }
+  double kn() const { return forceModel_.kn; }
+  const Box& box() const { return config_.box; }
+  const Configuration& configuration() const { return config_; }
+  /// Non-affine velocities W (6N × 1: U − U∞, Ω − Ω∞ per particle).
+  const View2<double>& velocities() const { return W_; }
+  /// Contact number of non-rattlers (threshold contacts) and the contact count.
+  ContactNetwork network(int threshold);
+  /// η_r = σ_xy/(η0 γ̇) of a stress in the run's units (solvent included).
+  double relativeViscosity(const Sym3& particleStress) const;
+  /// Adjusts k_n ("auto"): called once per output interval with the largest overlap seen.
+  void adaptStiffness(double maxOverlapSeen);
+  /// Converts an internal stress sum (not divided by V) to the run's stress unit.
+  StressReport report(const StressParts& sums) const;
+
+ private:
+  void refreshNeighbors();
+  StepInfo solve();
+  void advance(const View2<double>& W, double dt);
+
+  Params params_;
+  Configuration config_;
+  double rate_ = 1;         ///< γ̇ in internal units
+  double stressUnit_ = 1;   ///< internal stress per unit of the reported stress
+  double strain_ = 0, time_ = 0;
+  long steps_ = 0;
+  double driftSinceBuild_ = 0, strainSinceBuild_ = 0, cutoffMax_ = 0;
+  bool needBuild_ = true;
+  PairForceModel forceModel_;
+  ResistanceOperator op_;
+  BlockJacobi precond_;
+  PairGeometries geom_;
+  PartForces forces_;
+  View2<double> W_, rhs_;
+  Positions x0_;
+};
+
+}  // namespace shearjam

@@ -1,0 +1,18 @@
+#pragma once
+/// \file Statistics.hpp
+/// Steady-state means with standard errors by block averaging (Flyvbjerg & Petersen 1989).
+#include <vector>
+
+namespace shearjam {
+
+struct MeanError {
+  double mean = 0;
+  double error = 0;   ///< standard error of the mean (largest over block sizes with ≥ 4 blocks)
+  int blockSize = 1;  ///< samples per block at which that error was found
+  int samples = 0;
+};
+
+/// Weighted samples (weights: the strain each sample covers).
+MeanError blockAverage(const std::vector<double>& values, const std::vector<double>& weights);
+
+}  // namespace shearjam
