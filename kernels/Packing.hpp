@@ -30,7 +30,8 @@ inline double relaxOverlaps(const Box& box, const Positions& x, const NeighborLi
       Kokkos::Max<double>(worst));
   Kokkos::parallel_for(
       "Packing::move", RangePolicy(0, N), KOKKOS_LAMBDA(const int i) {
-        const Vec3 r = box.wrap(Vec3{x(i, 0) + moved(i, 0), x(i, 1) + moved(i, 1), x(i, 2) + moved(i, 2)});
+        const Vec3 r =
+            box.wrap(Vec3{x(i, 0) + moved(i, 0), x(i, 1) + moved(i, 1), x(i, 2) + moved(i, 2)});
         x(i, 0) = r.x, x(i, 1) = r.y, x(i, 2) = r.z;
       });
   return worst;

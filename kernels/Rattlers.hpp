@@ -7,14 +7,14 @@
 namespace shearjam {
 
 struct ContactNetwork {
-  double Z = 0;          ///< mean contacts per non-rattler
-  int nonRattlers = 0;   ///< particles left in the network
-  int contacts = 0;      ///< contacts (pairs) among all particles
+  double Z = 0;         ///< mean contacts per non-rattler
+  int nonRattlers = 0;  ///< particles left in the network
+  int contacts = 0;     ///< contacts (pairs) among all particles
 };
 
 /// A pair is in contact when its gap h < 0.
-inline ContactNetwork contactNetwork(const NeighborList& list, const PairGeometries& geom,
-                                     int N, int threshold) {
+inline ContactNetwork contactNetwork(const NeighborList& list, const PairGeometries& geom, int N,
+                                     int threshold) {
   View1<int> active("Rattlers::active", N), count("Rattlers::count", N);
   Kokkos::deep_copy(active, 1);
   auto offsets = list.offsets;

@@ -8,6 +8,8 @@ add_executable(shearjam_tests
   NeighborListTest.cpp
   LubricationTest.cpp
   ResistanceOperatorTest.cpp
+  SimulationTest.cpp
+  StatisticsTest.cpp
 )
 target_link_libraries(shearjam_tests PRIVATE shearjam_core GTest::gtest)
 target_compile_definitions(shearjam_tests PRIVATE

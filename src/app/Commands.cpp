@@ -23,8 +23,10 @@ namespace {
 std::string prepareOutput(const RunOptions& o, const Params& p) {
   const std::string dir = o.out.empty() ? defaultOutputDir(o.input) : o.out;
   if (fs::exists(fs::path(dir) / "summary.json") && !o.force && o.restart.empty())
-    throw InputError(fmt::format("{}: holds a finished run (summary.json); use --force to "
-                                 "overwrite it or --out for another directory", dir));
+    throw InputError(
+        fmt::format("{}: holds a finished run (summary.json); use --force to "
+                    "overwrite it or --out for another directory",
+                    dir));
   fs::create_directories(dir);
   std::ofstream(fs::path(dir) / "input.toml") << toToml(p);
   return dir;
@@ -33,8 +35,10 @@ std::string prepareOutput(const RunOptions& o, const Params& p) {
 /// What the engine cannot do yet, refused before anything runs.
 void requireSupported(const Params& p, const std::string& input) {
   if (p.shear.stressControlled())
-    throw InputError(fmt::format("{}: shear.control = \"stress\" is not available yet (issue 5); "
-                                 "use shear.control = \"rate\"", input));
+    throw InputError(
+        fmt::format("{}: shear.control = \"stress\" is not available yet (issue 5); "
+                    "use shear.control = \"rate\"",
+                    input));
 }
 }  // namespace
 
@@ -42,17 +46,20 @@ int runCommand(const RunOptions& o) {
   const Params p = loadParams(o.input, o.overrides);
   requireSupported(p, o.input);
   if (!o.restart.empty())
-    throw InputError(fmt::format("--restart {}: restarts are not available yet (issue 6)", o.restart));
+    throw InputError(
+        fmt::format("--restart {}: restarts are not available yet (issue 6)", o.restart));
   if (p.physics.mu_s > 0 || p.physics.mu_r > 0)
-    std::cerr << fmt::format("warning: {}: friction (physics.mu_s = {:g}, mu_r = {:g}) is not "
-                             "implemented yet (issue 4): contacts are frictionless\n",
-                             o.input, p.physics.mu_s, p.physics.mu_r);
+    std::cerr << fmt::format(
+        "warning: {}: friction (physics.mu_s = {:g}, mu_r = {:g}) is not "
+        "implemented yet (issue 4): contacts are frictionless\n",
+        o.input, p.physics.mu_s, p.physics.mu_r);
   const std::string dir = prepareOutput(o, p);
   const RunSummary r = runSimulation(p, dir);
-  std::cout << fmt::format("eta_r = {:.5g} +- {:.2g}  (Z = {:.3f}, N1 = {:.4g}, N2 = {:.4g}; "
-                           "averaged over strain {:.3g}; {} steps, {:.1f} s, {:.1f} CG iterations/step)\n",
-                           r.eta_r, r.eta_r_err, r.Z, r.N1, r.N2, r.strainAveraged, r.steps,
-                           r.wallSeconds, r.cgIterationsMean)
+  std::cout << fmt::format(
+                   "eta_r = {:.5g} +- {:.2g}  (Z = {:.3f}, N1 = {:.4g}, N2 = {:.4g}; "
+                   "averaged over strain {:.3g}; {} steps, {:.1f} s, {:.1f} CG iterations/step)\n",
+                   r.eta_r, r.eta_r_err, r.Z, r.N1, r.N2, r.strainAveraged, r.steps, r.wallSeconds,
+                   r.cgIterationsMean)
             << fmt::format("output: {}\n", fs::absolute(dir).string());
   return 0;
 }
@@ -65,8 +72,9 @@ int initCommand(const RunOptions& o) {
                               : readLfDemConfiguration(p.system.configuration);
   const std::string path = (fs::path(dir) / "configuration.dat").string();
   writeLfDemConfiguration(path, c);
-  std::cout << fmt::format("{} particles, box {:.4f} x {:.4f} x {:.4f} a, largest overlap {:.2e} a\n",
-                           c.radius.extent(0), c.box.Lx, c.box.Ly, c.box.Lz, largestOverlap(c))
+  std::cout << fmt::format(
+                   "{} particles, box {:.4f} x {:.4f} x {:.4f} a, largest overlap {:.2e} a\n",
+                   c.radius.extent(0), c.box.Lx, c.box.Ly, c.box.Lz, largestOverlap(c))
             << fmt::format("configuration: {}\n", fs::absolute(path).string());
   return 0;
 }

@@ -27,8 +27,8 @@ Configuration generatePacking(const Params::System& s, double tolerance) {
   const int N = static_cast<int>(s.N);
   const double r3 = s.size_ratio * s.size_ratio * s.size_ratio;
   // n_s / (n_s + n_l r³) = small_volume_fraction
-  const double fSmall = s.small_volume_fraction * r3 /
-                        (s.small_volume_fraction * r3 + (1 - s.small_volume_fraction));
+  const double fSmall =
+      s.small_volume_fraction * r3 / (s.small_volume_fraction * r3 + (1 - s.small_volume_fraction));
   const int nSmall = static_cast<int>(std::lround(fSmall * N));
   Configuration c = allocate(N);
   auto ha = Kokkos::create_mirror_view(c.radius);
@@ -64,13 +64,15 @@ Configuration generatePacking(const Params::System& s, double tolerance) {
     const double tol = stage == stages ? tolerance : 10 * tolerance;
     double worst = 1;
     for (int sweep = 0; worst > tol; ++sweep) {
-      if (sweep % 4 == 0) buildNeighborList(c.box, c.x, scaled, 0, skin, list);  // ≤ 4·maxStep moved
+      if (sweep % 4 == 0)
+        buildNeighborList(c.box, c.x, scaled, 0, skin, list);  // ≤ 4·maxStep moved
       computePairGeometry(c.box, c.x, scaled, list, geom);
       worst = relaxOverlaps(c.box, c.x, list, geom, maxStep, moved);
       if (sweep > 200000)
         throw std::runtime_error(fmt::format(
             "system.phi = {}: the packing generator could not remove overlaps (largest {:.2e} a at "
-            "phi = {:.4f}); lower phi", s.phi, worst, phi));
+            "phi = {:.4f}); lower phi",
+            s.phi, worst, phi));
     }
   }
   return c;
@@ -85,7 +87,8 @@ Configuration readLfDemConfiguration(const std::string& path) {
   if (header.rfind('#', 0) != 0 || header.find("lx") == std::string::npos)
     throw InputError(fmt::format(
         "{}: not an LF_DEM configuration (expected a header '# np1 np2 vf lx ly lz vf1 vf2 dispx "
-        "dispy')", path));
+        "dispy')",
+        path));
   std::istringstream v(values);
   double np1, np2, vf, lx, ly, lz, vf1, vf2, dispx = 0;
   if (!(v >> np1 >> np2 >> vf >> lx >> ly >> lz >> vf1 >> vf2))
@@ -101,7 +104,8 @@ Configuration readLfDemConfiguration(const std::string& path) {
   for (int i = 0; i < N; ++i) {
     double px, py, pz, a;
     if (!(in >> px >> py >> pz >> a) || !(a > 0))
-      throw InputError(fmt::format("{}: particle {} of {}: expected 'x y z radius'", path, i + 1, N));
+      throw InputError(
+          fmt::format("{}: particle {} of {}: expected 'x y z radius'", path, i + 1, N));
     const Vec3 r = c.box.wrap(Vec3{px, pz, py});
     hx(i, 0) = r.x, hx(i, 1) = r.y, hx(i, 2) = r.z;
     ha(i) = a;
@@ -126,8 +130,9 @@ void writeLfDemConfiguration(const std::string& path, const Configuration& c) {
   std::ofstream out(path);
   out << "# np1 np2 vf lx ly lz vf1 vf2 dispx dispy\n";
   // Ours (x, y gradient, z) → LF_DEM (x, y vorticity, z gradient).
-  out << fmt::format("{} {} {:.10g} {:.17g} {:.17g} {:.17g} {:.10g} {:.10g} {:.17g} 0\n", n1, N - n1,
-                     (v1 + v2) / V, c.box.Lx, c.box.Lz, c.box.Ly, v1 / V, v2 / V, c.box.offset);
+  out << fmt::format("{} {} {:.10g} {:.17g} {:.17g} {:.17g} {:.10g} {:.10g} {:.17g} 0\n", n1,
+                     N - n1, (v1 + v2) / V, c.box.Lx, c.box.Lz, c.box.Ly, v1 / V, v2 / V,
+                     c.box.offset);
   for (int i = 0; i < N; ++i)
     out << fmt::format("{:.17g} {:.17g} {:.17g} {:.17g}\n", hx(i, 0), hx(i, 2), hx(i, 1), ha(i));
   if (!out) throw std::runtime_error(fmt::format("{}: cannot write the configuration", path));

@@ -35,7 +35,9 @@ struct Interval {
     repulsion += s.stress.repulsion * s.dt;
     contact += s.stress.contact * s.dt;
   }
-  StressReport mean() const { return {hydro * (1 / time), repulsion * (1 / time), contact * (1 / time)}; }
+  StressReport mean() const {
+    return {hydro * (1 / time), repulsion * (1 / time), contact * (1 / time)};
+  }
 };
 
 void writeAtomically(const fs::path& path, const std::string& text) {
@@ -53,7 +55,9 @@ std::string sym(const Sym3& s) {
                      s.xz, s.yz);
 }
 
-std::string json(const MeanError& m) { return fmt::format("{:.10g}", m.mean); }
+std::string json(const MeanError& m) {
+  return fmt::format("{:.10g}", m.mean);
+}
 
 class Progress {
  public:
@@ -63,8 +67,9 @@ class Progress {
     if (!tty_ && elapsed - last_ < 30 && frac < 1) return;
     last_ = elapsed;
     const double eta_s = frac > 0 ? elapsed * (1 - frac) / frac : 0;
-    const std::string line = fmt::format("strain {:.3f}/{:.3f} ({:.0f}%)  eta_r {:.4g}  {:.1f} s/strain  ETA {:.0f} s",
-                                         strain, total_, 100 * frac, eta, strain > 0 ? elapsed / strain : 0, eta_s);
+    const std::string line =
+        fmt::format("strain {:.3f}/{:.3f} ({:.0f}%)  eta_r {:.4g}  {:.1f} s/strain  ETA {:.0f} s",
+                    strain, total_, 100 * frac, eta, strain > 0 ? elapsed / strain : 0, eta_s);
     if (tty_)
       std::cerr << '\r' << line << "   " << std::flush;
     else
@@ -121,10 +126,12 @@ RunSummary runSimulation(const Params& params, const std::string& dir) {
         const double etaR = sim.relativeViscosity(t);
         const ContactNetwork net = sim.network(rattlerThreshold);
         const double N1 = t.xx - t.yy, N2 = t.yy - t.zz, P = -(t.xx + t.yy + t.zz) / 3;
-        series << fmt::format("{:.8g},{:.8g},{:.8g},{:.8g},{:.8g},{:.8g},{:.8g},{:.6g},{:.6g},{:.6g},{:.4g},{:.6g},",
-                              sim.strain(), sim.time(), sim.rate(), etaR, N1, N2, P, net.Z,
-                              interval.maxOverlap, interval.time / interval.steps,
-                              static_cast<double>(interval.cgIterations) / interval.steps, sim.kn())
+        series << fmt::format(
+                      "{:.8g},{:.8g},{:.8g},{:.8g},{:.8g},{:.8g},{:.8g},{:.6g},{:.6g},{:.6g},{:.4g}"
+                      ",{:.6g},",
+                      sim.strain(), sim.time(), sim.rate(), etaR, N1, N2, P, net.Z,
+                      interval.maxOverlap, interval.time / interval.steps,
+                      static_cast<double>(interval.cgIterations) / interval.steps, sim.kn())
                << sym(s.hydro) << ',' << sym(s.repulsion) << ',' << sym(s.contact) << '\n';
         series.flush();
         if (sim.strain() > transientEnd) {
@@ -158,21 +165,31 @@ RunSummary runSimulation(const Params& params, const std::string& dir) {
   const StressReport parts = steady.time > 0 ? steady.mean() : StressReport{};
   const std::string stressUnit = params.physics.F0 > 0 ? "sigma0 = F0/(6 pi a^2)" : "eta0*gammadot";
   std::string text = "{\n";
-  text += fmt::format("  \"eta_r\": {:.10g},\n  \"eta_r_err\": {:.10g},\n  \"eta_r_block_size\": {},\n",
-                      mEta.mean, mEta.error, mEta.blockSize);
-  text += fmt::format("  \"N1\": {},\n  \"N1_err\": {:.10g},\n  \"N2\": {},\n  \"N2_err\": {:.10g},\n",
-                      json(mN1), mN1.error, json(mN2), mN2.error);
+  text += fmt::format(
+      "  \"eta_r\": {:.10g},\n  \"eta_r_err\": {:.10g},\n  \"eta_r_block_size\": {},\n"
+      "  \"eta_r_err_converged\": {},\n",
+      mEta.mean, mEta.error, mEta.blockSize, mEta.plateau ? "true" : "false");
+  text +=
+      fmt::format("  \"N1\": {},\n  \"N1_err\": {:.10g},\n  \"N2\": {},\n  \"N2_err\": {:.10g},\n",
+                  json(mN1), mN1.error, json(mN2), mN2.error);
   text += fmt::format("  \"pressure\": {},\n  \"pressure_err\": {:.10g},\n", json(mP), mP.error);
-  text += fmt::format("  \"stress_unit\": \"{}\",\n  \"shear_rate\": {:.10g},\n", stressUnit, sim.rate());
-  text += fmt::format("  \"Z\": {},\n  \"Z_err\": {:.10g},\n  \"frictional_fraction\": 0,\n", json(mZ), mZ.error);
-  text += fmt::format("  \"sigma_xy_hydro\": {:.10g},\n  \"sigma_xy_repulsion\": {:.10g},\n  \"sigma_xy_contact\": {:.10g},\n",
-                      parts.hydro.xy, parts.repulsion.xy, parts.contact.xy);
+  text += fmt::format("  \"stress_unit\": \"{}\",\n  \"shear_rate\": {:.10g},\n", stressUnit,
+                      sim.rate());
+  text += fmt::format("  \"Z\": {},\n  \"Z_err\": {:.10g},\n  \"frictional_fraction\": 0,\n",
+                      json(mZ), mZ.error);
+  text += fmt::format(
+      "  \"sigma_xy_hydro\": {:.10g},\n  \"sigma_xy_repulsion\": {:.10g},\n  \"sigma_xy_contact\": "
+      "{:.10g},\n",
+      parts.hydro.xy, parts.repulsion.xy, parts.contact.xy);
   text += fmt::format("  \"max_overlap\": {:.6g},\n  \"kn\": {:.6g},\n", r.maxOverlap, sim.kn());
-  text += fmt::format("  \"strain\": {:.10g},\n  \"strain_averaged\": {:.10g},\n  \"samples\": {},\n",
-                      sim.strain(), r.strainAveraged, mEta.samples);
-  text += fmt::format("  \"steps\": {},\n  \"wall_seconds\": {:.4f},\n  \"cg_iterations_mean\": {:.4f},\n",
-                      r.steps, r.wallSeconds, r.cgIterationsMean);
-  text += fmt::format("  \"threads\": {},\n  \"input\": {}\n}}\n", hostConcurrency(), toJson(params));
+  text +=
+      fmt::format("  \"strain\": {:.10g},\n  \"strain_averaged\": {:.10g},\n  \"samples\": {},\n",
+                  sim.strain(), r.strainAveraged, mEta.samples);
+  text += fmt::format(
+      "  \"steps\": {},\n  \"wall_seconds\": {:.4f},\n  \"cg_iterations_mean\": {:.4f},\n", r.steps,
+      r.wallSeconds, r.cgIterationsMean);
+  text +=
+      fmt::format("  \"threads\": {},\n  \"input\": {}\n}}\n", hostConcurrency(), toJson(params));
   writeAtomically(fs::path(dir) / "summary.json", text);
   return r;
 }

@@ -45,7 +45,8 @@ Simulation::Simulation(const Params& p, Configuration c) : params_(p), config_(s
   if (std::min({b.Lx, b.Ly, b.Lz}) < 2 * cutoffMax_)
     throw InputError(fmt::format(
         "system.N = {}: the box ({:.2f} x {:.2f} x {:.2f} a) is narrower than twice the "
-        "interaction range {:.2f} a; use more particles", N, b.Lx, b.Ly, b.Lz, cutoffMax_));
+        "interaction range {:.2f} a; use more particles",
+        N, b.Lx, b.Ly, b.Lz, cutoffMax_));
 }
 
 void Simulation::refreshNeighbors() {
@@ -76,8 +77,10 @@ StepInfo Simulation::solve() {
       });
   const int bad = precond_.update(op_);
   if (bad > 0)
-    throw SimulationError(fmt::format("strain {:.6f}: {} diagonal resistance blocks are not "
-                                      "positive definite", strain_, bad));
+    throw SimulationError(
+        fmt::format("strain {:.6f}: {} diagonal resistance blocks are not "
+                    "positive definite",
+                    strain_, bad));
   const CgResult cg = conjugateGradient(op_, precond_, rhs_, W_, params_.solver.tolerance,
                                         static_cast<int>(params_.solver.max_iterations));
   if (!cg.converged)
@@ -98,8 +101,8 @@ StepInfo Simulation::solve() {
   if (worst > params_.run.overlap_abort)
     throw SimulationError(fmt::format(
         "strain {:.6f}, step {}: overlap {:.4f} a exceeds run.overlap_abort = {:g} (k_n = {:.4g}); "
-        "raise physics.kn or lower integrator.disp_max", strain_, steps_, worst,
-        params_.run.overlap_abort, forceModel_.kn));
+        "raise physics.kn or lower integrator.disp_max",
+        strain_, steps_, worst, params_.run.overlap_abort, forceModel_.kn));
   StressSum sum;
   sum.radius = config_.radius;
   sum.list = op_.list;
@@ -123,7 +126,9 @@ double Simulation::relativeViscosity(const Sym3& particleStress) const {
   return 1 + particleStress.xy * stressUnit_ * kSixPi / rate_;
 }
 
-StepInfo Simulation::evaluate() { return solve(); }
+StepInfo Simulation::evaluate() {
+  return solve();
+}
 
 void Simulation::advance(const View2<double>& W, double dt) {
   // Exact for constant W in u∞ = γ̇ y e_x: x += (W_x + γ̇(y + W_y dt/2)) dt.
@@ -156,8 +161,8 @@ StepInfo Simulation::step() {
       KOKKOS_LAMBDA(const int i, double& m) { m = math::max(m, norm(load3(W, 6 * i, 0))); },
       Kokkos::Max<double>(wMax));
   if (!std::isfinite(wMax) || !std::isfinite(info.stress.total().xy))
-    throw SimulationError(fmt::format("strain {:.6f}, step {}: velocities are not finite",
-                                      strain_, steps_));
+    throw SimulationError(
+        fmt::format("strain {:.6f}, step {}: velocities are not finite", strain_, steps_));
   // Largest non-affine displacement ≤ disp_max, and strain per step ≤ disp_max.
   const double dMax = params_.integrator.disp_max;
   double dt = dMax / rate_;

@@ -74,8 +74,8 @@ class Simulation {
 
   Params params_;
   Configuration config_;
-  double rate_ = 1;         ///< γ̇ in internal units
-  double stressUnit_ = 1;   ///< internal stress per unit of the reported stress
+  double rate_ = 1;        ///< γ̇ in internal units
+  double stressUnit_ = 1;  ///< internal stress per unit of the reported stress
   double strain_ = 0, time_ = 0;
   long steps_ = 0;
   double driftSinceBuild_ = 0, strainSinceBuild_ = 0, cutoffMax_ = 0;

@@ -11,14 +11,18 @@ MeanError blockAverage(const std::vector<double>& v, const std::vector<double>& 
   double sw = 0, swv = 0;
   for (std::size_t i = 0; i < v.size(); ++i) sw += w[i], swv += w[i] * v[i];
   r.mean = swv / sw;
-  // Merge neighbors pairwise; the error estimate grows until blocks are uncorrelated.
-  std::vector<double> bv = v, bw = w;
-  for (int size = 1; bv.size() >= 4; size *= 2) {
+  // Merge neighbors pairwise, level by level, while at least 8 blocks remain. The error estimate
+  // grows while blocks are still correlated; take the first level where it stops growing beyond
+  // its own statistical uncertainty err/√(2(n−1)) (the plateau), else the last level.
+  std::vector<double> bv = v, bw = w, errs;
+  std::vector<int> counts;
+  while (bv.size() >= 8) {
     const std::size_t n = bv.size();
     double s2 = 0, wsum = 0;
-    for (std::size_t i = 0; i < n; ++i) s2 += bw[i] * (bv[i] - r.mean) * (bv[i] - r.mean), wsum += bw[i];
-    const double err = std::sqrt(s2 / wsum / (n - 1));  // weighted variance / (n − 1)
-    if (err >= r.error) r.error = err, r.blockSize = size;
+    for (std::size_t i = 0; i < n; ++i)
+      s2 += bw[i] * (bv[i] - r.mean) * (bv[i] - r.mean), wsum += bw[i];
+    errs.push_back(std::sqrt(s2 / wsum / (n - 1)));  // weighted variance / (n − 1)
+    counts.push_back(static_cast<int>(n));
     std::vector<double> nv, nw;
     for (std::size_t i = 0; i + 1 < n; i += 2) {
       const double ww = bw[i] + bw[i + 1];
@@ -28,6 +32,21 @@ MeanError blockAverage(const std::vector<double>& v, const std::vector<double>& 
     bv.swap(nv);
     bw.swap(nw);
   }
+  if (errs.empty()) {  // too few samples to block: the naive estimate
+    double s2 = 0;
+    for (double x : v) s2 += (x - r.mean) * (x - r.mean);
+    r.error = v.size() > 1 ? std::sqrt(s2 / (v.size() - 1) / v.size()) : 0;
+    return r;
+  }
+  std::size_t level = errs.size() - 1;
+  for (std::size_t k = 0; k + 1 < errs.size(); ++k)
+    if (errs[k + 1] <= errs[k] * (1 + 1 / std::sqrt(2.0 * (counts[k] - 1)))) {
+      level = k;
+      break;
+    }
+  r.error = errs[level];
+  r.blockSize = 1 << level;
+  r.plateau = level + 1 < errs.size();
   return r;
 }
 

@@ -7,8 +7,9 @@ namespace shearjam {
 
 struct MeanError {
   double mean = 0;
-  double error = 0;   ///< standard error of the mean (largest over block sizes with ≥ 4 blocks)
-  int blockSize = 1;  ///< samples per block at which that error was found
+  double error = 0;      ///< standard error of the mean at the blocking plateau
+  int blockSize = 1;     ///< samples per block at which that error was found
+  bool plateau = false;  ///< false: the error was still growing at the largest block size
   int samples = 0;
 };
 

@@ -1,0 +1,159 @@
+// The engine end to end: single sphere in shear, translation invariance, determinism, packings.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "TestSystems.hpp"
+#include "sim/Run.hpp"
+#include "sim/Simulation.hpp"
+
+using namespace shearjam;
+namespace fs = std::filesystem;
+
+namespace {
+constexpr double kPi = 3.14159265358979323846;
+
+Params rateParams() {
+  Params p;
+  p.shear.control = "rate";
+  p.physics.mu_s = 0;
+  p.physics.F0 = 1;
+  return p;
+}
+Configuration single(double a, const Vec3& r, double L) {
+  Configuration c;
+  c.box = Box{L, L, L, 0};
+  c.x = Positions("x", 1);
+  c.radius = View1<double>("a", 1);
+  auto hx = Kokkos::create_mirror_view(c.x);
+  hx(0, 0) = r.x, hx(0, 1) = r.y, hx(0, 2) = r.z;
+  Kokkos::deep_copy(c.x, hx);
+  Kokkos::deep_copy(c.radius, a);
+  return c;
+}
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+}  // namespace
+
+TEST(Simulation, SingleSphereFollowsTheShearWithEinsteinStress) {
+  const double a = 1.4, L = 20;
+  Simulation sim(rateParams(), single(a, Vec3{5, 7, 3}, L));
+  const StepInfo info = sim.evaluate();
+  auto W = Kokkos::create_mirror_view_and_copy(HostSpace(), sim.velocities());
+  for (int q = 0; q < 6; ++q) EXPECT_EQ(W(q, 0), 0.0) << "U = U∞, Ω = Ω∞";
+  // Only the rigid sphere's own stresslet (20/3)πη a³E∞: η_r = 1 + (5/2)φ exactly.
+  const double phi = 4.0 / 3 * kPi * a * a * a / (L * L * L);
+  EXPECT_NEAR(sim.relativeViscosity(info.stress.total()), 1 + 2.5 * phi, 1e-14);
+  EXPECT_EQ(info.stress.repulsion.xy, 0.0);
+  EXPECT_EQ(info.stress.contact.xy, 0.0);
+  // It moves with u∞ = γ̇ y e_x.
+  const StepInfo s = sim.step();
+  auto x = Kokkos::create_mirror_view_and_copy(HostSpace(), sim.configuration().x);
+  EXPECT_NEAR(x(0, 0), 5 + 7 * s.dt, 1e-12);
+  EXPECT_NEAR(x(0, 1), 7, 1e-15);
+}
+
+namespace {
+Configuration randomPacking(int N, double phi, unsigned seed) {
+  Params::System s;
+  s.N = N;
+  s.phi = phi;
+  s.seed = seed;
+  return generatePacking(s);
+}
+Configuration translated(const Configuration& c, const Vec3& shift) {
+  Configuration t = c;
+  t.x = Positions("translated", c.x.extent(0));
+  auto h = Kokkos::create_mirror_view_and_copy(HostSpace(), c.x);
+  for (std::size_t i = 0; i < h.extent(0); ++i) {
+    const Vec3 r = c.box.wrap(Vec3{h(i, 0) + shift.x, h(i, 1) + shift.y, h(i, 2) + shift.z});
+    h(i, 0) = r.x, h(i, 1) = r.y, h(i, 2) = r.z;
+  }
+  Kokkos::deep_copy(t.x, h);
+  return t;
+}
+}  // namespace
+
+TEST(Simulation, InvariantUnderGlobalTranslationAcrossTheShearedBoundary) {
+  // Random spheres in a box sheared to strain 0.73: pairs across y see the offset.
+  const test::HostSystem s = test::randomSystem(150, 0.3, 0.73, 3, 0.002);
+  Configuration c;
+  c.box = s.box, c.x = s.x, c.radius = s.radius;
+  Params p = rateParams();
+  p.solver.tolerance = 1e-12;
+  Simulation a(p, c), b(p, translated(c, Vec3{2.1, 5.3, -1.7}));
+  const StepInfo sa = a.evaluate(), sb = b.evaluate();
+  const Sym3 ta = sa.stress.total(), tb = sb.stress.total();
+  EXPECT_NEAR(ta.xy, tb.xy, 1e-8 * std::fabs(ta.xy));
+  EXPECT_NEAR(ta.xx, tb.xx, 1e-8 * std::fabs(ta.xx));
+  EXPECT_NEAR(ta.yy - ta.zz, tb.yy - tb.zz, 1e-8 * std::fabs(ta.yy));
+  auto wa = Kokkos::create_mirror_view_and_copy(HostSpace(), a.velocities());
+  auto wb = Kokkos::create_mirror_view_and_copy(HostSpace(), b.velocities());
+  for (std::size_t k = 0; k < wa.extent(0); ++k) ASSERT_NEAR(wa(k, 0), wb(k, 0), 1e-8) << k;
+  EXPECT_GT(sa.cgIterations, 0) << "pairs in lubrication range, across the boundary too";
+}
+
+TEST(Simulation, SameSeedSameThreadsSameSummary) {
+  Params p = rateParams();
+  p.system.N = 120;
+  p.system.phi = 0.45;
+  p.run.strain = 0.06;
+  p.run.transient_strain = 0.02;
+  p.run.output_strain = 0.01;
+  const fs::path base = fs::temp_directory_path() / "shearjam_determinism";
+  fs::remove_all(base);
+  runSimulation(p, (base / "a").string());
+  runSimulation(p, (base / "b").string());
+  auto strip = [](std::string s) {  // wall time differs, of course
+    const auto i = s.find("\"wall_seconds\"");
+    return s.erase(i, s.find('\n', i) - i);
+  };
+  EXPECT_EQ(strip(slurp(base / "a" / "summary.json")), strip(slurp(base / "b" / "summary.json")));
+  EXPECT_EQ(slurp(base / "a" / "series.csv"), slurp(base / "b" / "series.csv"));
+  EXPECT_NE(slurp(base / "a" / "series.csv").find("\n0.06"), std::string::npos);
+}
+
+TEST(Configuration, PackingIsSeededDenseAndNonOverlapping) {
+  const Configuration c = randomPacking(500, 0.58, 9);
+  EXPECT_LT(largestOverlap(c), 2e-4);
+  auto a = Kokkos::create_mirror_view_and_copy(HostSpace(), c.radius);
+  double solid = 0;
+  int small = 0;
+  for (int i = 0; i < 500; ++i) solid += 4.0 / 3 * kPi * std::pow(a(i), 3), small += a(i) == 1.0;
+  EXPECT_NEAR(solid / c.box.volume(), 0.58, 1e-12);
+  EXPECT_EQ(small, 366);  // n_s/N = 1.4³/(1.4³ + 1) for equal volume shares
+  const Configuration again = randomPacking(500, 0.58, 9);
+  auto x1 = Kokkos::create_mirror_view_and_copy(HostSpace(), c.x);
+  auto x2 = Kokkos::create_mirror_view_and_copy(HostSpace(), again.x);
+  for (int i = 0; i < 500; ++i) ASSERT_EQ(x1(i, 1), x2(i, 1));
+}
+
+TEST(Configuration, LfDemTextRoundTripMapsGradientAxis) {
+  Configuration c = randomPacking(60, 0.3, 4);
+  c.box = Box{c.box.Lx, c.box.Ly * 1.0, c.box.Lz, 0};
+  c.box.shear(0.37);
+  const std::string path = (fs::temp_directory_path() / "shearjam_conf.dat").string();
+  writeLfDemConfiguration(path, c);
+  std::ifstream in(path);
+  std::string header, values;
+  std::getline(in, header);
+  EXPECT_EQ(header, "# np1 np2 vf lx ly lz vf1 vf2 dispx dispy");
+  const Configuration r = readLfDemConfiguration(path);
+  EXPECT_DOUBLE_EQ(r.box.Ly, c.box.Ly);
+  EXPECT_NEAR(r.box.offset, c.box.offset, 1e-12);
+  auto x1 = Kokkos::create_mirror_view_and_copy(HostSpace(), c.x);
+  auto x2 = Kokkos::create_mirror_view_and_copy(HostSpace(), r.x);
+  for (int i = 0; i < 60; ++i)
+    for (int d = 0; d < 3; ++d) ASSERT_NEAR(x1(i, d), x2(i, d), 1e-12);
+}
+
+TEST(Simulation, RefusesABoxNarrowerThanTheInteractionRange) {
+  EXPECT_THROW(Simulation(rateParams(), single(1.0, Vec3{1, 1, 1}, 5.0)), InputError);
+}
