@@ -1,6 +1,12 @@
 # The host side: parameters, simulation loop, I/O, sweeps. Owns the Views, calls kernels/.
+# Input parsing needs no Kokkos: its own library, so toml++ never meets nvcc (Debian's toml++ 3.3
+# does not compile under nvcc 11.8) when Kokkos is a CUDA build.
+add_library(shearjam_config STATIC config/Params.cpp)
+target_include_directories(shearjam_config PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(shearjam_config PUBLIC tomlplusplus::tomlplusplus fmt::fmt)
+target_compile_options(shearjam_config PRIVATE -Wall -Wextra -Wshadow)
+
 add_library(shearjam_core STATIC
-  config/Params.cpp
   app/Commands.cpp
   app/Version.cpp
   sim/Configuration.cpp
@@ -9,7 +15,7 @@ add_library(shearjam_core STATIC
   sim/Run.cpp
 )
 target_include_directories(shearjam_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(shearjam_core PUBLIC shearjam_kernels tomlplusplus::tomlplusplus fmt::fmt)
+target_link_libraries(shearjam_core PUBLIC shearjam_kernels shearjam_config fmt::fmt)
 target_compile_definitions(shearjam_core PRIVATE SHEARJAM_VERSION="${PROJECT_VERSION}")
 if(SHEARJAM_ENABLE_HDF5)
   target_link_libraries(shearjam_core PUBLIC HDF5::HDF5)

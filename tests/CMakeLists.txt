@@ -20,5 +20,6 @@ foreach(threads 1 2)
   gtest_discover_tests(shearjam_tests
     TEST_SUFFIX ".threads${threads}"
     PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=${threads};OMP_PROC_BIND=false"
-    DISCOVERY_TIMEOUT 60)
+    DISCOVERY_TIMEOUT 60
+    DISCOVERY_MODE PRE_TEST)  # list tests at ctest time: a GPU build cannot start Kokkos here
 endforeach()

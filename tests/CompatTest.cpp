@@ -8,9 +8,9 @@
 
 using namespace shearjam;
 
-TEST(Compat, DeviceMathMatchesStd) {
-  const int n = 64;
-  View1<double> out("CompatTest::out", 5 * n);
+// Kernels live in free functions: nvcc rejects extended lambdas inside TEST bodies.
+namespace {
+void launchMath(const View1<double>& out, int n) {
   Kokkos::parallel_for(
       "CompatTest::math", RangePolicy(0, n), KOKKOS_LAMBDA(const int i) {
         const double x = 0.1 + 0.37 * i;
@@ -20,6 +20,22 @@ TEST(Compat, DeviceMathMatchesStd) {
         out(5 * i + 3) = math::fabs(-x);
         out(5 * i + 4) = math::min(x, 3.0) + math::max(x, 3.0);
       });
+}
+void launchScatter(View1<long> hist, int bins, int n) {
+  ScatterAdd<View1<long>> scatter(hist);
+  Kokkos::parallel_for(
+      "CompatTest::scatter", RangePolicy(0, n), KOKKOS_LAMBDA(const int i) {
+        auto access = scatter.access();
+        access(i % bins) += 1;
+      });
+  Kokkos::Experimental::contribute(hist, scatter);
+}
+}  // namespace
+
+TEST(Compat, DeviceMathMatchesStd) {
+  const int n = 64;
+  View1<double> out("CompatTest::out", 5 * n);
+  launchMath(out, n);
   auto host = Kokkos::create_mirror_view_and_copy(HostSpace(), out);
   for (int i = 0; i < n; ++i) {
     const double x = 0.1 + 0.37 * i;
@@ -34,13 +50,7 @@ TEST(Compat, DeviceMathMatchesStd) {
 TEST(Compat, ScatterAddCountsEveryContribution) {
   const int bins = 7, n = 10007;
   View1<long> hist("CompatTest::hist", bins);
-  ScatterAdd<View1<long>> scatter(hist);
-  Kokkos::parallel_for(
-      "CompatTest::scatter", RangePolicy(0, n), KOKKOS_LAMBDA(const int i) {
-        auto access = scatter.access();
-        access(i % bins) += 1;
-      });
-  Kokkos::Experimental::contribute(hist, scatter);
+  launchScatter(hist, bins, n);
   auto host = Kokkos::create_mirror_view_and_copy(HostSpace(), hist);
   for (int b = 0; b < bins; ++b) EXPECT_EQ(host(b), n / bins + (b < n % bins ? 1 : 0));
 }

@@ -10,7 +10,58 @@
 namespace shearjam {
 namespace {
 constexpr double kSixPi = 18.849555921538759;
+
+// Kernels in free functions (nvcc: no extended lambdas in private member functions).
+double largestRadius(const View1<double>& a) {
+  double m = 0;
+  Kokkos::parallel_reduce(
+      "Simulation::maxRadius", RangePolicy(0, static_cast<int>(a.extent(0))),
+      KOKKOS_LAMBDA(const int i, double& v) { v = math::max(v, a(i)); }, Kokkos::Max<double>(m));
+  return m;
 }
+
+double largestOverlap(const PairGeometries& g, int pairs) {
+  double worst = -1e300;
+  Kokkos::parallel_reduce(
+      "Simulation::maxOverlap", RangePolicy(0, pairs),
+      KOKKOS_LAMBDA(const int k, double& w) { w = math::max(w, -g(k).h); },
+      Kokkos::Max<double>(worst));
+  return worst;
+}
+
+double largestSpeed(const View2<double>& W) {
+  double m = 0;
+  Kokkos::parallel_reduce(
+      "Simulation::maxVelocity", RangePolicy(0, static_cast<int>(W.extent(0)) / 6),
+      KOKKOS_LAMBDA(const int i, double& v) { v = math::max(v, norm(load3(W, 6 * i, 0))); },
+      Kokkos::Max<double>(m));
+  return m;
+}
+
+/// b(:,0) += F_R + F_C on the translational rows.
+void addPairForces(const PartForces& f, const View2<double>& b) {
+  Kokkos::parallel_for(
+      "Simulation::addPairForces", RangePolicy(0, static_cast<int>(f.extent(0))),
+      KOKKOS_LAMBDA(const int i) {
+        for (int q = 0; q < 3; ++q) b(6 * i + q, 0) += f(i, q) + f(i, 3 + q);
+      });
+}
+
+/// x = x0 advanced by dt with non-affine W and u∞ = γ̇ y e_x, wrapped into `after`.
+/// Exact for constant W: x += (W_x + γ̇(y + W_y dt/2)) dt.
+void advancePositions(const Box& after, const Positions& x0, const View2<double>& W, double rate,
+                      double dt, const Positions& x) {
+  Kokkos::parallel_for(
+      "Simulation::advance", RangePolicy(0, static_cast<int>(x.extent(0))),
+      KOKKOS_LAMBDA(const int i) {
+        const Vec3 w = load3(W, 6 * i, 0);
+        const Vec3 r{x0(i, 0) + (w.x + rate * (x0(i, 1) + 0.5 * w.y * dt)) * dt,
+                     x0(i, 1) + w.y * dt, x0(i, 2) + w.z * dt};
+        const Vec3 wrapped = after.wrap(r);
+        x(i, 0) = wrapped.x, x(i, 1) = wrapped.y, x(i, 2) = wrapped.z;
+      });
+}
+}  // namespace
 
 Simulation::Simulation(const Params& p, Configuration c) : params_(p), config_(std::move(c)) {
   const auto& ph = params_.physics;
@@ -35,11 +86,7 @@ Simulation::Simulation(const Params& p, Configuration c) : params_(p), config_(s
   W_ = View2<double>("Simulation::W", 6 * N, 1);
   rhs_ = View2<double>("Simulation::rhs", 6 * N, 1);
   x0_ = Positions("Simulation::x0", N);
-  double aMax = 0;
-  auto a = config_.radius;
-  Kokkos::parallel_reduce(
-      "Simulation::maxRadius", RangePolicy(0, N),
-      KOKKOS_LAMBDA(const int i, double& m) { m = math::max(m, a(i)); }, Kokkos::Max<double>(aMax));
+  const double aMax = largestRadius(config_.radius);
   cutoffMax_ = 2 * aMax * (1 + 0.5 * ph.lub_cutoff) + params_.neighbor.skin;
   const Box& b = config_.box;
   if (std::min({b.Lx, b.Ly, b.Lz}) < 2 * cutoffMax_)
@@ -68,13 +115,7 @@ StepInfo Simulation::solve() {
   computePairForces(forceModel_, config_.radius, op_.list, geom_, forces_);
   // b = R_FE:E∞ + F_R + F_C
   op_.affineForcing(geom_, rate_, rhs_, 0);
-  auto b = rhs_;
-  auto f = forces_;
-  Kokkos::parallel_for(
-      "Simulation::addPairForces", RangePolicy(0, static_cast<int>(f.extent(0))),
-      KOKKOS_LAMBDA(const int i) {
-        for (int q = 0; q < 3; ++q) b(6 * i + q, 0) += f(i, q) + f(i, 3 + q);
-      });
+  addPairForces(forces_, rhs_);
   const int bad = precond_.update(op_);
   if (bad > 0)
     throw SimulationError(
@@ -91,12 +132,7 @@ StepInfo Simulation::solve() {
   StepInfo info;
   info.cgIterations = cg.iterations;
   info.cgResidual = cg.residual;
-  double worst = -1e300;
-  auto g = geom_;
-  Kokkos::parallel_reduce(
-      "Simulation::maxOverlap", RangePolicy(0, op_.list.pairs),
-      KOKKOS_LAMBDA(const int k, double& w) { w = math::max(w, -g(k).h); },
-      Kokkos::Max<double>(worst));
+  const double worst = largestOverlap(geom_, op_.list.pairs);
   info.maxOverlap = worst;
   if (worst > params_.run.overlap_abort)
     throw SimulationError(fmt::format(
@@ -131,21 +167,9 @@ StepInfo Simulation::evaluate() {
 }
 
 void Simulation::advance(const View2<double>& W, double dt) {
-  // Exact for constant W in u∞ = γ̇ y e_x: x += (W_x + γ̇(y + W_y dt/2)) dt.
-  const double rate = rate_;
   Box after = config_.box;
-  after.shear(rate * dt);
-  auto x = config_.x;
-  auto x0 = x0_;
-  Kokkos::parallel_for(
-      "Simulation::advance", RangePolicy(0, static_cast<int>(x.extent(0))),
-      KOKKOS_LAMBDA(const int i) {
-        const Vec3 w = load3(W, 6 * i, 0);
-        const Vec3 r{x0(i, 0) + (w.x + rate * (x0(i, 1) + 0.5 * w.y * dt)) * dt,
-                     x0(i, 1) + w.y * dt, x0(i, 2) + w.z * dt};
-        const Vec3 wrapped = after.wrap(r);
-        x(i, 0) = wrapped.x, x(i, 1) = wrapped.y, x(i, 2) = wrapped.z;
-      });
+  after.shear(rate_ * dt);
+  advancePositions(after, x0_, W, rate_, dt, config_.x);
   config_.box = after;
 }
 
@@ -154,12 +178,7 @@ StepInfo Simulation::step() {
   const Box start = config_.box;
   Kokkos::deep_copy(x0_, config_.x);
   StepInfo info = solve();
-  double wMax = 0;
-  auto W = W_;
-  Kokkos::parallel_reduce(
-      "Simulation::maxVelocity", RangePolicy(0, static_cast<int>(x0_.extent(0))),
-      KOKKOS_LAMBDA(const int i, double& m) { m = math::max(m, norm(load3(W, 6 * i, 0))); },
-      Kokkos::Max<double>(wMax));
+  double wMax = largestSpeed(W_);
   if (!std::isfinite(wMax) || !std::isfinite(info.stress.total().xy))
     throw SimulationError(
         fmt::format("strain {:.6f}, step {}: velocities are not finite", strain_, steps_));
@@ -177,10 +196,7 @@ StepInfo Simulation::step() {
     config_.box = start;
     strainSinceBuild_ -= 0.5 * rate_ * dt;
     driftSinceBuild_ -= 0.5 * wMax * dt;
-    Kokkos::parallel_reduce(
-        "Simulation::maxVelocity", RangePolicy(0, static_cast<int>(x0_.extent(0))),
-        KOKKOS_LAMBDA(const int i, double& m) { m = math::max(m, norm(load3(W, 6 * i, 0))); },
-        Kokkos::Max<double>(wMax));
+    wMax = largestSpeed(W_);
   }
   advance(W_, dt);
   info.dt = dt;
