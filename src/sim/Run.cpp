@@ -100,7 +100,8 @@ RunSummary runSimulation(const Params& params, const std::string& dir) {
   const int rattlerThreshold = 4;
 
   std::ofstream series(fs::path(dir) / "series.csv");
-  series << "strain,time,shear_rate,eta_r,N1,N2,pressure,Z,max_overlap,dt,cg_iterations,kn,"
+  series << "strain,time,shear_rate,eta_r,N1,N2,pressure,Z,contacts_per_particle,max_overlap,dt,cg_"
+            "iterations,kn,"
             "hydro_xx,hydro_yy,hydro_zz,hydro_xy,hydro_xz,hydro_yz,"
             "repulsion_xx,repulsion_yy,repulsion_zz,repulsion_xy,repulsion_xz,repulsion_yz,"
             "contact_xx,contact_yy,contact_zz,contact_xy,contact_xz,contact_yz\n";
