@@ -19,7 +19,8 @@ add_dependencies(shearjam_tests shearjam)
 foreach(threads 1 2)
   gtest_discover_tests(shearjam_tests
     TEST_SUFFIX ".threads${threads}"
-    PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=${threads};OMP_PROC_BIND=false"
+    # PROCESSORS: ctest -j never oversubscribes the cores (spinning OpenMP threads would crawl).
+    PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=${threads};OMP_PROC_BIND=false" PROCESSORS ${threads}
     DISCOVERY_TIMEOUT 60
     DISCOVERY_MODE PRE_TEST)  # list tests at ctest time: a GPU build cannot start Kokkos here
 endforeach()
