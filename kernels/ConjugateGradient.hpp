@@ -15,13 +15,24 @@ struct CgResult {
   bool converged = false;
 };
 
+/// Work vectors, kept between solves so a time step allocates nothing.
+struct CgWorkspace {
+  View2<double> r, z, p, Ap;
+  void resize(int n, int ncol) {
+    if (static_cast<int>(r.extent(0)) == n && static_cast<int>(r.extent(1)) == ncol) return;
+    r = View2<double>("CG::r", n, ncol), z = View2<double>("CG::z", n, ncol);
+    p = View2<double>("CG::p", n, ncol), Ap = View2<double>("CG::Ap", n, ncol);
+  }
+};
+
 /// Solves A x = b for every column of b; x holds the initial guess on entry (warm start).
 template <class Operator, class Preconditioner>
 CgResult conjugateGradient(const Operator& A, const Preconditioner& M, const View2<double>& b,
-                           const View2<double>& x, double tolerance, int maxIterations) {
+                           const View2<double>& x, double tolerance, int maxIterations,
+                           CgWorkspace& work) {
   const int n = static_cast<int>(b.extent(0)), ncol = static_cast<int>(b.extent(1));
-  View2<double> r("CG::r", n, ncol), z("CG::z", n, ncol), p("CG::p", n, ncol),
-      Ap("CG::Ap", n, ncol);
+  work.resize(n, ncol);
+  const View2<double> r = work.r, z = work.z, p = work.p, Ap = work.Ap;
   View1<double> dots("CG::dots", ncol);
   auto hostDots = Kokkos::create_mirror_view(dots);
   auto columnDots = [&](const View2<double>& u, const View2<double>& v) {
@@ -88,6 +99,14 @@ CgResult conjugateGradient(const Operator& A, const Preconditioner& M, const Vie
           for (int c = 0; c < ncol; ++c) p(i, c) = z(i, c) + bt(c) * p(i, c);
         });
   }
+}
+
+/// One-off solve with its own work vectors.
+template <class Operator, class Preconditioner>
+CgResult conjugateGradient(const Operator& A, const Preconditioner& M, const View2<double>& b,
+                           const View2<double>& x, double tolerance, int maxIterations) {
+  CgWorkspace work;
+  return conjugateGradient(A, M, b, x, tolerance, maxIterations, work);
 }
 
 }  // namespace shearjam

@@ -123,7 +123,7 @@ StepInfo Simulation::solve() {
                     "positive definite",
                     strain_, bad));
   const CgResult cg = conjugateGradient(op_, precond_, rhs_, W_, params_.solver.tolerance,
-                                        static_cast<int>(params_.solver.max_iterations));
+                                        static_cast<int>(params_.solver.max_iterations), cgWork_);
   if (!cg.converged)
     throw SimulationError(fmt::format(
         "strain {:.6f}, step {}: PCG did not reach solver.tolerance = {:g} in "

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "BlockJacobi.hpp"
+#include "ConjugateGradient.hpp"
 #include "Rattlers.hpp"
 #include "Stress.hpp"
 #include "config/Params.hpp"
@@ -83,6 +84,7 @@ class Simulation {
   PairForceModel forceModel_;
   ResistanceOperator op_;
   BlockJacobi precond_;
+  CgWorkspace cgWork_;
   PairGeometries geom_;
   PartForces forces_;
   View2<double> W_, rhs_;
