@@ -1,11 +1,10 @@
 #pragma once
 /// \file PairForces.hpp
-/// Rate-independent pair forces on each particle: the screened repulsion and the normal contact
-/// spring, both along r̂_ij = (r_i − r_j)/|r_ij| (pushing i away from j).
+/// Rate-independent pair forces on each particle: the screened repulsion along
+/// r̂_ij = (r_i − r_j)/|r_ij| (pushing i away from j) and the frictional contact (Contacts.hpp).
 ///   repulsion: |F_R| = F0 e^{-h/λ} (h > 0), F0 (h ≤ 0), optionally × a_ij/a (Derjaguin),
 ///              cut off with the lubrication range (MODEL.md §Forces 2)
-///   contact:   |F_C| = k_n δ, δ = −h > 0 (MODEL.md §Forces 3)
-#include "PairGeometry.hpp"
+#include "Contacts.hpp"
 
 namespace shearjam {
 
@@ -14,36 +13,43 @@ struct PairForceModel {
   double debyeLength = 0.01;  ///< λ
   bool derjaguin = false;     ///< scale F0 by a_ij = 2 a_i a_j/(a_i + a_j)
   double xiMax = 0.5;         ///< repulsion range: 2h/(a_i+a_j) < ξ_max
-  double kn = 0;              ///< normal stiffness
+  ContactLaw contact;         ///< springs and friction
 
   KOKKOS_INLINE_FUNCTION double repulsion(double ai, double aj, double h) const {
     if (F0 == 0 || 2 * h / (ai + aj) >= xiMax) return 0;
     const double amp = derjaguin ? F0 * 2 * ai * aj / (ai + aj) : F0;
     return h > 0 ? amp * math::exp(-h / debyeLength) : amp;
   }
-  KOKKOS_INLINE_FUNCTION double contact(double h) const { return h < 0 ? -kn * h : 0; }
 };
 
-/// Force on i, one 3-vector per part (repulsion, contact) in columns (0..2) and (3..5).
-using PartForces = Kokkos::View<double* [6], MemSpace>;
+/// Per particle: repulsion force (columns 0..2), contact force (3..5), contact torque (6..8).
+using PartForces = Kokkos::View<double* [9], MemSpace>;
 
 inline void computePairForces(const PairForceModel& model, const View1<double>& radius,
                               const NeighborList& list, const PairGeometries& geom,
-                              const PartForces& forces) {
+                              const ContactHistory& history, const PartForces& forces) {
   const int N = static_cast<int>(radius.extent(0));
   auto offsets = list.offsets;
   auto nbr = list.neighbors;
   Kokkos::parallel_for(
       "PairForces::compute", RangePolicy(0, N), KOKKOS_LAMBDA(const int i) {
-        Vec3 fr, fc;
+        Vec3 fr, fc, tc;
         for (int k = offsets(i); k < offsets(i + 1); ++k) {
+          const int j = nbr(k);
           const PairGeometry& g = geom(k);
-          const Vec3 away = -g.d;  // r̂_ij
-          fr += model.repulsion(radius(i), radius(nbr(k)), g.h) * away;
-          fc += model.contact(g.h) * away;
+          fr += model.repulsion(radius(i), radius(j), g.h) * (-g.d);
+          if (g.h >= 0) continue;
+          double side;
+          const ContactState& s = history.of(i, j, k, side);
+          Vec3 f, t;
+          model.contact.onFirst(g, radius(i), radius(j), s, side, f, t);
+          fc += f;
+          tc += t;
         }
-        forces(i, 0) = fr.x, forces(i, 1) = fr.y, forces(i, 2) = fr.z;
-        forces(i, 3) = fc.x, forces(i, 4) = fc.y, forces(i, 5) = fc.z;
+        const Vec3 parts[3] = {fr, fc, tc};
+        for (int p = 0; p < 3; ++p)
+          forces(i, 3 * p) = parts[p].x, forces(i, 3 * p + 1) = parts[p].y,
+                        forces(i, 3 * p + 2) = parts[p].z;
       });
 }
 

@@ -3,6 +3,7 @@
 /// The 6N×6N resistance R_FU = Stokes drag (6πη a, 8πη a³ on the diagonal) + pair lubrication,
 /// applied matrix-free from per-entry coefficients; each particle writes only its own rows.
 /// Generalized vectors are 6N-long columns: (U_x, U_y, U_z, Ω_x, Ω_y, Ω_z) per particle.
+#include "GeneralizedVector.hpp"
 #include "Lubrication.hpp"
 #include "PairGeometry.hpp"
 
@@ -11,12 +12,6 @@ namespace shearjam {
 using PairResistances = View1<PairResistance>;
 using BlockMatrices = Kokkos::View<double* [6][6], MemSpace>;
 
-KOKKOS_INLINE_FUNCTION Vec3 load3(const View2<double>& v, int row, int col) {
-  return {v(row, col), v(row + 1, col), v(row + 2, col)};
-}
-KOKKOS_INLINE_FUNCTION void store3(const View2<double>& v, int row, int col, const Vec3& a) {
-  v(row, col) = a.x, v(row + 1, col) = a.y, v(row + 2, col) = a.z;
-}
 
 struct ResistanceOperator {
   View1<double> radius;

@@ -3,6 +3,7 @@
 /// Particle stress by part, as sums over pairs (divide by the volume for σ):
 ///   hydrodynamic  Σ_pairs −sym(r_ij ⊗ F^lub_i) + Σ_i (20/3)πη a_i³ E∞
 ///   repulsion     Σ_pairs −sym(r_ij ⊗ F^R_ij),   contact  Σ_pairs −sym(r_ij ⊗ F^C_ij)
+/// (F^C: normal + sliding force on i; torque couples only add an antisymmetric part, dropped)
 /// F^lub_i = −R_pair·(V − 0) uses absolute velocities V = W + V∞ (W: non-affine solution).
 /// The lubrication stresslet as a force dipole is exact for the singular terms: it reproduces
 /// Jeffrey's (1992) X^M, Y^M and Y^H sums (tests/LubricationTest.cpp), and, unlike a per-function
@@ -24,6 +25,7 @@ struct StressSum {
   PairGeometries geom;
   PairResistances lub;
   PairForceModel forces;
+  ContactHistory contacts;
   View2<double> W;  ///< non-affine velocities
   int column = 0;
   double rate = 0;  ///< γ̇ of the affine part of V
@@ -54,7 +56,13 @@ struct StressSum {
       if (nonHydro) {
         const Vec3 away = -g.d;
         add(s, kRepulsion, symOuter(g.rij, away) * (-0.5 * forces.repulsion(ai, radius(j), g.h)));
-        add(s, kContact, symOuter(g.rij, away) * (-0.5 * forces.contact(g.h)));
+        if (g.h < 0) {  // normal and sliding force on i; the rolling couple has no force
+          double side;
+          const ContactState& c = contacts.of(i, j, k, side);
+          Vec3 fc, tc;
+          forces.contact.onFirst(g, ai, radius(j), c, side, fc, tc);
+          add(s, kContact, symOuter(g.rij, fc) * -0.5);
+        }
       }
     }
   }

@@ -48,11 +48,6 @@ int runCommand(const RunOptions& o) {
   if (!o.restart.empty())
     throw InputError(
         fmt::format("--restart {}: restarts are not available yet (issue 6)", o.restart));
-  if (p.physics.mu_s > 0 || p.physics.mu_r > 0)
-    std::cerr << fmt::format(
-        "warning: {}: friction (physics.mu_s = {:g}, mu_r = {:g}) is not "
-        "implemented yet (issue 4): contacts are frictionless\n",
-        o.input, p.physics.mu_s, p.physics.mu_r);
   const std::string dir = prepareOutput(o, p);
   const RunSummary r = runSimulation(p, dir);
   std::cout << fmt::format(

@@ -122,6 +122,9 @@ const std::vector<KeySpec>& keySpecs() {
                 {0, 1, true, true}, "lubrication regularization delta"),
       wordKey(&P::physics, &P::Physics::repulsion_scaling, "physics", "repulsion_scaling",
               {"plain", "derjaguin"}, "repulsion amplitude F0, or F0 a_ij/a (Derjaguin)"),
+      numberKey(&P::physics, &P::Physics::critical_load, "physics", "critical_load", {0, 1e12},
+                "critical-load friction: only beyond F_CL [force unit], cap mu(F_n - F_CL); "
+                "0 = friction in every contact (the paper)"),
       numberKey(&P::physics, &P::Physics::overlap_target, "physics", "overlap_target",
                 {0, 0.5, true, false}, "largest overlap/a that kn = \"auto\" holds"),
 
@@ -139,6 +142,8 @@ const std::vector<KeySpec>& keySpecs() {
                 "strain between time-series rows and frames"),
       numberKey(&P::run, &P::Run::checkpoint_strain, "run", "checkpoint_strain",
                 {0, 1e9, true, false}, "strain between checkpoints"),
+      numberKey(&P::run, &P::Run::rattler_threshold, "run", "rattler_threshold", {0, 12},
+                "contacts a particle needs to count in Z; 0 = auto (4 frictionless, 2 frictional)"),
       numberKey(&P::run, &P::Run::overlap_abort, "run", "overlap_abort", {0, 2, true, false},
                 "stop with a diagnostic when an overlap exceeds this [a]"),
 

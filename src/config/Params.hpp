@@ -40,6 +40,9 @@ struct Params {
     double lub_regularization = 1e-3;  ///< δ in 1/(ξ+δ) and log(1/(ξ+δ))
     std::string repulsion_scaling = "plain";  ///< "plain" F0 e^{-h/λ} or "derjaguin" (× a_ij/a)
     double overlap_target = 0.03;             ///< largest overlap/a that kn = "auto" aims to hold
+    double critical_load = 0.0;  ///< F_CL [force unit]: friction only beyond it; 0 = always
+
+    bool frictional() const { return mu_s > 0 || mu_r > 0; }
 
     bool knAuto() const { return kn == 0.0; }
   } physics;
@@ -58,6 +61,7 @@ struct Params {
     double output_strain = 0.05;     ///< strain between series rows / trajectory frames
     double checkpoint_strain = 0.5;  ///< strain between checkpoints
     double overlap_abort = 0.25;     ///< stop with a diagnostic when an overlap exceeds this [a]
+    std::int64_t rattler_threshold = 0;  ///< contacts to count in Z; 0 = auto (4 or 2)
   } run;
 
   struct Integrator {

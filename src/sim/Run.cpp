@@ -96,18 +96,21 @@ RunSummary runSimulation(const Params& params, const std::string& dir) {
                              ? generatePacking(params.system)
                              : readLfDemConfiguration(params.system.configuration);
   Simulation sim(params, std::move(config));
-  // Non-rattlers: 4 contacts for frictionless spheres (the engine has no friction yet).
-  const int rattlerThreshold = 4;
+  // Non-rattlers need d + 1 = 4 contacts without friction, 2 with (MODEL.md §Observables).
+  const int rattlerThreshold = params.run.rattler_threshold > 0
+                                   ? static_cast<int>(params.run.rattler_threshold)
+                                   : (params.physics.frictional() ? 2 : 4);
 
   std::ofstream series(fs::path(dir) / "series.csv");
-  series << "strain,time,shear_rate,eta_r,N1,N2,pressure,Z,contacts_per_particle,max_overlap,dt,cg_"
-            "iterations,kn,"
+  series << "strain,time,shear_rate,eta_r,N1,N2,pressure,Z,contacts_per_particle,"
+            "frictional_fraction,sticking_fraction,rolling_capped_fraction,max_overlap,dt,"
+            "cg_iterations,kn,"
             "hydro_xx,hydro_yy,hydro_zz,hydro_xy,hydro_xz,hydro_yz,"
             "repulsion_xx,repulsion_yy,repulsion_zz,repulsion_xy,repulsion_xz,repulsion_yz,"
             "contact_xx,contact_yy,contact_zz,contact_xy,contact_xz,contact_yz\n";
   series.flush();
 
-  std::vector<double> w, eta, n1, n2, pressure, zs;
+  std::vector<double> w, eta, n1, n2, pressure, zs, frictional, sticking, rolling;
   Interval total;
   Interval steady;
   Progress progress(params.run.strain);
@@ -126,18 +129,25 @@ RunSummary runSimulation(const Params& params, const std::string& dir) {
         const Sym3 t = s.total();
         const double etaR = sim.relativeViscosity(t);
         const ContactNetwork net = sim.network(rattlerThreshold);
+        const ContactCensus census = sim.census();
         const double N1 = t.xx - t.yy, N2 = t.yy - t.zz, P = -(t.xx + t.yy + t.zz) / 3;
+        const double perParticle = 2.0 * net.contacts / sim.configuration().radius.extent(0);
         series << fmt::format(
-                      "{:.8g},{:.8g},{:.8g},{:.8g},{:.8g},{:.8g},{:.8g},{:.6g},{:.6g},{:.6g},{:.4g}"
-                      ",{:.6g},",
-                      sim.strain(), sim.time(), sim.rate(), etaR, N1, N2, P, net.Z,
-                      interval.maxOverlap, interval.time / interval.steps,
+                      "{:.8g},{:.8g},{:.8g},{:.8g},{:.8g},{:.8g},{:.8g},{:.6g},{:.6g},{:.6g},{:.6g},"
+                      "{:.6g},{:.6g},{:.4g},{:.6g},{:.6g},",
+                      sim.strain(), sim.time(), sim.rate(), etaR, N1, N2, P, net.Z, perParticle,
+                      census.frictionalFraction(), census.share(census.sticking),
+                      census.share(census.rollingCapped), interval.maxOverlap,
+                      interval.time / interval.steps,
                       static_cast<double>(interval.cgIterations) / interval.steps, sim.kn())
                << sym(s.hydro) << ',' << sym(s.repulsion) << ',' << sym(s.contact) << '\n';
         series.flush();
         if (sim.strain() > transientEnd) {
           w.push_back(interval.strain), eta.push_back(etaR), n1.push_back(N1), n2.push_back(N2);
           pressure.push_back(P), zs.push_back(net.Z);
+          frictional.push_back(census.frictionalFraction());
+          sticking.push_back(census.share(census.sticking));
+          rolling.push_back(census.share(census.rollingCapped));
         }
         sim.adaptStiffness(interval.maxOverlap);
         progress.update(sim.strain() - (endStrain - params.run.strain), etaR, elapsed());
@@ -153,11 +163,14 @@ RunSummary runSimulation(const Params& params, const std::string& dir) {
   progress.done();
 
   const MeanError mEta = blockAverage(eta, w), mN1 = blockAverage(n1, w), mN2 = blockAverage(n2, w),
-                  mP = blockAverage(pressure, w), mZ = blockAverage(zs, w);
+                  mP = blockAverage(pressure, w), mZ = blockAverage(zs, w),
+                  mF = blockAverage(frictional, w), mS = blockAverage(sticking, w),
+                  mR = blockAverage(rolling, w);
   RunSummary r;
   r.eta_r = mEta.mean;
   r.eta_r_err = mEta.error;
   r.N1 = mN1.mean, r.N2 = mN2.mean, r.pressure = mP.mean, r.Z = mZ.mean;
+  r.frictionalFraction = mF.mean;
   r.strainAveraged = steady.strain;
   r.steps = sim.steps();
   r.wallSeconds = elapsed();
@@ -176,8 +189,12 @@ RunSummary runSimulation(const Params& params, const std::string& dir) {
   text += fmt::format("  \"pressure\": {},\n  \"pressure_err\": {:.10g},\n", json(mP), mP.error);
   text += fmt::format("  \"stress_unit\": \"{}\",\n  \"shear_rate\": {:.10g},\n", stressUnit,
                       sim.rate());
-  text += fmt::format("  \"Z\": {},\n  \"Z_err\": {:.10g},\n  \"frictional_fraction\": 0,\n",
-                      json(mZ), mZ.error);
+  text += fmt::format("  \"Z\": {},\n  \"Z_err\": {:.10g},\n  \"rattler_threshold\": {},\n",
+                      json(mZ), mZ.error, rattlerThreshold);
+  text += fmt::format(
+      "  \"frictional_fraction\": {},\n  \"frictional_fraction_err\": {:.10g},\n"
+      "  \"sticking_fraction\": {},\n  \"rolling_capped_fraction\": {},\n",
+      json(mF), mF.error, json(mS), json(mR));
   text += fmt::format(
       "  \"sigma_xy_hydro\": {:.10g},\n  \"sigma_xy_repulsion\": {:.10g},\n  \"sigma_xy_contact\": "
       "{:.10g},\n",

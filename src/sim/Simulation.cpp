@@ -38,12 +38,15 @@ double largestSpeed(const View2<double>& W) {
   return m;
 }
 
-/// b(:,0) += F_R + F_C on the translational rows.
+/// b(:,0) += (F_R + F_C, T_C).
 void addPairForces(const PartForces& f, const View2<double>& b) {
   Kokkos::parallel_for(
       "Simulation::addPairForces", RangePolicy(0, static_cast<int>(f.extent(0))),
       KOKKOS_LAMBDA(const int i) {
-        for (int q = 0; q < 3; ++q) b(6 * i + q, 0) += f(i, q) + f(i, 3 + q);
+        for (int q = 0; q < 3; ++q) {
+          b(6 * i + q, 0) += f(i, q) + f(i, 3 + q);
+          b(6 * i + 3 + q, 0) += f(i, 6 + q);
+        }
       });
 }
 
@@ -79,7 +82,10 @@ Simulation::Simulation(const Params& p, Configuration c) : params_(p), config_(s
   // k_n "auto": start where the typical force (the larger of F0 and the shear force scale)
   // overlaps by the target, then adapt per output interval (adaptStiffness).
   const double forceScale = ph.F0 > 0 ? std::max(ph.F0, 10 * rate_) : 10 * rate_;
-  forceModel_.kn = ph.knAuto() ? forceScale / ph.overlap_target : ph.kn * forceUnit;
+  setStiffness(ph.knAuto() ? forceScale / ph.overlap_target : ph.kn * forceUnit);
+  forceModel_.contact.muS = ph.mu_s;
+  forceModel_.contact.muR = ph.mu_r;
+  forceModel_.contact.criticalLoad = ph.critical_load * forceUnit;
   op_.radius = config_.radius;
   op_.sixPiEta = 1.0;
   forces_ = PartForces("Simulation::forces", N);
@@ -96,23 +102,35 @@ Simulation::Simulation(const Params& p, Configuration c) : params_(p), config_(s
         N, b.Lx, b.Ly, b.Lz, cutoffMax_));
 }
 
+void Simulation::setStiffness(double kn) {
+  const auto& ph = params_.physics;
+  forceModel_.contact.kn = kn;
+  forceModel_.contact.kt = ph.kt_ratio * kn;
+  forceModel_.contact.kr = ph.kr_ratio * kn;
+}
+
 void Simulation::refreshNeighbors() {
-  // Relative displacement of two neighbors since the build: ≤ 2·drift + Δγ·(their y distance).
-  if (!needBuild_ && 2 * driftSinceBuild_ + strainSinceBuild_ * cutoffMax_ < params_.neighbor.skin)
+  // Relative displacement of two neighbors since the build, ≤ 2·drift + Δγ·(their y distance),
+  // must stay below the skin to the end of the coming step (drift and Δγ ≤ disp_max per step).
+  const double dMax = params_.integrator.disp_max;
+  if (!needBuild_ && 2 * (driftSinceBuild_ + dMax) + (strainSinceBuild_ + dMax) * cutoffMax_ <
+                         params_.neighbor.skin)
     return;
+  const NeighborList old = op_.list;
   buildNeighborList(config_.box, config_.x, config_.radius, params_.physics.lub_cutoff,
                     params_.neighbor.skin, op_.list);
+  carryContactHistory(old, contacts_.state, op_.list, contacts_);
   driftSinceBuild_ = strainSinceBuild_ = 0;
   needBuild_ = false;
 }
 
 StepInfo Simulation::solve() {
   ProfilingRegion region("Simulation::solve");
-  refreshNeighbors();
   const auto& ph = params_.physics;
   computePairGeometry(config_.box, config_.x, config_.radius, op_.list, geom_);
   op_.update(geom_, ph.lub_cutoff, ph.lub_regularization);
-  computePairForces(forceModel_, config_.radius, op_.list, geom_, forces_);
+  constrainContacts(forceModel_.contact, op_.list, geom_, contacts_);
+  computePairForces(forceModel_, config_.radius, op_.list, geom_, contacts_, forces_);
   // b = R_FE:E∞ + F_R + F_C
   op_.affineForcing(geom_, rate_, rhs_, 0);
   addPairForces(forces_, rhs_);
@@ -138,13 +156,14 @@ StepInfo Simulation::solve() {
     throw SimulationError(fmt::format(
         "strain {:.6f}, step {}: overlap {:.4f} a exceeds run.overlap_abort = {:g} (k_n = {:.4g}); "
         "raise physics.kn or lower integrator.disp_max",
-        strain_, steps_, worst, params_.run.overlap_abort, forceModel_.kn));
+        strain_, steps_, worst, params_.run.overlap_abort, forceModel_.contact.kn));
   StressSum sum;
   sum.radius = config_.radius;
   sum.list = op_.list;
   sum.geom = geom_;
   sum.lub = op_.pairs;
   sum.forces = forceModel_;
+  sum.contacts = contacts_;
   sum.W = W_;
   sum.rate = rate_;
   sum.sixPiEta = op_.sixPiEta;
@@ -163,42 +182,58 @@ double Simulation::relativeViscosity(const Sym3& particleStress) const {
 }
 
 StepInfo Simulation::evaluate() {
+  refreshNeighbors();
   return solve();
 }
 
-void Simulation::advance(const View2<double>& W, double dt) {
+void Simulation::advance(const View2<double>& W, double dt, const ContactStates& from) {
   Box after = config_.box;
   after.shear(rate_ * dt);
   advancePositions(after, x0_, W, rate_, dt, config_.x);
+  advanceContacts(op_.list, geom_, config_.radius, W, rate_, dt, from, contacts_.state);
   config_.box = after;
+}
+
+double Simulation::stepSize(const View2<double>& W, double& wMax) const {
+  wMax = largestSpeed(W);
+  // Largest non-affine displacement, contact slip (when friction acts) and strain per step
+  // ≤ disp_max (MODEL.md §Time stepping).
+  const double dMax = params_.integrator.disp_max;
+  double dt = dMax / rate_;
+  if (wMax > 0) dt = std::min(dt, dMax / wMax);
+  if (forceModel_.contact.frictional()) {
+    const double slip =
+        largestContactSlip(op_.list, geom_, config_.radius, W, rate_, contacts_.state);
+    if (slip > 0) dt = std::min(dt, dMax / slip);
+  }
+  return dt;
 }
 
 StepInfo Simulation::step() {
   ProfilingRegion region("Simulation::step");
+  refreshNeighbors();
   const Box start = config_.box;
   Kokkos::deep_copy(x0_, config_.x);
   StepInfo info = solve();
-  double wMax = largestSpeed(W_);
-  if (!std::isfinite(wMax) || !std::isfinite(info.stress.total().xy))
+  double wMax = 0;
+  if (!std::isfinite(largestSpeed(W_)) || !std::isfinite(info.stress.total().xy))
     throw SimulationError(
         fmt::format("strain {:.6f}, step {}: velocities are not finite", strain_, steps_));
-  // Largest non-affine displacement ≤ disp_max, and strain per step ≤ disp_max.
-  const double dMax = params_.integrator.disp_max;
-  double dt = dMax / rate_;
-  if (wMax > 0) dt = std::min(dt, dMax / wMax);
+  const double dt = stepSize(W_, wMax);
+  ContactStates from = contacts_.state;  // Euler: advance the springs in place
   if (params_.integrator.method == "midpoint") {
-    advance(W_, 0.5 * dt);  // predictor to t + dt/2
-    strainSinceBuild_ += 0.5 * rate_ * dt;
-    driftSinceBuild_ += 0.5 * wMax * dt;
+    if (contactsStart_.extent(0) != contacts_.state.extent(0))
+      contactsStart_ = ContactStates("Simulation::contactsStart", contacts_.state.extent(0));
+    Kokkos::deep_copy(contactsStart_, contacts_.state);
+    from = contactsStart_;
+    advance(W_, 0.5 * dt, from);  // predictor to t + dt/2
     const int predictorIterations = info.cgIterations;
     info = solve();  // corrector velocities (and the stress of the step)
     info.cgIterations += predictorIterations;
     config_.box = start;
-    strainSinceBuild_ -= 0.5 * rate_ * dt;
-    driftSinceBuild_ -= 0.5 * wMax * dt;
     wMax = largestSpeed(W_);
   }
-  advance(W_, dt);
+  advance(W_, dt, from);
   info.dt = dt;
   time_ += dt;
   strain_ += rate_ * dt;
@@ -213,13 +248,21 @@ ContactNetwork Simulation::network(int threshold) {
   return contactNetwork(op_.list, geom_, static_cast<int>(config_.radius.extent(0)), threshold);
 }
 
+ContactCensus Simulation::census() {
+  computePairGeometry(config_.box, config_.x, config_.radius, op_.list, geom_);
+  constrainContacts(forceModel_.contact, op_.list, geom_, contacts_);
+  return contactCensus(op_.list, geom_, config_.radius, params_.physics.lub_cutoff,
+                       contacts_.state);
+}
+
 void Simulation::adaptStiffness(double maxOverlapSeen) {
   if (!params_.physics.knAuto() || !(maxOverlapSeen > 0)) return;
   const double ratio = maxOverlapSeen / params_.physics.overlap_target;
+  const double kn = forceModel_.contact.kn;
   if (ratio > 1)
-    forceModel_.kn *= std::min(ratio, 2.0);  // too soft: stiffen at once
+    setStiffness(kn * std::min(ratio, 2.0));  // too soft: stiffen at once
   else if (ratio < 0.5)
-    forceModel_.kn *= 0.9;  // much too stiff: relax slowly (stiff springs cost small steps)
+    setStiffness(kn * 0.9);  // much too stiff: relax slowly (stiff springs cost small steps)
 }
 
 }  // namespace shearjam

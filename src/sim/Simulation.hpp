@@ -54,13 +54,19 @@ class Simulation {
   double time() const { return time_; }
   double rate() const { return rate_; }
   long steps() const { return steps_; }
-  double kn() const { return forceModel_.kn; }
+  double kn() const { return forceModel_.contact.kn; }
+  const ContactLaw& contactLaw() const { return forceModel_.contact; }
+  /// Spring history (valid on entries i < j of neighborList()).
+  const ContactHistory& contacts() const { return contacts_; }
+  const NeighborList& neighborList() const { return op_.list; }
   const Box& box() const { return config_.box; }
   const Configuration& configuration() const { return config_; }
   /// Non-affine velocities W (6N × 1: U − U∞, Ω − Ω∞ per particle).
   const View2<double>& velocities() const { return W_; }
   /// Contact number of non-rattlers (threshold contacts) and the contact count.
   ContactNetwork network(int threshold);
+  /// Contact states (sticking, sliding, rolling-capped) at the current positions.
+  ContactCensus census();
   /// η_r = σ_xy/(η0 γ̇) of a stress in the run's units (solvent included).
   double relativeViscosity(const Sym3& particleStress) const;
   /// Adjusts k_n ("auto"): called once per output interval with the largest overlap seen.
@@ -70,8 +76,11 @@ class Simulation {
 
  private:
   void refreshNeighbors();
+  void setStiffness(double kn);
   StepInfo solve();
-  void advance(const View2<double>& W, double dt);
+  double stepSize(const View2<double>& W, double& wMax) const;
+  /// Positions from x0_ and springs from `from`, advanced by W over dt.
+  void advance(const View2<double>& W, double dt, const ContactStates& from);
 
   Params params_;
   Configuration config_;
@@ -87,6 +96,8 @@ class Simulation {
   CgWorkspace cgWork_;
   PairGeometries geom_;
   PartForces forces_;
+  ContactHistory contacts_;
+  ContactStates contactsStart_;  ///< springs at the start of a midpoint step
   View2<double> W_, rhs_;
   Positions x0_;
 };
