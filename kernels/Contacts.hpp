@@ -3,8 +3,8 @@
 /// Frictional contacts (MODEL.md §Forces 3; the paper's SM after Luding 2008), with n = d the unit
 /// vector from i to j and δ = −h > 0 the overlap:
 ///   normal   F_n,i = −k_n δ n
-///   sliding  F_s,i = +k_t ξ,  |F_s| ≤ μ_s F_n;  dξ/dt = U_t = P_n[(U_j − U_i) − (a_iΩ_i + a_jΩ_j) × n]
-///   rolling  F_r = −k_r ψ,    |F_r| ≤ μ_r F_n;  dψ/dt = U_r = a_ij (Ω_i − Ω_j) × n,
+///   sliding  F_s,i = +k_t ξ,  |F_s| ≤ μ_s F_n;  dξ/dt = U_t = P_n[(U_j − U_i) − (a_iΩ_i + a_jΩ_j)
+///   × n] rolling  F_r = −k_r ψ,    |F_r| ≤ μ_r F_n;  dψ/dt = U_r = a_ij (Ω_i − Ω_j) × n,
 ///            a_ij = 2a_ia_j/(a_i + a_j), torque only: T_r,i = a_ij n × F_r, T_r,j = −T_r,i
 ///   torques  T_i = a_i n × F_s,i + T_r,i;  on j: force −F_i, torque a_j n × F_s,i − T_r,i.
 /// U_t is the slip of j's surface relative to i's, so +k_t ξ on i is restoring; seen from j
@@ -21,10 +21,10 @@ struct ContactState {
   Vec3 psi;  ///< rolling stretch
   int flags = 0;
 
-  static constexpr int kActive = 1;           ///< in contact (stretches are kept)
-  static constexpr int kSliding = 2;          ///< on the sliding cone (or no sliding friction)
-  static constexpr int kRollingCapped = 4;    ///< on the rolling cone
-  static constexpr int kFrictionActive = 8;   ///< friction acts (μ_s > 0 and F_n above F_CL)
+  static constexpr int kActive = 1;          ///< in contact (stretches are kept)
+  static constexpr int kSliding = 2;         ///< on the sliding cone (or no sliding friction)
+  static constexpr int kRollingCapped = 4;   ///< on the rolling cone
+  static constexpr int kFrictionActive = 8;  ///< friction acts (μ_s > 0 and F_n above F_CL)
 };
 
 using ContactStates = View1<ContactState>;
@@ -44,11 +44,11 @@ struct ContactLaw {
     force = Vec3{}, torque = Vec3{};
     if (g.h >= 0) return;
     const Vec3& n = g.d;
-    const Vec3 fs = (side * kt) * s.xi;                 // F_s,i = k_t ξ_ij
-    const Vec3 fr = (-kr) * s.psi;                      // F_r = −k_r ψ (same from both sides)
+    const Vec3 fs = (side * kt) * s.xi;  // F_s,i = k_t ξ_ij
+    const Vec3 fr = (-kr) * s.psi;       // F_r = −k_r ψ (same from both sides)
     const double aij = 2 * ai * aj / (ai + aj);
-    force = (kn * g.h) * n + fs;                        // −k_n δ n + F_s
-    torque = ai * cross(n, fs) + aij * cross(n, fr);    // a_i n × F_s + a_ij n × F_r
+    force = (kn * g.h) * n + fs;                      // −k_n δ n + F_s
+    torque = ai * cross(n, fs) + aij * cross(n, fr);  // a_i n × F_s + a_ij n × F_r
   }
 
   /// Keeps the stretches of a contact on the current tangent plane and inside the Coulomb cones.
@@ -212,7 +212,7 @@ inline double largestContactSlip(const NeighborList& list, const PairGeometries&
           if (j < i || !(state(k).flags & ContactState::kActive)) continue;
           Vec3 ut, ur;
           contactVelocities(geom(k), radius(i), radius(j), load3(W, 6 * i, 0), load3(W, 6 * j, 0),
-                              load3(W, 6 * i + 3, 0), load3(W, 6 * j + 3, 0), rate, ut, ur);
+                            load3(W, 6 * i + 3, 0), load3(W, 6 * j + 3, 0), rate, ut, ur);
           m = math::max(m, math::max(norm(ut), norm(ur)));
         }
       },
@@ -222,11 +222,11 @@ inline double largestContactSlip(const NeighborList& list, const PairGeometries&
 
 /// Counts of contact states (pairs, not entries).
 struct ContactCensus {
-  int contacts = 0;         ///< overlapping pairs
-  int frictional = 0;       ///< contacts where friction acts
-  int sticking = 0;         ///< frictional contacts inside the sliding cone
-  int rollingCapped = 0;    ///< contacts on the rolling cone
-  int interacting = 0;      ///< pairs within the lubrication range (2h/(a_i+a_j) < ξ_max)
+  int contacts = 0;       ///< overlapping pairs
+  int frictional = 0;     ///< contacts where friction acts
+  int sticking = 0;       ///< frictional contacts inside the sliding cone
+  int rollingCapped = 0;  ///< contacts on the rolling cone
+  int interacting = 0;    ///< pairs within the lubrication range (2h/(a_i+a_j) < ξ_max)
 
   /// Frictional contacts per interacting pair (the stress-activated fraction of constraints).
   double frictionalFraction() const {
@@ -276,8 +276,8 @@ inline ContactCensus contactCensus(const NeighborList& list, const PairGeometrie
   CensusSum f;
   f.list = list, f.geom = geom, f.radius = radius, f.state = state, f.xiMax = xiMax;
   int c[5] = {0, 0, 0, 0, 0};
-  Kokkos::parallel_reduce("Contacts::census", RangePolicy(0, static_cast<int>(radius.extent(0))),
-                          f, c);
+  Kokkos::parallel_reduce("Contacts::census", RangePolicy(0, static_cast<int>(radius.extent(0))), f,
+                          c);
   return {c[0], c[1], c[2], c[3], c[4]};
 }
 

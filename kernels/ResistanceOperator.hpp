@@ -12,7 +12,6 @@ namespace shearjam {
 using PairResistances = View1<PairResistance>;
 using BlockMatrices = Kokkos::View<double* [6][6], MemSpace>;
 
-
 struct ResistanceOperator {
   View1<double> radius;
   NeighborList list;

@@ -8,6 +8,7 @@ add_executable(shearjam_tests
   NeighborListTest.cpp
   LubricationTest.cpp
   ResistanceOperatorTest.cpp
+  ContactTest.cpp
   SimulationTest.cpp
   StatisticsTest.cpp
 )

@@ -1,6 +1,7 @@
 // The engine end to end: single sphere in shear, translation invariance, determinism, packings.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -156,4 +157,83 @@ TEST(Configuration, LfDemTextRoundTripMapsGradientAxis) {
 
 TEST(Simulation, RefusesABoxNarrowerThanTheInteractionRange) {
   EXPECT_THROW(Simulation(rateParams(), single(1.0, Vec3{1, 1, 1}, 5.0)), InputError);
+}
+
+namespace {
+/// Checks every active contact of a run: stretches on the tangent plane, inside the cones.
+int checkContacts(Simulation& sim) {
+  const NeighborList& list = sim.neighborList();
+  PairGeometries geom;
+  computePairGeometry(sim.box(), sim.configuration().x, sim.configuration().radius, list, geom);
+  auto g = Kokkos::create_mirror_view_and_copy(HostSpace(), geom);
+  auto st = Kokkos::create_mirror_view_and_copy(HostSpace(), sim.contacts().state);
+  auto off = Kokkos::create_mirror_view_and_copy(HostSpace(), list.offsets);
+  auto nbr = Kokkos::create_mirror_view_and_copy(HostSpace(), list.neighbors);
+  const ContactLaw& law = sim.contactLaw();
+  int active = 0;
+  for (int i = 0; i + 1 < static_cast<int>(off.extent(0)); ++i)
+    for (int k = off(i); k < off(i + 1); ++k) {
+      if (nbr(k) < i || !(st(k).flags & ContactState::kActive)) continue;
+      ++active;
+      const double fn = -law.kn * g(k).h;
+      EXPECT_LT(g(k).h, 0) << "active contacts overlap";
+      EXPECT_NEAR(dot(st(k).xi, g(k).d), 0, 1e-12) << "ξ on the tangent plane";
+      EXPECT_NEAR(dot(st(k).psi, g(k).d), 0, 1e-12) << "ψ on the tangent plane";
+      EXPECT_LE(law.kt * norm(st(k).xi), law.muS * fn * (1 + 1e-12)) << "sliding cone";
+      EXPECT_LE(law.kr * norm(st(k).psi), law.muR * fn * (1 + 1e-12)) << "rolling cone";
+    }
+  return active;
+}
+}  // namespace
+
+TEST(Simulation, FrictionalRunKeepsSpringsOnTheConesAndIsDeterministic) {
+  // F0 = 0, rate control, μ_s = 1, μ_r = 0.5: all contacts frictional.
+  Params p = rateParams();
+  p.physics.F0 = 0;
+  p.physics.mu_s = 1;
+  p.physics.mu_r = 0.5;
+  p.system.N = 120;
+  p.system.phi = 0.5;
+  p.integrator.method = "midpoint";
+  p.integrator.disp_max = 2e-3;
+  Simulation a(p, randomPacking(120, 0.5, 2));
+  Simulation b(p, randomPacking(120, 0.5, 2));
+  int sliding = 0, sticking = 0;
+  for (int n = 0; n < 150; ++n) {
+    const StepInfo sa = a.step(), sb = b.step();
+    ASSERT_EQ(sa.stress.contact.xy, sb.stress.contact.xy) << "same input, same threads";
+    if (n % 50 == 49) {
+      a.evaluate(), b.evaluate();  // springs constrained at the current positions
+      EXPECT_GT(checkContacts(a), 10);
+      const ContactCensus c = a.census();
+      sliding += c.contacts - c.sticking, sticking += c.sticking;
+      EXPECT_EQ(c.frictional, c.contacts) << "F0 = 0: friction in every contact";
+    }
+  }
+  EXPECT_GT(sticking, 0);
+  EXPECT_GT(a.strain(), 0.05);
+}
+
+TEST(Simulation, SeriesRowsHaveOneValuePerColumn) {
+  Params p = rateParams();
+  p.system.N = 100;
+  p.system.phi = 0.45;
+  p.physics.mu_s = 1;
+  p.run.strain = 0.02;
+  p.run.transient_strain = 0.01;
+  p.run.output_strain = 0.01;
+  const fs::path dir = fs::temp_directory_path() / "shearjam_series_columns";
+  fs::remove_all(dir);
+  runSimulation(p, dir.string());
+  std::ifstream in(dir / "series.csv");
+  std::string header, row;
+  std::getline(in, header);
+  int rows = 0;
+  auto fields = [](const std::string& s) { return std::count(s.begin(), s.end(), ',') + 1; };
+  while (std::getline(in, row)) {
+    EXPECT_EQ(fields(row), fields(header)) << row;
+    ++rows;
+  }
+  EXPECT_EQ(rows, 2);
+  EXPECT_NE(header.find("frictional_fraction"), std::string::npos);
 }

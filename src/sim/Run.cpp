@@ -132,15 +132,16 @@ RunSummary runSimulation(const Params& params, const std::string& dir) {
         const ContactCensus census = sim.census();
         const double N1 = t.xx - t.yy, N2 = t.yy - t.zz, P = -(t.xx + t.yy + t.zz) / 3;
         const double perParticle = 2.0 * net.contacts / sim.configuration().radius.extent(0);
-        series << fmt::format(
-                      "{:.8g},{:.8g},{:.8g},{:.8g},{:.8g},{:.8g},{:.8g},{:.6g},{:.6g},{:.6g},{:.6g},"
-                      "{:.6g},{:.6g},{:.4g},{:.6g},{:.6g},",
-                      sim.strain(), sim.time(), sim.rate(), etaR, N1, N2, P, net.Z, perParticle,
-                      census.frictionalFraction(), census.share(census.sticking),
-                      census.share(census.rollingCapped), interval.maxOverlap,
-                      interval.time / interval.steps,
-                      static_cast<double>(interval.cgIterations) / interval.steps, sim.kn())
-               << sym(s.hydro) << ',' << sym(s.repulsion) << ',' << sym(s.contact) << '\n';
+        series
+            << fmt::format(
+                   "{:.8g},{:.8g},{:.8g},{:.8g},{:.8g},{:.8g},{:.8g},{:.6g},{:.6g},{:.6g},{:.6g},"
+                   "{:.6g},{:.6g},{:.4g},{:.6g},{:.6g},",
+                   sim.strain(), sim.time(), sim.rate(), etaR, N1, N2, P, net.Z, perParticle,
+                   census.frictionalFraction(), census.share(census.sticking),
+                   census.share(census.rollingCapped), interval.maxOverlap,
+                   interval.time / interval.steps,
+                   static_cast<double>(interval.cgIterations) / interval.steps, sim.kn())
+            << sym(s.hydro) << ',' << sym(s.repulsion) << ',' << sym(s.contact) << '\n';
         series.flush();
         if (sim.strain() > transientEnd) {
           w.push_back(interval.strain), eta.push_back(etaR), n1.push_back(N1), n2.push_back(N2);

@@ -249,8 +249,9 @@ ContactNetwork Simulation::network(int threshold) {
 }
 
 ContactCensus Simulation::census() {
+  // States as of the last velocity evaluation: constraining them here would make the
+  // trajectory depend on how often it is observed.
   computePairGeometry(config_.box, config_.x, config_.radius, op_.list, geom_);
-  constrainContacts(forceModel_.contact, op_.list, geom_, contacts_);
   return contactCensus(op_.list, geom_, config_.radius, params_.physics.lub_cutoff,
                        contacts_.state);
 }

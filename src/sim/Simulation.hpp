@@ -65,7 +65,8 @@ class Simulation {
   const View2<double>& velocities() const { return W_; }
   /// Contact number of non-rattlers (threshold contacts) and the contact count.
   ContactNetwork network(int threshold);
-  /// Contact states (sticking, sliding, rolling-capped) at the current positions.
+  /// Contact states (sticking, sliding, rolling-capped) as of the last velocity evaluation;
+  /// interacting pairs at the current positions. Observing does not change the trajectory.
   ContactCensus census();
   /// η_r = σ_xy/(η0 γ̇) of a stress in the run's units (solvent included).
   double relativeViscosity(const Sym3& particleStress) const;
