@@ -44,7 +44,10 @@ CgResult conjugateGradient(const Operator& A, const Preconditioner& M, const Vie
   HostVector bnorm("CG::bnorm", ncol), rz("CG::rz", ncol);
   Kokkos::View<bool*, HostSpace> active("CG::active", ncol);
   auto bb = columnDots(b, b);
-  for (int c = 0; c < ncol; ++c) bnorm(c) = math::sqrt(bb(c));
+  for (int c = 0; c < ncol; ++c) {
+    bnorm(c) = math::sqrt(bb(c));
+    if (bnorm(c) == 0) Kokkos::deep_copy(Kokkos::subview(x, Kokkos::ALL(), c), 0.0);  // x = 0
+  }
 
   A.apply(x, Ap);
   Kokkos::parallel_for(

@@ -9,6 +9,7 @@ add_executable(shearjam_tests
   LubricationTest.cpp
   ResistanceOperatorTest.cpp
   ContactTest.cpp
+  StressControlTest.cpp
   SimulationTest.cpp
   StatisticsTest.cpp
 )

@@ -51,7 +51,7 @@ TEST(Simulation, SingleSphereFollowsTheShearWithEinsteinStress) {
   for (int q = 0; q < 6; ++q) EXPECT_EQ(W(q, 0), 0.0) << "U = U∞, Ω = Ω∞";
   // Only the rigid sphere's own stresslet (20/3)πη a³E∞: η_r = 1 + (5/2)φ exactly.
   const double phi = 4.0 / 3 * kPi * a * a * a / (L * L * L);
-  EXPECT_NEAR(sim.relativeViscosity(info.stress.total()), 1 + 2.5 * phi, 1e-14);
+  EXPECT_NEAR(sim.relativeViscosity(info.stress.total(), sim.rate()), 1 + 2.5 * phi, 1e-14);
   EXPECT_EQ(info.stress.repulsion.xy, 0.0);
   EXPECT_EQ(info.stress.contact.xy, 0.0);
   // It moves with u∞ = γ̇ y e_x.

@@ -32,29 +32,21 @@ std::string prepareOutput(const RunOptions& o, const Params& p) {
   return dir;
 }
 
-/// What the engine cannot do yet, refused before anything runs.
-void requireSupported(const Params& p, const std::string& input) {
-  if (p.shear.stressControlled())
-    throw InputError(
-        fmt::format("{}: shear.control = \"stress\" is not available yet (issue 5); "
-                    "use shear.control = \"rate\"",
-                    input));
-}
 }  // namespace
 
 int runCommand(const RunOptions& o) {
   const Params p = loadParams(o.input, o.overrides);
-  requireSupported(p, o.input);
   if (!o.restart.empty())
     throw InputError(
         fmt::format("--restart {}: restarts are not available yet (issue 6)", o.restart));
   const std::string dir = prepareOutput(o, p);
   const RunSummary r = runSimulation(p, dir);
   std::cout << fmt::format(
-                   "eta_r = {:.5g} +- {:.2g}  (Z = {:.3f}, N1 = {:.4g}, N2 = {:.4g}; "
-                   "averaged over strain {:.3g}; {} steps, {:.1f} s, {:.1f} CG iterations/step)\n",
-                   r.eta_r, r.eta_r_err, r.Z, r.N1, r.N2, r.strainAveraged, r.steps, r.wallSeconds,
-                   r.cgIterationsMean)
+                   "eta_r = {:.5g} +- {:.2g}{}  (shear rate {:.4g}, Z = {:.3f}, N1 = {:.4g}, "
+                   "N2 = {:.4g}; averaged over strain {:.3g}; {} steps, {:.1f} s, "
+                   "{:.1f} CG iterations/step)\n",
+                   r.eta_r, r.eta_r_err, r.jammed ? " (shear-jammed)" : "", r.shearRate, r.Z, r.N1,
+                   r.N2, r.strainAveraged, r.steps, r.wallSeconds, r.cgIterationsMean)
             << fmt::format("output: {}\n", fs::absolute(dir).string());
   return 0;
 }

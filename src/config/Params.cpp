@@ -135,6 +135,16 @@ const std::vector<KeySpec>& keySpecs() {
       numberKey(&P::shear, &P::Shear::rate, "shear", "rate", {0, 1e12, true, false},
                 "imposed shear rate [gammadot0]"),
 
+      numberKey(&P::shear, &P::Shear::jam_viscosity, "shear", "jam_viscosity", {1, 1e15},
+                "stress control: stop as shear-jammed when eta_r exceeds this over an interval"),
+
+      numberKey(&P::units, &P::Units::force_nN, "units", "force_nN", {0, 1e12},
+                "F0 in nN, to report sigma in Pa and gammadot in 1/s; 0 = not given"),
+      numberKey(&P::units, &P::Units::radius_um, "units", "radius_um", {0, 1e6},
+                "small radius a in micrometres; 0 = not given"),
+      numberKey(&P::units, &P::Units::viscosity_Pas, "units", "viscosity_Pas", {0, 1e9},
+                "solvent viscosity eta0 in Pa s; 0 = not given"),
+
       numberKey(&P::run, &P::Run::strain, "run", "strain", {0, 1e9, true, false}, "total strain"),
       numberKey(&P::run, &P::Run::transient_strain, "run", "transient_strain", {0, 1e9},
                 "strain excluded from averages"),

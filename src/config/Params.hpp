@@ -52,8 +52,25 @@ struct Params {
     double stress = 10.0;            ///< imposed σ_xy [σ0] (stress control)
     double rate = 1.0;               ///< imposed γ̇ [γ̇0] (rate control)
 
+    double jam_viscosity = 1e6;  ///< stress control: η_r beyond which a run is shear-jammed
+
     bool stressControlled() const { return control == "stress"; }
   } shear;
+
+  /// Physical scales, only to report σ in Pa and γ̇ in 1/s beside the reduced units.
+  struct Units {
+    double force_nN = 0;       ///< F0 [nN]
+    double radius_um = 0;      ///< a [µm]
+    double viscosity_Pas = 0;  ///< η0 [Pa s]
+
+    bool given() const { return force_nN > 0 && radius_um > 0 && viscosity_Pas > 0; }
+    /// σ0 = F0/(6π a²) [Pa]
+    double sigma0_Pa() const {
+      return force_nN * 1e-9 / (6 * 3.141592653589793 * radius_um * radius_um * 1e-12);
+    }
+    /// γ̇0 = F0/(6π η0 a²) = σ0/η0 [1/s]
+    double rate0_per_s() const { return sigma0_Pa() / viscosity_Pas; }
+  } units;
 
   struct Run {
     double strain = 5.0;             ///< total strain

@@ -38,16 +38,23 @@ double largestSpeed(const View2<double>& W) {
   return m;
 }
 
-/// b(:,0) += (F_R + F_C, T_C).
-void addPairForces(const PartForces& f, const View2<double>& b) {
+/// b(:,col) = (F_R + F_C, T_C), plus b(:,col) itself if `add`.
+void setPairForces(const PartForces& f, const View2<double>& b, int col, bool add) {
   Kokkos::parallel_for(
-      "Simulation::addPairForces", RangePolicy(0, static_cast<int>(f.extent(0))),
+      "Simulation::pairForcesRhs", RangePolicy(0, static_cast<int>(f.extent(0))),
       KOKKOS_LAMBDA(const int i) {
         for (int q = 0; q < 3; ++q) {
-          b(6 * i + q, 0) += f(i, q) + f(i, 3 + q);
-          b(6 * i + 3 + q, 0) += f(i, 6 + q);
+          b(6 * i + q, col) = (add ? b(6 * i + q, col) : 0.0) + f(i, q) + f(i, 3 + q);
+          b(6 * i + 3 + q, col) = (add ? b(6 * i + 3 + q, col) : 0.0) + f(i, 6 + q);
         }
       });
+}
+
+/// W(:,0) = rate · U(:,0) + U(:,1): the stress-controlled velocities (MODEL.md §Stress control).
+void combineColumns(const View2<double>& U, double rate, const View2<double>& W) {
+  Kokkos::parallel_for(
+      "Simulation::combine", RangePolicy(0, static_cast<int>(W.extent(0))),
+      KOKKOS_LAMBDA(const int k) { W(k, 0) = rate * U(k, 0) + U(k, 1); });
 }
 
 /// x = x0 advanced by dt with non-affine W and u∞ = γ̇ y e_x, wrapped into `after`.
@@ -72,16 +79,26 @@ Simulation::Simulation(const Params& p, Configuration c) : params_(p), config_(s
   strain_ = config_.strain;
   // Units (MODEL.md): F0 > 0: force F0, rate γ̇0 = F0/(6πη0a²), stress σ0 = F0/(6πa²).
   // F0 = 0: force 6πη0a²γ̇, the rate is the imposed one, stress η0γ̇ = γ̇/(6π).
-  rate_ = params_.shear.rate;
-  const double forceUnit = ph.F0 > 0 ? 1.0 : rate_;
-  stressUnit_ = (ph.F0 > 0 ? ph.F0 : rate_) / kSixPi;
+  // Under stress control γ̇ follows from the stress balance at every solve (MODEL.md §Stress
+  // control).
+  rateUnit_ = ph.F0 > 0 ? ph.F0 : params_.shear.rate;
+  rate_ = params_.shear.rate * (ph.F0 > 0 ? ph.F0 : 1.0);
+  const double forceUnit = rateUnit_;
+  stressUnit_ = rateUnit_ / kSixPi;
+  stressControl_ = params_.shear.stressControlled();
+  if (stressControl_) {
+    targetStress_ = params_.shear.stress * stressUnit_;
+    rate_ = targetStress_ * kSixPi;  // the solvent's rate; replaced by the first solve
+    jamRate_ = rate_ / params_.shear.jam_viscosity;
+  }
   forceModel_.F0 = ph.F0;
   forceModel_.debyeLength = ph.debye_length;
   forceModel_.derjaguin = ph.repulsion_scaling == "derjaguin";
   forceModel_.xiMax = ph.lub_cutoff;
   // k_n "auto": start where the typical force (the larger of F0 and the shear force scale)
   // overlaps by the target, then adapt per output interval (adaptStiffness).
-  const double forceScale = ph.F0 > 0 ? std::max(ph.F0, 10 * rate_) : 10 * rate_;
+  const double forceScale = stressControl_ ? ph.F0 * std::max(1.0, params_.shear.stress)
+                                           : (ph.F0 > 0 ? std::max(ph.F0, 10 * rate_) : 10 * rate_);
   setStiffness(ph.knAuto() ? forceScale / ph.overlap_target : ph.kn * forceUnit);
   forceModel_.contact.muS = ph.mu_s;
   forceModel_.contact.muR = ph.mu_r;
@@ -90,7 +107,8 @@ Simulation::Simulation(const Params& p, Configuration c) : params_(p), config_(s
   op_.sixPiEta = 1.0;
   forces_ = PartForces("Simulation::forces", N);
   W_ = View2<double>("Simulation::W", 6 * N, 1);
-  rhs_ = View2<double>("Simulation::rhs", 6 * N, 1);
+  rhs_ = View2<double>("Simulation::rhs", 6 * N, stressControl_ ? 2 : 1);
+  if (stressControl_) parts_ = View2<double>("Simulation::parts", 6 * N, 2);
   x0_ = Positions("Simulation::x0", N);
   const double aMax = largestRadius(config_.radius);
   cutoffMax_ = 2 * aMax * (1 + 0.5 * ph.lub_cutoff) + params_.neighbor.skin;
@@ -131,25 +149,33 @@ StepInfo Simulation::solve() {
   op_.update(geom_, ph.lub_cutoff, ph.lub_regularization);
   constrainContacts(forceModel_.contact, op_.list, geom_, contacts_);
   computePairForces(forceModel_, config_.radius, op_.list, geom_, contacts_, forces_);
-  // b = R_FE:E∞ + F_R + F_C
-  op_.affineForcing(geom_, rate_, rhs_, 0);
-  addPairForces(forces_, rhs_);
   const int bad = precond_.update(op_);
   if (bad > 0)
     throw SimulationError(
         fmt::format("strain {:.6f}: {} diagonal resistance blocks are not "
                     "positive definite",
                     strain_, bad));
-  const CgResult cg = conjugateGradient(op_, precond_, rhs_, W_, params_.solver.tolerance,
-                                        static_cast<int>(params_.solver.max_iterations), cgWork_);
-  if (!cg.converged)
-    throw SimulationError(fmt::format(
-        "strain {:.6f}, step {}: PCG did not reach solver.tolerance = {:g} in "
-        "solver.max_iterations = {} (relative residual {:.3e})",
-        strain_, steps_, params_.solver.tolerance, params_.solver.max_iterations, cg.residual));
   StepInfo info;
-  info.cgIterations = cg.iterations;
-  info.cgResidual = cg.residual;
+  if (!stressControl_) {
+    // b = R_FE:E∞ + F_R + F_C
+    op_.affineForcing(geom_, rate_, rhs_, 0);
+    setPairForces(forces_, rhs_, 0, true);
+    info.cgIterations = solveVelocities(W_, info.cgResidual);
+  } else {
+    // Column A: unit-rate forcing; column B: F_R + F_C at rest. σ_xy is linear in γ̇:
+    // σ = γ̇ (σ_A + η0) + σ_B, so γ̇ = (σ − σ_B)/(σ_A + η0) holds the imposed stress exactly.
+    op_.affineForcing(geom_, 1.0, rhs_, 0);
+    setPairForces(forces_, rhs_, 1, false);
+    info.cgIterations = solveVelocities(parts_, info.cgResidual);
+    const StressParts a = computeStress(stressSum(parts_, 0, 1.0, false));
+    const StressParts b = computeStress(stressSum(parts_, 1, 0.0, true));
+    const double V = config_.box.volume();
+    const double sigmaA = a.part[kHydro].xy / V + 1 / kSixPi;
+    const double sigmaB = (b.part[kHydro].xy + b.part[kRepulsion].xy + b.part[kContact].xy) / V;
+    rate_ = (targetStress_ - sigmaB) / sigmaA;
+    info.rateIndependentStress = sigmaB / stressUnit_;
+    combineColumns(parts_, rate_, W_);
+  }
   const double worst = largestOverlap(geom_, op_.list.pairs);
   info.maxOverlap = worst;
   if (worst > params_.run.overlap_abort)
@@ -157,6 +183,25 @@ StepInfo Simulation::solve() {
         "strain {:.6f}, step {}: overlap {:.4f} a exceeds run.overlap_abort = {:g} (k_n = {:.4g}); "
         "raise physics.kn or lower integrator.disp_max",
         strain_, steps_, worst, params_.run.overlap_abort, forceModel_.contact.kn));
+  info.rate = rate_;
+  info.stress = report(computeStress(stressSum(W_, 0, rate_, true)));
+  return info;
+}
+
+int Simulation::solveVelocities(const View2<double>& x, double& residual) {
+  const CgResult cg = conjugateGradient(op_, precond_, rhs_, x, params_.solver.tolerance,
+                                        static_cast<int>(params_.solver.max_iterations), cgWork_);
+  if (!cg.converged)
+    throw SimulationError(fmt::format(
+        "strain {:.6f}, step {}: PCG did not reach solver.tolerance = {:g} in "
+        "solver.max_iterations = {} (relative residual {:.3e})",
+        strain_, steps_, params_.solver.tolerance, params_.solver.max_iterations, cg.residual));
+  residual = cg.residual;
+  return cg.iterations;
+}
+
+StressSum Simulation::stressSum(const View2<double>& W, int column, double rate,
+                                bool nonHydro) const {
   StressSum sum;
   sum.radius = config_.radius;
   sum.list = op_.list;
@@ -164,11 +209,12 @@ StepInfo Simulation::solve() {
   sum.lub = op_.pairs;
   sum.forces = forceModel_;
   sum.contacts = contacts_;
-  sum.W = W_;
-  sum.rate = rate_;
+  sum.W = W;
+  sum.column = column;
+  sum.rate = rate;
   sum.sixPiEta = op_.sixPiEta;
-  info.stress = report(computeStress(sum));
-  return info;
+  sum.nonHydro = nonHydro;
+  return sum;
 }
 
 StressReport Simulation::report(const StressParts& s) const {
@@ -176,9 +222,14 @@ StressReport Simulation::report(const StressParts& s) const {
   return {s.part[kHydro] * scale, s.part[kRepulsion] * scale, s.part[kContact] * scale};
 }
 
-double Simulation::relativeViscosity(const Sym3& particleStress) const {
-  // σ_xy/(η0γ̇) = 1 (solvent) + σ_p,xy·unit/(η0γ̇), η0 = 1/(6π).
-  return 1 + particleStress.xy * stressUnit_ * kSixPi / rate_;
+double Simulation::relativeViscosity(const Sym3& particleStress, double meanRate) const {
+  // σ_xy/(η0⟨γ̇⟩) = 1 (solvent) + σ_p,xy·unit/(η0⟨γ̇⟩), η0 = 1/(6π); under stress control the
+  // numerator is the imposed σ at every step, so this is the paper's σ/(η0⟨γ̇⟩).
+  return 1 + particleStress.xy * stressUnit_ * kSixPi / meanRate;
+}
+
+double Simulation::shearStress(const Sym3& particleStress, double rate) const {
+  return particleStress.xy + rate / kSixPi / stressUnit_;
 }
 
 StepInfo Simulation::evaluate() {
@@ -198,15 +249,13 @@ double Simulation::stepSize(const View2<double>& W, double& wMax) const {
   wMax = largestSpeed(W);
   // Largest non-affine displacement, contact slip (when friction acts) and strain per step
   // ≤ disp_max (MODEL.md §Time stepping).
-  const double dMax = params_.integrator.disp_max;
-  double dt = dMax / rate_;
-  if (wMax > 0) dt = std::min(dt, dMax / wMax);
-  if (forceModel_.contact.frictional()) {
-    const double slip =
-        largestContactSlip(op_.list, geom_, config_.radius, W, rate_, contacts_.state);
-    if (slip > 0) dt = std::min(dt, dMax / slip);
-  }
-  return dt;
+  // Under stress control γ̇ may approach zero (or turn negative) in a jammed state: the step is
+  // then bounded by the rate of a suspension at the jamming viscosity (jamRate_).
+  double speed = std::max({std::fabs(rate_), wMax, jamRate_});
+  if (forceModel_.contact.frictional())
+    speed = std::max(
+        speed, largestContactSlip(op_.list, geom_, config_.radius, W, rate_, contacts_.state));
+  return params_.integrator.disp_max / (speed > 0 ? speed : rateUnit_);
 }
 
 StepInfo Simulation::step() {
@@ -234,10 +283,11 @@ StepInfo Simulation::step() {
     wMax = largestSpeed(W_);
   }
   advance(W_, dt, from);
+  stiffenIfOverlapping(info.maxOverlap);
   info.dt = dt;
   time_ += dt;
   strain_ += rate_ * dt;
-  strainSinceBuild_ += rate_ * dt;
+  strainSinceBuild_ += std::fabs(rate_) * dt;
   driftSinceBuild_ += wMax * dt;
   ++steps_;
   return info;
@@ -256,14 +306,19 @@ ContactCensus Simulation::census() {
                        contacts_.state);
 }
 
+void Simulation::stiffenIfOverlapping(double overlap) {
+  // k_n "auto", every step: beyond the target, stiffen by the excess but at most 2% per step,
+  // so an overlap that cannot shrink at once (a jammed network) does not blow k_n up.
+  const double ratio = overlap / params_.physics.overlap_target;
+  if (params_.physics.knAuto() && ratio > 1)
+    setStiffness(forceModel_.contact.kn * std::min(ratio, 1.02));
+}
+
 void Simulation::adaptStiffness(double maxOverlapSeen) {
   if (!params_.physics.knAuto() || !(maxOverlapSeen > 0)) return;
-  const double ratio = maxOverlapSeen / params_.physics.overlap_target;
-  const double kn = forceModel_.contact.kn;
-  if (ratio > 1)
-    setStiffness(kn * std::min(ratio, 2.0));  // too soft: stiffen at once
-  else if (ratio < 0.5)
-    setStiffness(kn * 0.9);  // much too stiff: relax slowly (stiff springs cost small steps)
+  // Much too stiff over a whole interval: relax slowly (stiff springs cost small steps).
+  if (maxOverlapSeen < 0.5 * params_.physics.overlap_target)
+    setStiffness(forceModel_.contact.kn * 0.9);
 }
 
 }  // namespace shearjam

@@ -34,6 +34,8 @@ struct StressReport {
 
 struct StepInfo {
   double dt = 0;
+  double rate = 0;  ///< γ̇ of the step (internal units; rate()/rateUnit() in the run's)
+  double rateIndependentStress = 0;  ///< stress control: σ_B,xy of F_R + F_C alone [run's unit]
   int cgIterations = 0;
   double cgResidual = 0;
   double maxOverlap = 0;  ///< largest overlap [a] (negative: smallest gap)
@@ -68,9 +70,17 @@ class Simulation {
   /// Contact states (sticking, sliding, rolling-capped) as of the last velocity evaluation;
   /// interacting pairs at the current positions. Observing does not change the trajectory.
   ContactCensus census();
-  /// η_r = σ_xy/(η0 γ̇) of a stress in the run's units (solvent included).
-  double relativeViscosity(const Sym3& particleStress) const;
-  /// Adjusts k_n ("auto"): called once per output interval with the largest overlap seen.
+  /// η_r = σ_xy/(η0 ⟨γ̇⟩) of a particle stress [run's units] over a mean rate [internal].
+  double relativeViscosity(const Sym3& particleStress, double meanRate) const;
+  /// σ_xy with the solvent's η0γ̇ [run's stress unit].
+  double shearStress(const Sym3& particleStress, double rate) const;
+  /// The internal rate of one unit of the reported rate (γ̇0, or the imposed γ̇ for F0 = 0).
+  double rateUnit() const { return rateUnit_; }
+  bool stressControlled() const { return stressControl_; }
+  /// Stress control: the rate below which a run counts as shear-jammed [internal].
+  double jamRate() const { return jamRate_; }
+  /// Relaxes k_n ("auto") when the largest overlap of an output interval stayed below half the
+  /// target; stiffening happens every step (stiffenIfOverlapping).
   void adaptStiffness(double maxOverlapSeen);
   /// Converts an internal stress sum (not divided by V) to the run's stress unit.
   StressReport report(const StressParts& sums) const;
@@ -78,15 +88,23 @@ class Simulation {
  private:
   void refreshNeighbors();
   void setStiffness(double kn);
+  void stiffenIfOverlapping(double overlap);
   StepInfo solve();
+  /// PCG on rhs_ into x (warm start from x); throws when it does not converge.
+  int solveVelocities(const View2<double>& x, double& residual);
+  StressSum stressSum(const View2<double>& W, int column, double rate, bool nonHydro) const;
   double stepSize(const View2<double>& W, double& wMax) const;
   /// Positions from x0_ and springs from `from`, advanced by W over dt.
   void advance(const View2<double>& W, double dt, const ContactStates& from);
 
   Params params_;
   Configuration config_;
-  double rate_ = 1;        ///< γ̇ in internal units
-  double stressUnit_ = 1;  ///< internal stress per unit of the reported stress
+  double rate_ = 1;      ///< γ̇ in internal units
+  double rateUnit_ = 1;  ///< internal rate per reported unit
+  bool stressControl_ = false;
+  double targetStress_ = 0;  ///< imposed σ_xy, internal units
+  double jamRate_ = 0;       ///< stress control: σ/(η0 η_jam), internal
+  double stressUnit_ = 1;    ///< internal stress per unit of the reported stress
   double strain_ = 0, time_ = 0;
   long steps_ = 0;
   double driftSinceBuild_ = 0, strainSinceBuild_ = 0, cutoffMax_ = 0;
@@ -100,6 +118,7 @@ class Simulation {
   ContactHistory contacts_;
   ContactStates contactsStart_;  ///< springs at the start of a midpoint step
   View2<double> W_, rhs_;
+  View2<double> parts_;  ///< stress control: velocities of columns A (unit rate) and B
   Positions x0_;
 };
 

@@ -1,0 +1,123 @@
+// Imposed shear stress: exact stress balance per step, agreement with rate control, relaxation of
+// the rate-independent part, shear-jamming bookkeeping.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "sim/Run.hpp"
+#include "sim/Simulation.hpp"
+
+using namespace shearjam;
+namespace fs = std::filesystem;
+
+namespace {
+Params stressParams(int N, double phi, double sigma) {
+  Params p;
+  p.system.N = N;
+  p.system.phi = phi;
+  p.shear.control = "stress";
+  p.shear.stress = sigma;
+  p.physics.F0 = 1;
+  return p;
+}
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+/// A number field of summary.json.
+double jsonNumber(const std::string& text, const std::string& key) {
+  const auto at = text.find("\"" + key + "\": ");
+  EXPECT_NE(at, std::string::npos) << key;
+  return std::stod(text.substr(at + key.size() + 4));
+}
+}  // namespace
+
+TEST(StressControl, EveryStepHoldsTheImposedStress) {
+  // Frictional with repulsion, both integrators: σ_xy (solvent + particles) = σ after combining.
+  for (const char* method : {"euler", "midpoint"}) {
+    Params p = stressParams(100, 0.45, 10);
+    p.physics.mu_s = 1;
+    p.physics.mu_r = 0.5;
+    p.integrator.method = method;
+    Simulation sim(p, generatePacking(p.system));
+    for (int n = 0; n < 60; ++n) {
+      const StepInfo s = sim.step();
+      ASSERT_GT(s.rate, 0) << "flowing forward at σ = 10";
+      ASSERT_NEAR(sim.shearStress(s.stress.total(), s.rate), 10.0, 1e-9) << method << n;
+    }
+    EXPECT_GT(sim.strain(), 0);
+  }
+}
+
+TEST(StressControl, RateIndependentPartAloneRelaxesToZeroShearStress) {
+  // σ = 0: only repulsion drives the particles (and the box, which may shear back). As the
+  // packing relaxes, the repulsive shear stress σ_B,xy (and with it γ̇ = −σ_B/σ_A) decays.
+  Params p = stressParams(50, 0.4, 0);
+  p.physics.mu_s = 0;
+  p.physics.debye_length = 0.05;
+  Simulation sim(p, generatePacking(p.system));
+  const StepInfo first = sim.evaluate();
+  ASSERT_GT(std::fabs(first.rateIndependentStress), 1e-4) << "a random packing is not relaxed";
+  // Exponential repulsion relaxes ever more slowly (the gaps open): after 6000 steps σ_B has
+  // fallen by more than two orders of magnitude over the whole last 1000 steps.
+  double lateStress = 0;
+  for (int n = 0; n < 6000; ++n) {
+    const StepInfo s = sim.step();
+    ASSERT_NEAR(sim.shearStress(s.stress.total(), s.rate), 0.0, 1e-12);
+    if (n >= 5000) lateStress = std::max(lateStress, std::fabs(s.rateIndependentStress));
+  }
+  EXPECT_LT(lateStress, 1e-2 * std::fabs(first.rateIndependentStress));
+}
+
+TEST(StressControl, ReproducesTheRateOfARateControlledRun) {
+  // Frictionless with repulsion: run at γ̇ = γ̇0, measure σ; impose that σ, measure ⟨γ̇⟩.
+  const fs::path base = fs::temp_directory_path() / "shearjam_stress_vs_rate";
+  fs::remove_all(base);
+  Params p = stressParams(80, 0.35, 1);
+  p.physics.mu_s = 0;
+  p.run.strain = 1.5;
+  p.run.transient_strain = 0.3;
+  p.run.output_strain = 0.02;
+  p.integrator.disp_max = 2e-3;
+  Params rate = p;
+  rate.shear.control = "rate";
+  rate.shear.rate = 1;
+  runSimulation(rate, (base / "rate").string());
+  const std::string r = slurp(base / "rate" / "summary.json");
+  const double sigma = jsonNumber(r, "shear_stress");
+  const double relSigma = jsonNumber(r, "eta_r_err") / jsonNumber(r, "eta_r");
+  EXPECT_NEAR(jsonNumber(r, "shear_rate"), 1.0, 1e-12);
+  p.shear.stress = sigma;
+  runSimulation(p, (base / "stress").string());
+  const std::string s = slurp(base / "stress" / "summary.json");
+  const double gamma = jsonNumber(s, "shear_rate");
+  const double relRate = jsonNumber(s, "shear_rate_err") / gamma;
+  // Within three combined standard errors of both runs.
+  EXPECT_NEAR(gamma, 1.0, 3 * std::hypot(relSigma, relRate)) << "sigma = " << sigma;
+  EXPECT_GT(relRate, 0);
+  EXPECT_NEAR(jsonNumber(s, "shear_stress"), sigma, 1e-9 * sigma);
+}
+
+TEST(StressControl, StopsAsShearJammedBeyondTheJammingViscosity) {
+  // With η_jam = 1.5 any suspension at φ = 0.45 counts as jammed: the run ends after one
+  // interval, by time, and says so.
+  const fs::path dir = fs::temp_directory_path() / "shearjam_jammed";
+  fs::remove_all(dir);
+  Params p = stressParams(80, 0.45, 1);
+  p.shear.jam_viscosity = 1.5;
+  p.run.strain = 1;
+  p.run.transient_strain = 0;
+  p.run.output_strain = 0.05;
+  const RunSummary r = runSimulation(p, dir.string());
+  EXPECT_TRUE(r.jammed);
+  EXPECT_LT(r.eta_r, 1e9);
+  EXPECT_GT(r.eta_r, 1.5);
+  EXPECT_LT(r.strainAveraged, 0.05);
+  EXPECT_NE(slurp(dir / "summary.json").find("\"jammed\": true"), std::string::npos);
+}
