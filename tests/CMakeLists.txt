@@ -10,6 +10,7 @@ add_executable(shearjam_tests
   ResistanceOperatorTest.cpp
   ContactTest.cpp
   StressControlTest.cpp
+  FlowCurveTest.cpp
   SimulationTest.cpp
   StatisticsTest.cpp
 )

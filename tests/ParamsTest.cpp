@@ -7,6 +7,7 @@
 #include <fstream>
 #include <memory>
 
+#include "Shell.hpp"
 #include "config/Params.hpp"
 
 using namespace shearjam;
@@ -168,21 +169,8 @@ TEST(Params, ShippedInputsAreValid) {
 }
 
 // --- the command-line contract: exit status and one-line errors ---------------------------------
-namespace {
-struct Outcome {
-  int status;
-  std::string output;
-};
-Outcome shell(const std::string& args) {
-  const std::string cmd = std::string(SHEARJAM_BINARY) + " " + args + " 2>&1";
-  std::unique_ptr<FILE, int (*)(FILE*)> pipe(popen(cmd.c_str(), "r"), pclose);
-  std::string out;
-  std::array<char, 256> buf{};
-  while (fgets(buf.data(), buf.size(), pipe.get())) out += buf.data();
-  const int raw = pclose(pipe.release());
-  return {WEXITSTATUS(raw), out};
-}
-}  // namespace
+using test::Outcome;
+using test::shell;
 
 TEST(Cli, VersionNamesKokkosAndSpaces) {
   const Outcome r = shell("--version");
@@ -201,8 +189,7 @@ TEST(Cli, HelpListsCommandsAndKeys) {
 }
 
 TEST(Cli, BadInputExitsNonZeroWithOneLine) {
-  const auto dir = std::filesystem::temp_directory_path() / "shearjam_cli_test";
-  std::filesystem::create_directories(dir);
+  const auto dir = test::scratchDir("cli_test");
   const auto input = dir / "bad.toml";
   std::ofstream(input) << "[system]\nphi = 2\n";
   const Outcome r = shell("run " + input.string() + " --out " + (dir / "out").string());

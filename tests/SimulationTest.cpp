@@ -7,12 +7,14 @@
 #include <fstream>
 #include <sstream>
 
+#include "Shell.hpp"
 #include "TestSystems.hpp"
 #include "sim/Run.hpp"
 #include "sim/Simulation.hpp"
 
 using namespace shearjam;
 namespace fs = std::filesystem;
+using test::slurp;
 
 namespace {
 constexpr double kPi = 3.14159265358979323846;
@@ -34,12 +36,6 @@ Configuration single(double a, const Vec3& r, double L) {
   Kokkos::deep_copy(c.x, hx);
   Kokkos::deep_copy(c.radius, a);
   return c;
-}
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
 }
 }  // namespace
 
@@ -108,8 +104,7 @@ TEST(Simulation, SameSeedSameThreadsSameSummary) {
   p.run.strain = 0.06;
   p.run.transient_strain = 0.02;
   p.run.output_strain = 0.01;
-  const fs::path base = fs::temp_directory_path() / "shearjam_determinism";
-  fs::remove_all(base);
+  const fs::path base = test::scratchDir("determinism");
   runSimulation(p, (base / "a").string());
   runSimulation(p, (base / "b").string());
   auto strip = [](std::string s) {  // wall time differs, of course
@@ -140,7 +135,7 @@ TEST(Configuration, LfDemTextRoundTripMapsGradientAxis) {
   Configuration c = randomPacking(60, 0.3, 4);
   c.box = Box{c.box.Lx, c.box.Ly * 1.0, c.box.Lz, 0};
   c.box.shear(0.37);
-  const std::string path = (fs::temp_directory_path() / "shearjam_conf.dat").string();
+  const std::string path = (test::scratchDir("conf") / "conf.dat").string();
   writeLfDemConfiguration(path, c);
   std::ifstream in(path);
   std::string header, values;
@@ -222,8 +217,7 @@ TEST(Simulation, SeriesRowsHaveOneValuePerColumn) {
   p.run.strain = 0.02;
   p.run.transient_strain = 0.01;
   p.run.output_strain = 0.01;
-  const fs::path dir = fs::temp_directory_path() / "shearjam_series_columns";
-  fs::remove_all(dir);
+  const fs::path dir = test::scratchDir("series_columns");
   runSimulation(p, dir.string());
   std::ifstream in(dir / "series.csv");
   std::string header, row;

@@ -8,11 +8,13 @@
 #include <fstream>
 #include <sstream>
 
+#include "Shell.hpp"
 #include "sim/Run.hpp"
 #include "sim/Simulation.hpp"
 
 using namespace shearjam;
 namespace fs = std::filesystem;
+using test::slurp;
 
 namespace {
 Params stressParams(int N, double phi, double sigma) {
@@ -23,12 +25,6 @@ Params stressParams(int N, double phi, double sigma) {
   p.shear.stress = sigma;
   p.physics.F0 = 1;
   return p;
-}
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
 }
 /// A number field of summary.json.
 double jsonNumber(const std::string& text, const std::string& key) {
@@ -77,8 +73,7 @@ TEST(StressControl, RateIndependentPartAloneRelaxesToZeroShearStress) {
 
 TEST(StressControl, ReproducesTheRateOfARateControlledRun) {
   // Frictionless with repulsion: run at γ̇ = γ̇0, measure σ; impose that σ, measure ⟨γ̇⟩.
-  const fs::path base = fs::temp_directory_path() / "shearjam_stress_vs_rate";
-  fs::remove_all(base);
+  const fs::path base = test::scratchDir("stress_vs_rate");
   Params p = stressParams(80, 0.35, 1);
   p.physics.mu_s = 0;
   p.run.strain = 1.5;
@@ -107,8 +102,7 @@ TEST(StressControl, ReproducesTheRateOfARateControlledRun) {
 TEST(StressControl, StopsAsShearJammedBeyondTheJammingViscosity) {
   // With η_jam = 1.5 any suspension at φ = 0.45 counts as jammed: the run ends after one
   // interval, by time, and says so.
-  const fs::path dir = fs::temp_directory_path() / "shearjam_jammed";
-  fs::remove_all(dir);
+  const fs::path dir = test::scratchDir("jammed");
   Params p = stressParams(80, 0.45, 1);
   p.shear.jam_viscosity = 1.5;
   p.run.strain = 1;

@@ -2,12 +2,14 @@
 
 #include <fmt/format.h>
 
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
 
 #include "config/Params.hpp"
 #include "sim/Configuration.hpp"
+#include "sim/FlowCurve.hpp"
 #include "sim/Run.hpp"
 
 namespace shearjam {
@@ -48,6 +50,30 @@ int runCommand(const RunOptions& o) {
                    r.eta_r, r.eta_r_err, r.jammed ? " (shear-jammed)" : "", r.shearRate, r.Z, r.N1,
                    r.N2, r.strainAveraged, r.steps, r.wallSeconds, r.cgIterationsMean)
             << fmt::format("output: {}\n", fs::absolute(dir).string());
+  return 0;
+}
+
+int flowCurveCommand(const RunOptions& o, const std::vector<double>& stresses) {
+  const Params p = loadParams(o.input, o.overrides);
+  for (double s : stresses)
+    if (!(s > 0))
+      throw InputError(
+          fmt::format("flowcurve --stress {}: stresses must be > 0 (sigma/sigma0)", s));
+  const std::string dir = o.out.empty() ? defaultOutputDir(o.input) : o.out;
+  fs::create_directories(dir);
+  std::ofstream(fs::path(dir) / "input.toml") << toToml(p);
+  const std::string csv = runFlowCurve(p, stresses, dir, o.force);
+  std::ifstream in(csv);
+  std::cout << in.rdbuf();
+  // The plot: Debian's python3-matplotlib (not fatal when missing: the table is the result).
+  const char* env = std::getenv("SHEARJAM_ANALYSIS_DIR");
+  const std::string script =
+      (fs::path(env ? env : SHEARJAM_ANALYSIS_DIR) / "plot_flowcurve.py").string();
+  const std::string python = fs::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
+  const std::string command = fmt::format("{} '{}' '{}'", python, script, csv);
+  if (std::system(command.c_str()) != 0)
+    std::cerr << fmt::format("warning: the plot failed; run it yourself: {}\n", command);
+  std::cout << fmt::format("output: {}\n", fs::absolute(dir).string());
   return 0;
 }
 

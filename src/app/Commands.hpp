@@ -16,6 +16,8 @@ struct RunOptions {
 
 int runCommand(const RunOptions& options);
 int initCommand(const RunOptions& options);
+/// Runs INPUT at each imposed stress into DIR/stress=<σ>/, writes DIR/flowcurve.csv and plots it.
+int flowCurveCommand(const RunOptions& options, const std::vector<double>& stresses);
 int sweepCommand(const std::string& sweepFile, const std::string& out);
 
 /// The output directory for an input when --out is not given: runs/<stem of INPUT>.

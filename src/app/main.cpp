@@ -52,6 +52,22 @@ int main(int argc, char* argv[]) {
   init->add_option("--set", initOpts.overrides, "override an input key: section.key=value")
       ->take_all();
 
+  shearjam::RunOptions flowOpts;
+  std::vector<double> stresses;
+  auto* flow = app.add_subcommand("flowcurve",
+                                  "stress-controlled runs at several sigma/sigma0 (one per "
+                                  "directory), flowcurve.csv and flowcurve.png");
+  flow->add_option("input", flowOpts.input, "input file (TOML, shear.control = \"stress\")")
+      ->required()
+      ->check(CLI::ExistingFile);
+  flow->add_option("--stress", stresses, "imposed stresses sigma/sigma0, e.g. --stress 0.1 1 10")
+      ->required()
+      ->expected(1, 1000);
+  flow->add_option("--out", flowOpts.out, "output directory (default runs/<input name>)");
+  flow->add_option("--set", flowOpts.overrides, "override an input key: section.key=value")
+      ->take_all();
+  flow->add_flag("--force", flowOpts.force, "rerun points that already finished");
+
   std::string sweepFile, sweepOut;
   auto* sweep = app.add_subcommand("sweep",
                                    "many runs from one sweep file; under mpirun, "
@@ -67,6 +83,7 @@ int main(int argc, char* argv[]) {
   try {
     if (*run) return shearjam::runCommand(runOpts);
     if (*init) return shearjam::initCommand(initOpts);
+    if (*flow) return shearjam::flowCurveCommand(flowOpts, stresses);
     if (*sweep) return shearjam::sweepCommand(sweepFile, sweepOut);
   } catch (const shearjam::InputError& e) {
     std::cerr << "error: " << e.what() << '\n';

@@ -110,7 +110,7 @@ std::string summaryJson(const Params& params, Simulation& sim, const Samples& s,
   t += fmt::format("  \"eta_r_block_size\": {},\n  \"eta_r_err_converged\": {},\n", mErr.blockSize,
                    mErr.plateau ? "true" : "false");
   field("shear_rate", r.shearRate);
-  field("shear_rate_err", mRate.error / sim.rateUnit());
+  field("shear_rate_err", r.shearRateErr);
   field("shear_stress", sigma);
   field("N1", mN1.mean), field("N1_err", mN1.error), field("N2", mN2.mean);
   field("N2_err", mN2.error), field("pressure", mP.mean), field("pressure_err", mP.error);
@@ -212,7 +212,6 @@ RunSummary runSimulation(const Params& params, const std::string& dir) {
         samples.sticking.push_back(census.share(census.sticking));
         samples.rolling.push_back(census.share(census.rollingCapped));
       }
-      sim.adaptStiffness(interval.maxOverlap);
       progress.update(sim.strain() - (endStrain - params.run.strain), etaR, elapsed());
       interval = Interval{};
       if (byStrain) nextOutput += params.run.output_strain;
@@ -235,6 +234,7 @@ RunSummary runSimulation(const Params& params, const std::string& dir) {
   r.jammed = jammed;
   const MeanError mEta = blockAverage(samples.eta, samples.time);
   const MeanError mRate = blockAverage(samples.rate, samples.time);
+  r.shearRateErr = mRate.error / sim.rateUnit();
   r.eta_r_err = sim.stressControlled() ? std::fabs(r.eta_r) * mRate.error / std::fabs(mRate.mean)
                                        : mEta.error;
   r.N1 = blockAverage(samples.n1, samples.time).mean;

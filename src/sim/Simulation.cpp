@@ -76,7 +76,7 @@ void advancePositions(const Box& after, const Positions& x0, const View2<double>
 Simulation::Simulation(const Params& p, Configuration c) : params_(p), config_(std::move(c)) {
   const auto& ph = params_.physics;
   const int N = static_cast<int>(config_.radius.extent(0));
-  strain_ = config_.strain;
+  strain_ = strainAtAdaptation_ = config_.strain;
   // Units (MODEL.md): F0 > 0: force F0, rate γ̇0 = F0/(6πη0a²), stress σ0 = F0/(6πa²).
   // F0 = 0: force 6πη0a²γ̇, the rate is the imposed one, stress η0γ̇ = γ̇/(6π).
   // Under stress control γ̇ follows from the stress balance at every solve (MODEL.md §Stress
@@ -96,7 +96,7 @@ Simulation::Simulation(const Params& p, Configuration c) : params_(p), config_(s
   forceModel_.derjaguin = ph.repulsion_scaling == "derjaguin";
   forceModel_.xiMax = ph.lub_cutoff;
   // k_n "auto": start where the typical force (the larger of F0 and the shear force scale)
-  // overlaps by the target, then adapt per output interval (adaptStiffness).
+  // overlaps by the target, then adapt (adaptStiffness).
   const double forceScale = stressControl_ ? ph.F0 * std::max(1.0, params_.shear.stress)
                                            : (ph.F0 > 0 ? std::max(ph.F0, 10 * rate_) : 10 * rate_);
   setStiffness(ph.knAuto() ? forceScale / ph.overlap_target : ph.kn * forceUnit);
@@ -283,10 +283,10 @@ StepInfo Simulation::step() {
     wMax = largestSpeed(W_);
   }
   advance(W_, dt, from);
-  stiffenIfOverlapping(info.maxOverlap);
   info.dt = dt;
   time_ += dt;
   strain_ += rate_ * dt;
+  adaptStiffness(info.maxOverlap);
   strainSinceBuild_ += std::fabs(rate_) * dt;
   driftSinceBuild_ += wMax * dt;
   ++steps_;
@@ -306,19 +306,22 @@ ContactCensus Simulation::census() {
                        contacts_.state);
 }
 
-void Simulation::stiffenIfOverlapping(double overlap) {
-  // k_n "auto", every step: beyond the target, stiffen by the excess but at most 2% per step,
-  // so an overlap that cannot shrink at once (a jammed network) does not blow k_n up.
-  const double ratio = overlap / params_.physics.overlap_target;
-  if (params_.physics.knAuto() && ratio > 1)
-    setStiffness(forceModel_.contact.kn * std::min(ratio, 1.02));
-}
-
-void Simulation::adaptStiffness(double maxOverlapSeen) {
-  if (!params_.physics.knAuto() || !(maxOverlapSeen > 0)) return;
-  // Much too stiff over a whole interval: relax slowly (stiff springs cost small steps).
-  if (maxOverlapSeen < 0.5 * params_.physics.overlap_target)
+void Simulation::adaptStiffness(double overlap) {
+  // k_n "auto", every tenth of an output interval, from the largest overlap of that window:
+  // above the target stiffen by the excess (at most ×2; in a flowing suspension the forces do
+  // not depend on k_n, so overlap ∝ 1/k_n); below half the target soften by 10% (slowly: a
+  // network still building up would otherwise be softened into deep overlaps); no contacts, no
+  // change.
+  if (!params_.physics.knAuto()) return;
+  overlapInWindow_ = std::max(overlapInWindow_, overlap);
+  if (std::fabs(strain_ - strainAtAdaptation_) < 0.1 * params_.run.output_strain) return;
+  const double ratio = overlapInWindow_ / params_.physics.overlap_target;
+  if (ratio > 1)
+    setStiffness(forceModel_.contact.kn * std::min(ratio, 2.0));
+  else if (ratio > 0 && ratio < 0.5)
     setStiffness(forceModel_.contact.kn * 0.9);
+  strainAtAdaptation_ = strain_;
+  overlapInWindow_ = -1e300;
 }
 
 }  // namespace shearjam

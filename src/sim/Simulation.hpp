@@ -79,16 +79,14 @@ class Simulation {
   bool stressControlled() const { return stressControl_; }
   /// Stress control: the rate below which a run counts as shear-jammed [internal].
   double jamRate() const { return jamRate_; }
-  /// Relaxes k_n ("auto") when the largest overlap of an output interval stayed below half the
-  /// target; stiffening happens every step (stiffenIfOverlapping).
-  void adaptStiffness(double maxOverlapSeen);
   /// Converts an internal stress sum (not divided by V) to the run's stress unit.
   StressReport report(const StressParts& sums) const;
 
  private:
   void refreshNeighbors();
   void setStiffness(double kn);
-  void stiffenIfOverlapping(double overlap);
+  /// k_n "auto": called every step with its largest overlap.
+  void adaptStiffness(double overlap);
   StepInfo solve();
   /// PCG on rhs_ into x (warm start from x); throws when it does not converge.
   int solveVelocities(const View2<double>& x, double& residual);
@@ -108,6 +106,7 @@ class Simulation {
   double strain_ = 0, time_ = 0;
   long steps_ = 0;
   double driftSinceBuild_ = 0, strainSinceBuild_ = 0, cutoffMax_ = 0;
+  double strainAtAdaptation_ = 0, overlapInWindow_ = -1e300;
   bool needBuild_ = true;
   PairForceModel forceModel_;
   ResistanceOperator op_;

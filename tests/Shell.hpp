@@ -1,0 +1,50 @@
+#pragma once
+// Test helpers around files and the binary: runs shearjam (SHEARJAM_BINARY) with arguments and
+// returns exit status and output; reads files whole.
+// Scratch directories are per process, so concurrent ctest jobs never share one.
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <sstream>
+#include <string>
+
+namespace shearjam::test {
+
+struct Outcome {
+  int status;
+  std::string output;  ///< stdout and stderr together
+};
+
+/// The whole content of a file ("" when it cannot be read).
+inline std::string slurp(const std::filesystem::path& p) {
+  std::ifstream in(p);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+/// A fresh, empty temporary directory unique to this process.
+inline std::filesystem::path scratchDir(const std::string& name) {
+  const auto dir = std::filesystem::temp_directory_path() /
+                   ("shearjam_" + name + "." + std::to_string(getpid()));
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  return dir;
+}
+
+inline Outcome shell(const std::string& args) {
+  const std::string cmd = std::string(SHEARJAM_BINARY) + " " + args + " 2>&1";
+  std::unique_ptr<FILE, int (*)(FILE*)> pipe(popen(cmd.c_str(), "r"), pclose);
+  std::string out;
+  std::array<char, 256> buf{};
+  while (fgets(buf.data(), buf.size(), pipe.get())) out += buf.data();
+  const int raw = pclose(pipe.release());
+  return {WEXITSTATUS(raw), out};
+}
+
+}  // namespace shearjam::test
