@@ -23,7 +23,9 @@ foreach(threads 1 2)
   gtest_discover_tests(shearjam_tests
     TEST_SUFFIX ".threads${threads}"
     # PROCESSORS: ctest -j never oversubscribes the cores (spinning OpenMP threads would crawl).
-    PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=${threads};OMP_PROC_BIND=false" PROCESSORS ${threads}
+    # (One ENVIRONMENT entry only: a ';' here would split the property list and drop PROCESSORS;
+    # TestMain sets OMP_PROC_BIND=false itself.)
+    PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=${threads}" PROCESSORS ${threads}
     DISCOVERY_TIMEOUT 60
     DISCOVERY_MODE PRE_TEST)  # list tests at ctest time: a GPU build cannot start Kokkos here
 endforeach()
