@@ -121,7 +121,9 @@ TEST(Contacts, SlidingForceGrowsAsKtTimesSlipThenStaysOnTheCone) {
     expectVec(rig.torque(0), {0, -fs, 0}, 1e-12 * kn, "sliding torque on i");
     expectVec(rig.torque(1), {0, -fs, 0}, 1e-12 * kn, "sliding torque on j");
     const ContactState s = rig.state(0, 1);
-    if (n != 100) EXPECT_EQ(bool(s.flags & ContactState::kSliding), n > 100) << n;  // n* = 100
+    if (n != 100) {  // n* = 100 exactly is a round-off tie
+      EXPECT_EQ(bool(s.flags & ContactState::kSliding), n > 100) << n;
+    }
     // The driver moves j against −F_s: power F_s v. Spring energy ½ k_t |ξ|².
     const double energy = 0.5 * kt * dot(s.xi, s.xi);
     dissipated = work - energy;
@@ -185,8 +187,8 @@ TEST(Contacts, SpringsTurnWithAPairRotatingAsASolidBody) {
   Rig rig({1, 1});
   rig.model.contact = law(100, kInf, kInf);
   const Vec3 c{10, 10, 10};
-  const double half = 0.5 * (2 - delta);
-  rig.place({c - Vec3{half, 0, 0}, c + Vec3{half, 0, 0}});
+  const double halfGap = 0.5 * (2 - delta);
+  rig.place({c - Vec3{halfGap, 0, 0}, c + Vec3{halfGap, 0, 0}});
   rig.rebuild();
   rig.velocity(0, {}, {0, 0, 1});  // load ψ along e_y (and ξ along −e_y)
   rig.evaluate();
@@ -200,11 +202,11 @@ TEST(Contacts, SpringsTurnWithAPairRotatingAsASolidBody) {
     const double th = (n - 1) * h * omega;  // velocities at the current positions
     const Vec3 e{std::cos(th), std::sin(th), 0};
     // Rigid rotation: U = Ω × (r − c), Ω_i = Ω_j = Ω e_z.
-    rig.velocity(0, cross(Vec3{0, 0, omega}, -half * e), {0, 0, omega});
-    rig.velocity(1, cross(Vec3{0, 0, omega}, half * e), {0, 0, omega});
+    rig.velocity(0, cross(Vec3{0, 0, omega}, -halfGap * e), {0, 0, omega});
+    rig.velocity(1, cross(Vec3{0, 0, omega}, halfGap * e), {0, 0, omega});
     rig.advance(h);
     const Vec3 next{std::cos(th + h * omega), std::sin(th + h * omega), 0};
-    rig.place({c - half * next, c + half * next});
+    rig.place({c - halfGap * next, c + halfGap * next});
     rig.evaluate();
   }
   const ContactState s = rig.state(0, 1);

@@ -265,10 +265,13 @@ StepInfo Simulation::step() {
   Kokkos::deep_copy(x0_, config_.x);
   StepInfo info = solve();
   double wMax = 0;
-  if (!std::isfinite(largestSpeed(W_)) || !std::isfinite(info.stress.total().xy))
-    throw SimulationError(
-        fmt::format("strain {:.6f}, step {}: velocities are not finite", strain_, steps_));
   const double dt = stepSize(W_, wMax);
+  auto requireFinite = [&](double speed) {
+    if (!std::isfinite(speed) || !std::isfinite(rate_) || !std::isfinite(info.stress.total().xy))
+      throw SimulationError(fmt::format(
+          "strain {:.6f}, step {}: velocities, rate or stress are not finite", strain_, steps_));
+  };
+  requireFinite(wMax);
   ContactStates from = contacts_.state;  // Euler: advance the springs in place
   if (params_.integrator.method == "midpoint") {
     if (contactsStart_.extent(0) != contacts_.state.extent(0))
@@ -281,6 +284,7 @@ StepInfo Simulation::step() {
     info.cgIterations += predictorIterations;
     config_.box = start;
     wMax = largestSpeed(W_);
+    requireFinite(wMax);
   }
   advance(W_, dt, from);
   info.dt = dt;
