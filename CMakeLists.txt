@@ -10,7 +10,6 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 
 option(SHEARJAM_ENABLE_MPI "Spread sweeps over MPI ranks" ON)
-option(SHEARJAM_ENABLE_HDF5 "HDF5 trajectories and checkpoints" ON)
 option(SHEARJAM_ENABLE_TESTS "Build the GoogleTest suite" ON)
 option(SHEARJAM_ENABLE_PERF "Build the benchmarks in perf/" ON)
 

@@ -27,12 +27,12 @@ find_package(tomlplusplus REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(fmt REQUIRED)
 
-if(SHEARJAM_ENABLE_HDF5)
-  find_package(HDF5 COMPONENTS C)
-  if(NOT HDF5_FOUND)
-    message(WARNING "HDF5 not found: trajectories and checkpoints disabled")
-    set(SHEARJAM_ENABLE_HDF5 OFF)
-  endif()
+# Trajectories and checkpoints (C API only: works with the serial and the MPI builds of HDF5).
+find_package(HDF5 REQUIRED COMPONENTS C)
+if(NOT TARGET HDF5::HDF5) # CMake < 3.19 has no imported target
+  add_library(HDF5::HDF5 INTERFACE IMPORTED)
+  set_target_properties(HDF5::HDF5 PROPERTIES INTERFACE_INCLUDE_DIRECTORIES "${HDF5_INCLUDE_DIRS}"
+    INTERFACE_LINK_LIBRARIES "${HDF5_LIBRARIES}" INTERFACE_COMPILE_DEFINITIONS "${HDF5_DEFINITIONS}")
 endif()
 if(SHEARJAM_ENABLE_MPI)
   find_package(MPI COMPONENTS CXX)

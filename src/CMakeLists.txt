@@ -14,15 +14,14 @@ add_library(shearjam_core STATIC
   sim/Statistics.cpp
   sim/Run.cpp
   sim/FlowCurve.cpp
+  io/Hdf5.cpp
+  io/Checkpoint.cpp
+  io/Trajectory.cpp
 )
 target_include_directories(shearjam_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(shearjam_core PUBLIC shearjam_kernels shearjam_config fmt::fmt)
+target_link_libraries(shearjam_core PUBLIC shearjam_kernels shearjam_config fmt::fmt HDF5::HDF5)
 target_compile_definitions(shearjam_core PRIVATE SHEARJAM_VERSION="${PROJECT_VERSION}"
   SHEARJAM_ANALYSIS_DIR="${PROJECT_SOURCE_DIR}/analysis")
-if(SHEARJAM_ENABLE_HDF5)
-  target_link_libraries(shearjam_core PUBLIC HDF5::HDF5)
-  target_compile_definitions(shearjam_core PUBLIC SHEARJAM_HAVE_HDF5)
-endif()
 if(SHEARJAM_ENABLE_MPI)
   target_link_libraries(shearjam_core PUBLIC MPI::MPI_CXX)
   target_compile_definitions(shearjam_core PUBLIC SHEARJAM_HAVE_MPI)

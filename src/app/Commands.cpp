@@ -20,29 +20,60 @@ std::string defaultOutputDir(const std::string& input) {
 }
 
 namespace {
-/// Creates DIR (refusing one that holds a finished run unless --force) and writes the resolved
-/// input there.
+/// What a run leaves in its directory; any of them marks the directory as taken.
+const char* const kRunOutputs[] = {"summary.json", "series.csv",  "trajectory.h5",
+                                   "trajectory.xdmf", "checkpoint.h5", "error.txt",
+                                   "failed.h5"};
+
+/// Creates DIR and writes the resolved input there. A directory that holds a run (finished or
+/// interrupted) is refused unless --force (which clears that run first) or --restart.
 std::string prepareOutput(const RunOptions& o, const Params& p) {
   const std::string dir = o.out.empty() ? defaultOutputDir(o.input) : o.out;
-  if (fs::exists(fs::path(dir) / "summary.json") && !o.force && o.restart.empty())
-    throw InputError(
-        fmt::format("{}: holds a finished run (summary.json); use --force to "
-                    "overwrite it or --out for another directory",
-                    dir));
+  for (const char* name : kRunOutputs) {
+    const fs::path f = fs::path(dir) / name;
+    if (!fs::exists(f) || !o.restart.empty()) continue;
+    if (!o.force)
+      throw InputError(fmt::format(
+          "{}: holds a run ({}); continue it with --restart {}, overwrite it with --force, or "
+          "choose another directory with --out",
+          dir, name, (fs::path(dir) / "checkpoint.h5").string()));
+    fs::remove(f);
+  }
   fs::create_directories(dir);
-  std::ofstream(fs::path(dir) / "input.toml") << toToml(p);
+  writeInput(fs::path(dir) / "input.toml", p);
   return dir;
+}
+
+/// --restart CHECKPOINT (or the directory holding checkpoint.h5): the run continues in the
+/// checkpoint's directory; --out, if given, must name it.
+std::string restartCheckpoint(RunOptions& o) {
+  fs::path c(o.restart);
+  if (fs::is_directory(c)) c /= "checkpoint.h5";
+  if (!fs::exists(c))
+    throw InputError(fmt::format("--restart {}: no such checkpoint", c.string()));
+  const fs::path dir = c.parent_path().empty() ? fs::path(".") : c.parent_path();
+  if (!o.out.empty() && fs::weakly_canonical(o.out) != fs::weakly_canonical(dir))
+    throw InputError(fmt::format(
+        "--restart {}: a run continues in its own directory {}; drop --out {}", c.string(),
+        dir.string(), o.out));
+  o.out = dir.string();
+  return c.string();
 }
 
 }  // namespace
 
-int runCommand(const RunOptions& o) {
+void writeInput(const fs::path& path, const Params& p) {
+  const fs::path tmp = path.string() + ".tmp";
+  std::ofstream(tmp) << toToml(p);
+  fs::rename(tmp, path);
+}
+
+int runCommand(const RunOptions& options) {
+  RunOptions o = options;
   const Params p = loadParams(o.input, o.overrides);
-  if (!o.restart.empty())
-    throw InputError(
-        fmt::format("--restart {}: restarts are not available yet (issue 6)", o.restart));
+  const std::string checkpoint = o.restart.empty() ? "" : restartCheckpoint(o);
   const std::string dir = prepareOutput(o, p);
-  const RunSummary r = runSimulation(p, dir);
+  const RunSummary r = runSimulation(p, dir, checkpoint);
   std::cout << fmt::format(
                    "eta_r = {:.5g} +- {:.2g}{}  (shear rate {:.4g}, Z = {:.3f}, N1 = {:.4g}, "
                    "N2 = {:.4g}; averaged over strain {:.3g}; {} steps, {:.1f} s, "
@@ -61,7 +92,7 @@ int flowCurveCommand(const RunOptions& o, const std::vector<double>& stresses) {
           fmt::format("flowcurve --stress {}: stresses must be > 0 (sigma/sigma0)", s));
   const std::string dir = o.out.empty() ? defaultOutputDir(o.input) : o.out;
   fs::create_directories(dir);
-  std::ofstream(fs::path(dir) / "input.toml") << toToml(p);
+  writeInput(fs::path(dir) / "input.toml", p);
   const std::string csv = runFlowCurve(p, stresses, dir, o.force);
   std::ifstream in(csv);
   std::cout << in.rdbuf();
@@ -80,9 +111,7 @@ int flowCurveCommand(const RunOptions& o, const std::vector<double>& stresses) {
 int initCommand(const RunOptions& o) {
   const Params p = loadParams(o.input, o.overrides);
   const std::string dir = prepareOutput(o, p);
-  const Configuration c = p.system.configuration.empty()
-                              ? generatePacking(p.system)
-                              : readLfDemConfiguration(p.system.configuration);
+  const Configuration c = initialConfiguration(p.system);
   const std::string path = (fs::path(dir) / "configuration.dat").string();
   writeLfDemConfiguration(path, c);
   std::cout << fmt::format(

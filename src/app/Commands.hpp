@@ -1,10 +1,13 @@
 #pragma once
 /// \file Commands.hpp
 /// The subcommands of the `shearjam` CLI (INTERFACE.md). Each returns the process exit status.
+#include <filesystem>
 #include <string>
 #include <vector>
 
 namespace shearjam {
+
+struct Params;
 
 struct RunOptions {
   std::string input;                   ///< INPUT.toml
@@ -19,6 +22,9 @@ int initCommand(const RunOptions& options);
 /// Runs INPUT at each imposed stress into DIR/stress=<σ>/, writes DIR/flowcurve.csv and plots it.
 int flowCurveCommand(const RunOptions& options, const std::vector<double>& stresses);
 int sweepCommand(const std::string& sweepFile, const std::string& out);
+
+/// Writes the resolved input (atomically: a reader never sees half a file).
+void writeInput(const std::filesystem::path& path, const Params& params);
 
 /// The output directory for an input when --out is not given: runs/<stem of INPUT>.
 std::string defaultOutputDir(const std::string& input);

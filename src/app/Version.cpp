@@ -11,6 +11,10 @@
 
 namespace shearjam {
 
+std::string versionNumber() { return SHEARJAM_VERSION; }
+
+std::string backendName() { return ExecSpace::name(); }
+
 std::string kokkosVersionString() {
   const int v = kokkosVersionNumber();
   return fmt::format("{}.{}.{}", v / 10000, v / 100 % 100, v % 100);

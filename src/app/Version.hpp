@@ -7,6 +7,12 @@ namespace shearjam {
 /// threads. Kokkos must be initialized.
 std::string versionText();
 
+/// shearjam's own version ("0.1.0").
+std::string versionNumber();
+
+/// The execution space kernels run on ("OpenMP", "Cuda", ...).
+std::string backendName();
+
 /// "3.4.1"-style version of the Kokkos we were built against.
 std::string kokkosVersionString();
 

@@ -8,6 +8,7 @@
 
 #include "app/Commands.hpp"
 #include "app/Version.hpp"
+#include "sim/Run.hpp"
 #include "config/Params.hpp"
 
 int main(int argc, char* argv[]) {
@@ -85,6 +86,10 @@ int main(int argc, char* argv[]) {
     if (*init) return shearjam::initCommand(initOpts);
     if (*flow) return shearjam::flowCurveCommand(flowOpts, stresses);
     if (*sweep) return shearjam::sweepCommand(sweepFile, sweepOut);
+  } catch (const shearjam::Interrupted& e) {
+    std::cerr << "stopped: " << e.what() << "\ncontinue with: shearjam run " << runOpts.input
+              << " --restart <that checkpoint> (and the same --set options)\n";
+    return 128 + e.signal();
   } catch (const shearjam::InputError& e) {
     std::cerr << "error: " << e.what() << '\n';
     return 1;

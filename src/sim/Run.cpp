@@ -5,12 +5,18 @@
 
 #include <chrono>
 #include <cmath>
-#include <cstdio>
+#include <csignal>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <optional>
+#include <sstream>
 #include <vector>
 
+#include "app/Version.hpp"
+#include "io/Checkpoint.hpp"
+#include "io/Trajectory.hpp"
+#include "sim/RunState.hpp"
 #include "sim/Simulation.hpp"
 #include "sim/Statistics.hpp"
 
@@ -19,26 +25,31 @@ namespace fs = std::filesystem;
 
 namespace {
 
-/// dt-weighted sums over one output interval (internal units: strain = ∫γ̇ dt).
-struct Interval {
-  double time = 0, strain = 0, maxOverlap = -1e300;
-  long steps = 0, cgIterations = 0;
-  Sym3 hydro, repulsion, contact;
+volatile std::sig_atomic_t g_signal = 0;
+extern "C" void onSignal(int s) { g_signal = s; }
 
-  void add(const StepInfo& s) {
-    time += s.dt;
-    strain += s.rate * s.dt;
-    ++steps;
-    cgIterations += s.cgIterations;
-    maxOverlap = std::max(maxOverlap, s.maxOverlap);
-    hydro += s.stress.hydro * s.dt;
-    repulsion += s.stress.repulsion * s.dt;
-    contact += s.stress.contact * s.dt;
+/// SIGINT/SIGTERM only set a flag while a run is live; the loop checkpoints and stops between
+/// steps. SA_RESTART: a signal during a write does not fail the write.
+class SignalGuard {
+ public:
+  SignalGuard() {
+    g_signal = 0;
+    struct sigaction a {};
+    a.sa_handler = onSignal;
+    sigemptyset(&a.sa_mask);
+    a.sa_flags = SA_RESTART;
+    sigaction(SIGINT, &a, &oldInt_);
+    sigaction(SIGTERM, &a, &oldTerm_);
   }
-  double rate() const { return strain / time; }
-  StressReport mean() const {
-    return {hydro * (1 / time), repulsion * (1 / time), contact * (1 / time)};
+  ~SignalGuard() {
+    sigaction(SIGINT, &oldInt_, nullptr);
+    sigaction(SIGTERM, &oldTerm_, nullptr);
   }
+  SignalGuard(const SignalGuard&) = delete;
+  SignalGuard& operator=(const SignalGuard&) = delete;
+
+ private:
+  struct sigaction oldInt_ {}, oldTerm_ {};
 };
 
 void writeAtomically(const fs::path& path, const std::string& text) {
@@ -81,24 +92,53 @@ class Progress {
   bool tty_;
 };
 
-/// The steady-state samples, one per output interval after the transient (weights: its time).
-struct Samples {
-  std::vector<double> time, eta, rate, n1, n2, pressure, z, frictional, sticking, rolling;
-};
+const char* kSeriesHeader =
+    "strain,time,shear_rate,eta_r,N1,N2,pressure,Z,contacts_per_particle,"
+    "frictional_fraction,sticking_fraction,rolling_capped_fraction,max_overlap,dt,"
+    "cg_iterations,kn,"
+    "hydro_xx,hydro_yy,hydro_zz,hydro_xy,hydro_xz,hydro_yz,"
+    "repulsion_xx,repulsion_yy,repulsion_zz,repulsion_xy,repulsion_xz,repulsion_yz,"
+    "contact_xx,contact_yy,contact_zz,contact_xy,contact_xz,contact_yz\n";
 
-std::string summaryJson(const Params& params, Simulation& sim, const Samples& s,
-                        const Interval& steady, const RunSummary& r, int rattlerThreshold) {
+/// Steady-state means and errors of a finished (or stopped) run.
+RunSummary summarize(const Simulation& sim, const RunState& st, double wallSeconds) {
+  const Samples& s = st.samples;
   const MeanError mEta = blockAverage(s.eta, s.time), mRate = blockAverage(s.rate, s.time),
                   mN1 = blockAverage(s.n1, s.time), mN2 = blockAverage(s.n2, s.time),
                   mP = blockAverage(s.pressure, s.time), mZ = blockAverage(s.z, s.time),
-                  mF = blockAverage(s.frictional, s.time), mS = blockAverage(s.sticking, s.time),
-                  mR = blockAverage(s.rolling, s.time);
+                  mF = blockAverage(s.frictional, s.time);
+  RunSummary r;
+  // η_r = σ/(η0⟨γ̇⟩) over the averaging window (the time-weighted mean of the rows).
+  const Interval& window = st.steady.time > 0 ? st.steady : st.total;
+  const StressReport parts = window.time > 0 ? window.mean() : StressReport{};
+  r.eta_r = window.time > 0 ? sim.relativeViscosity(parts.total(), window.rate()) : 0;
+  r.shearRate = window.time > 0 ? window.rate() / sim.rateUnit() : 0;
+  r.shearStress = sim.shearStress(parts.total(), window.time > 0 ? window.rate() : 0);
+  r.hydro = parts.hydro, r.repulsion = parts.repulsion, r.contact = parts.contact;
   // Stress control: the error of η_r = σ/(η0⟨γ̇⟩) is that of ⟨γ̇⟩; rate control: that of σ.
   const MeanError& mErr = sim.stressControlled() ? mRate : mEta;
-  const StressReport parts = steady.time > 0 ? steady.mean() : StressReport{};
+  r.blockSize = mErr.blockSize, r.errConverged = mErr.plateau, r.samples = mEta.samples;
+  r.shearRateErr = mRate.error / sim.rateUnit();
+  r.eta_r_err = sim.stressControlled() ? std::fabs(r.eta_r) * mRate.error / std::fabs(mRate.mean)
+                                       : mEta.error;
+  r.N1 = mN1.mean, r.N1_err = mN1.error, r.N2 = mN2.mean, r.N2_err = mN2.error;
+  r.pressure = mP.mean, r.pressure_err = mP.error, r.Z = mZ.mean, r.Z_err = mZ.error;
+  r.frictionalFraction = mF.mean, r.frictionalFraction_err = mF.error;
+  r.stickingFraction = blockAverage(s.sticking, s.time).mean;
+  r.rollingCappedFraction = blockAverage(s.rolling, s.time).mean;
+  r.jammed = st.jammed != 0;
+  r.strain = sim.strain(), r.strainAveraged = st.steady.strain;
+  r.kn = sim.kn() / sim.rateUnit();
+  r.steps = sim.steps();
+  r.wallSeconds = wallSeconds;
+  r.cgIterationsMean =
+      st.total.steps ? static_cast<double>(st.total.cgIterations) / st.total.steps : 0;
+  r.maxOverlap = st.total.maxOverlap;
+  return r;
+}
+
+std::string summaryJson(const Params& params, const RunSummary& r, int rattlerThreshold) {
   const bool pa = params.physics.F0 > 0;
-  const std::string stressUnit = pa ? "sigma0 = F0/(6 pi a^2)" : "eta0*gammadot";
-  const double sigma = sim.shearStress(parts.total(), steady.time > 0 ? steady.rate() : 0);
   std::string t = "{\n";
   auto field = [&](const char* name, double v) {
     t += fmt::format("  \"{}\": {:.10g},\n", name, v);
@@ -107,34 +147,37 @@ std::string summaryJson(const Params& params, Simulation& sim, const Samples& s,
                    r.jammed ? "true" : "false");
   field("eta_r", r.eta_r);
   field("eta_r_err", r.eta_r_err);
-  t += fmt::format("  \"eta_r_block_size\": {},\n  \"eta_r_err_converged\": {},\n", mErr.blockSize,
-                   mErr.plateau ? "true" : "false");
+  t += fmt::format("  \"eta_r_block_size\": {},\n  \"eta_r_err_converged\": {},\n", r.blockSize,
+                   r.errConverged ? "true" : "false");
   field("shear_rate", r.shearRate);
   field("shear_rate_err", r.shearRateErr);
-  field("shear_stress", sigma);
-  field("N1", mN1.mean), field("N1_err", mN1.error), field("N2", mN2.mean);
-  field("N2_err", mN2.error), field("pressure", mP.mean), field("pressure_err", mP.error);
-  t += fmt::format("  \"stress_unit\": \"{}\",\n  \"rate_unit\": \"{}\",\n", stressUnit,
+  field("shear_stress", r.shearStress);
+  field("N1", r.N1), field("N1_err", r.N1_err), field("N2", r.N2), field("N2_err", r.N2_err);
+  field("pressure", r.pressure), field("pressure_err", r.pressure_err);
+  t += fmt::format("  \"stress_unit\": \"{}\",\n  \"rate_unit\": \"{}\",\n",
+                   pa ? "sigma0 = F0/(6 pi a^2)" : "eta0*gammadot",
                    pa ? "gammadot0 = F0/(6 pi eta0 a^2)" : "the imposed rate");
   if (params.units.given()) {
     const double s0 = params.units.sigma0_Pa(), g0 = params.units.rate0_per_s();
     field("sigma0_Pa", s0), field("gammadot0_per_s", g0);
-    field("shear_stress_Pa", sigma * s0), field("shear_rate_per_s", r.shearRate * g0);
+    field("shear_stress_Pa", r.shearStress * s0), field("shear_rate_per_s", r.shearRate * g0);
   }
-  field("Z", mZ.mean), field("Z_err", mZ.error);
+  field("Z", r.Z), field("Z_err", r.Z_err);
   t += fmt::format("  \"rattler_threshold\": {},\n", rattlerThreshold);
-  field("frictional_fraction", mF.mean), field("frictional_fraction_err", mF.error);
-  field("sticking_fraction", mS.mean), field("rolling_capped_fraction", mR.mean);
-  field("sigma_xy_hydro", parts.hydro.xy), field("sigma_xy_repulsion", parts.repulsion.xy);
-  field("sigma_xy_contact", parts.contact.xy);
+  field("frictional_fraction", r.frictionalFraction);
+  field("frictional_fraction_err", r.frictionalFraction_err);
+  field("sticking_fraction", r.stickingFraction);
+  field("rolling_capped_fraction", r.rollingCappedFraction);
+  field("sigma_xy_hydro", r.hydro.xy), field("sigma_xy_repulsion", r.repulsion.xy);
+  field("sigma_xy_contact", r.contact.xy);
   t += fmt::format(
       "  \"stress_hydro\": [{}],\n  \"stress_repulsion\": [{}],\n"
       "  \"stress_contact\": [{}],\n  \"stress_components\": "
       "\"xx,yy,zz,xy,xz,yz (particle parts)\",\n",
-      sym(parts.hydro), sym(parts.repulsion), sym(parts.contact));
-  field("max_overlap", r.maxOverlap), field("kn", sim.kn() / sim.rateUnit());
-  field("strain", sim.strain()), field("strain_averaged", r.strainAveraged);
-  t += fmt::format("  \"samples\": {},\n  \"steps\": {},\n", mEta.samples, r.steps);
+      sym(r.hydro), sym(r.repulsion), sym(r.contact));
+  field("max_overlap", r.maxOverlap), field("kn", r.kn);
+  field("strain", r.strain), field("strain_averaged", r.strainAveraged);
+  t += fmt::format("  \"samples\": {},\n  \"steps\": {},\n", r.samples, r.steps);
   field("wall_seconds", r.wallSeconds), field("cg_iterations_mean", r.cgIterationsMean);
   t += fmt::format("  \"threads\": {},\n  \"input\": {}\n}}\n", hostConcurrency(), toJson(params));
   return t;
@@ -142,53 +185,126 @@ std::string summaryJson(const Params& params, Simulation& sim, const Samples& s,
 
 }  // namespace
 
-RunSummary runSimulation(const Params& params, const std::string& dir) {
+Configuration initialConfiguration(const Params::System& system) {
+  if (system.configuration.empty()) return generatePacking(system);
+  if (fs::path(system.configuration).extension() == ".h5")
+    return configurationOf(readCheckpoint(system.configuration).sim);
+  return readLfDemConfiguration(system.configuration);
+}
+
+void requireSameInput(const Params& params, const std::string& checkpointInput,
+                      const std::string& checkpointPath) {
+  Params old = parseParams(checkpointInput, checkpointPath);
+  old.run.strain = params.run.strain;  // may change: a restart can extend a run
+  old.run.checkpoint_strain = params.run.checkpoint_strain;
+  std::istringstream a(toToml(old)), b(toToml(params));
+  std::string lineA, lineB, section;
+  while (std::getline(a, lineA) && std::getline(b, lineB)) {
+    if (!lineA.empty() && lineA[0] == '[') section = lineA.substr(1, lineA.find(']') - 1);
+    if (lineA == lineB) continue;
+    const std::string key = lineB.substr(0, lineB.find(' '));
+    throw InputError(fmt::format(
+        "--restart {}: {}.{} differs from the checkpoint's run (checkpoint: \"{}\", now: \"{}\"); "
+        "a restart may change only run.strain and run.checkpoint_strain",
+        checkpointPath, section, key, lineA, lineB));
+  }
+}
+
+RunSummary runSimulation(const Params& params, const std::string& dir,
+                         const std::string& checkpoint) {
   const auto wallStart = std::chrono::steady_clock::now();
   auto elapsed = [&] {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - wallStart).count();
   };
   fs::create_directories(dir);
-  Configuration config = params.system.configuration.empty()
-                             ? generatePacking(params.system)
-                             : readLfDemConfiguration(params.system.configuration);
-  Simulation sim(params, std::move(config));
+  const fs::path seriesPath = fs::path(dir) / "series.csv";
+  const fs::path trajectoryPath = fs::path(dir) / "trajectory.h5";
+  const fs::path checkpointPath = fs::path(dir) / "checkpoint.h5";
+
+  RunState st;
+  std::optional<Simulation> simHolder;
+  std::ofstream series;
+  std::optional<Trajectory> trajectory;
+  if (!checkpoint.empty()) {
+    Checkpoint c = readCheckpoint(checkpoint);
+    requireSameInput(params, c.input, checkpoint);
+    if (c.threads != hostConcurrency() || c.backend != backendName())
+      std::cerr << fmt::format(
+          "warning: the checkpoint was written with {} {} threads, this run uses {} {}: it "
+          "continues, but not bit-identically\n",
+          c.threads, c.backend, hostConcurrency(), backendName());
+    simHolder.emplace(params, configurationOf(c.sim));
+    simHolder->restore(c.sim);
+    st = c.run;
+    // Drop what was written after the checkpoint: rows and frames follow on without gaps or
+    // duplicates.
+    if (!fs::exists(seriesPath) || static_cast<long>(fs::file_size(seriesPath)) < st.seriesBytes)
+      throw std::runtime_error(fmt::format("{}: missing or shorter than at the checkpoint {}",
+                                           seriesPath.string(), checkpoint));
+    fs::resize_file(seriesPath, static_cast<uintmax_t>(st.seriesBytes));
+    series.open(seriesPath, std::ios::app);
+    trajectory.emplace(Trajectory::resume(trajectoryPath.string(), st.frames));
+  } else {
+    simHolder.emplace(params, initialConfiguration(params.system));
+    st.startStrain = simHolder->strain();
+    st.nextOutput = st.startStrain + params.run.output_strain;
+    st.nextCheckpoint = st.startStrain + params.run.checkpoint_strain;
+    series.open(seriesPath, std::ios::trunc);
+    series << kSeriesHeader;
+    series.flush();
+    st.seriesBytes = static_cast<long>(series.tellp());
+    trajectory.emplace(
+        Trajectory::create(trajectoryPath.string(), simHolder->state().radius, toToml(params)));
+  }
+  Simulation& sim = *simHolder;
+  if (!series) throw std::runtime_error(fmt::format("{}: cannot write", seriesPath.string()));
+
   // Non-rattlers need d + 1 = 4 contacts without friction, 2 with (MODEL.md §Observables).
   const int rattlerThreshold = params.run.rattler_threshold > 0
                                    ? static_cast<int>(params.run.rattler_threshold)
                                    : (params.physics.frictional() ? 2 : 4);
   const double unitTime = sim.rateUnit();  // reported time = internal time × rate unit
-
-  std::ofstream series(fs::path(dir) / "series.csv");
-  series << "strain,time,shear_rate,eta_r,N1,N2,pressure,Z,contacts_per_particle,"
-            "frictional_fraction,sticking_fraction,rolling_capped_fraction,max_overlap,dt,"
-            "cg_iterations,kn,"
-            "hydro_xx,hydro_yy,hydro_zz,hydro_xy,hydro_xz,hydro_yz,"
-            "repulsion_xx,repulsion_yy,repulsion_zz,repulsion_xy,repulsion_xz,repulsion_yz,"
-            "contact_xx,contact_yy,contact_zz,contact_xy,contact_xz,contact_yz\n";
-  series.flush();
-
-  Samples samples;
-  Interval total, steady, interval;
-  Progress progress(params.run.strain);
-  double nextOutput = sim.strain() + params.run.output_strain;
-  const double endStrain = sim.strain() + params.run.strain;
-  const double transientEnd = sim.strain() + params.run.transient_strain;
+  const double endStrain = st.startStrain + params.run.strain;
+  const double transientEnd = st.startStrain + params.run.transient_strain;
   // Stress control: an interval that a suspension at the jamming viscosity would need longer
   // for ends by time; if its rate is that low, the run is shear-jammed and stops.
   const double jamTime = sim.stressControlled() ? params.run.output_strain / sim.jamRate() : 1e300;
-  bool jammed = false;
+  auto saveCheckpoint = [&] {
+    Checkpoint c;
+    c.input = toToml(params);
+    c.sim = sim.state();
+    c.run = st;
+    c.run.wallSeconds = st.wallSeconds + elapsed();
+    c.threads = hostConcurrency();
+    c.backend = backendName();
+    writeCheckpoint(checkpointPath.string(), c);
+  };
+
+  Progress progress(params.run.strain);
+  SignalGuard signals;
   try {
-    while (sim.strain() < endStrain - 1e-12 && !jammed) {
+    while (sim.strain() < endStrain - 1e-12 && !st.jammed) {
+      if (g_signal) {
+        saveCheckpoint();
+        progress.done();
+        const int s = g_signal;
+        throw Interrupted(fmt::format("{} at strain {:.4f} (step {}): checkpoint written to {}",
+                                      s == SIGINT ? "SIGINT" : "SIGTERM", sim.strain(),
+                                      sim.steps(), checkpointPath.string()),
+                          s);
+      }
       const StepInfo info = sim.step();
-      interval.add(info);
-      total.add(info);
-      if (sim.strain() > transientEnd) steady.add(info);
-      const bool byStrain = sim.strain() >= nextOutput - 1e-12 || sim.strain() >= endStrain - 1e-12;
-      if (!byStrain && interval.time < jamTime) continue;
-      if (!byStrain) jammed = std::fabs(interval.rate()) < sim.jamRate();
-      const StressReport s = interval.mean();
+      st.interval.add(info);
+      st.total.add(info);
+      if (sim.strain() > transientEnd) st.steady.add(info);
+      const bool byStrain =
+          sim.strain() >= st.nextOutput - 1e-12 || sim.strain() >= endStrain - 1e-12;
+      if (!byStrain && st.interval.time < jamTime) continue;
+      const Interval& iv = st.interval;
+      if (!byStrain) st.jammed = std::fabs(iv.rate()) < sim.jamRate();
+      const StressReport s = iv.mean();
       const Sym3 t = s.total();
-      const double etaR = sim.relativeViscosity(t, interval.rate());
+      const double etaR = sim.relativeViscosity(t, iv.rate());
       const ContactNetwork net = sim.network(rattlerThreshold);
       const ContactCensus census = sim.census();
       const double N1 = t.xx - t.yy, N2 = t.yy - t.zz, P = -(t.xx + t.yy + t.zz) / 3;
@@ -196,59 +312,56 @@ RunSummary runSimulation(const Params& params, const std::string& dir) {
       series << fmt::format(
                     "{:.8g},{:.8g},{:.8g},{:.8g},{:.8g},{:.8g},{:.8g},{:.6g},{:.6g},{:.6g},{:.6g},"
                     "{:.6g},{:.6g},{:.4g},{:.6g},{:.6g},",
-                    sim.strain(), sim.time() * unitTime, interval.rate() / sim.rateUnit(), etaR, N1,
-                    N2, P, net.Z, perParticle, census.frictionalFraction(),
+                    sim.strain(), sim.time() * unitTime, iv.rate() / sim.rateUnit(), etaR, N1, N2,
+                    P, net.Z, perParticle, census.frictionalFraction(),
                     census.share(census.sticking), census.share(census.rollingCapped),
-                    interval.maxOverlap, interval.time / interval.steps * unitTime,
-                    static_cast<double>(interval.cgIterations) / interval.steps,
-                    sim.kn() / sim.rateUnit())
+                    iv.maxOverlap, iv.time / iv.steps * unitTime,
+                    static_cast<double>(iv.cgIterations) / iv.steps, sim.kn() / sim.rateUnit())
              << sym(s.hydro) << ',' << sym(s.repulsion) << ',' << sym(s.contact) << '\n';
       series.flush();
+      if (!series) throw std::runtime_error(fmt::format("{}: cannot write", seriesPath.string()));
+      st.seriesBytes = static_cast<long>(series.tellp());
+      Frame frame = Frame::capture(sim);
+      frame.shearRate = iv.rate() / sim.rateUnit();
+      frame.etaR = etaR, frame.N1 = N1, frame.N2 = N2, frame.pressure = P, frame.Z = net.Z;
+      frame.stress = s;
+      trajectory->write(frame);
+      st.frames = trajectory->frames();
       if (sim.strain() > transientEnd) {
-        samples.time.push_back(interval.time), samples.eta.push_back(etaR);
-        samples.rate.push_back(interval.rate()), samples.n1.push_back(N1);
-        samples.n2.push_back(N2), samples.pressure.push_back(P), samples.z.push_back(net.Z);
-        samples.frictional.push_back(census.frictionalFraction());
-        samples.sticking.push_back(census.share(census.sticking));
-        samples.rolling.push_back(census.share(census.rollingCapped));
+        Samples& m = st.samples;
+        m.time.push_back(iv.time), m.eta.push_back(etaR), m.rate.push_back(iv.rate());
+        m.n1.push_back(N1), m.n2.push_back(N2), m.pressure.push_back(P), m.z.push_back(net.Z);
+        m.frictional.push_back(census.frictionalFraction());
+        m.sticking.push_back(census.share(census.sticking));
+        m.rolling.push_back(census.share(census.rollingCapped));
       }
-      progress.update(sim.strain() - (endStrain - params.run.strain), etaR, elapsed());
-      interval = Interval{};
-      if (byStrain) nextOutput += params.run.output_strain;
+      progress.update(sim.strain() - st.startStrain, etaR, st.wallSeconds + elapsed());
+      st.interval = Interval{};
+      if (byStrain) st.nextOutput += params.run.output_strain;
+      if (sim.strain() >= st.nextCheckpoint - 1e-12) {
+        saveCheckpoint();
+        while (st.nextCheckpoint <= sim.strain() + 1e-12)
+          st.nextCheckpoint += params.run.checkpoint_strain;
+      }
     }
   } catch (const SimulationError& e) {
+    // A blown-up run: the diagnostic, and the state it reached for a post-mortem (not over the
+    // last good checkpoint).
     progress.done();
     writeAtomically(fs::path(dir) / "error.txt", std::string(e.what()) + "\n");
+    Checkpoint c;
+    c.input = toToml(params), c.sim = sim.state(), c.run = st;
+    c.threads = hostConcurrency(), c.backend = backendName();
+    writeCheckpoint((fs::path(dir) / "failed.h5").string(), c);
     throw;
   }
   progress.done();
-  if (jammed)
+  if (st.jammed)
     std::cerr << fmt::format("shear-jammed at strain {:.4f}: eta_r > shear.jam_viscosity = {:g}\n",
                              sim.strain(), params.shear.jam_viscosity);
-
-  RunSummary r;
-  // η_r = σ/(η0⟨γ̇⟩) over the averaging window (the time-weighted mean of the rows).
-  const Interval& window = steady.time > 0 ? steady : total;
-  r.eta_r = sim.relativeViscosity(window.mean().total(), window.rate());
-  r.shearRate = window.rate() / sim.rateUnit();
-  r.jammed = jammed;
-  const MeanError mEta = blockAverage(samples.eta, samples.time);
-  const MeanError mRate = blockAverage(samples.rate, samples.time);
-  r.shearRateErr = mRate.error / sim.rateUnit();
-  r.eta_r_err = sim.stressControlled() ? std::fabs(r.eta_r) * mRate.error / std::fabs(mRate.mean)
-                                       : mEta.error;
-  r.N1 = blockAverage(samples.n1, samples.time).mean;
-  r.N2 = blockAverage(samples.n2, samples.time).mean;
-  r.pressure = blockAverage(samples.pressure, samples.time).mean;
-  r.Z = blockAverage(samples.z, samples.time).mean;
-  r.frictionalFraction = blockAverage(samples.frictional, samples.time).mean;
-  r.strainAveraged = steady.strain;
-  r.steps = sim.steps();
-  r.wallSeconds = elapsed();
-  r.cgIterationsMean = total.steps ? static_cast<double>(total.cgIterations) / total.steps : 0;
-  r.maxOverlap = total.maxOverlap;
-  writeAtomically(fs::path(dir) / "summary.json",
-                  summaryJson(params, sim, samples, steady, r, rattlerThreshold));
+  saveCheckpoint();  // the final state: `--restart` with a larger run.strain extends the run
+  const RunSummary r = summarize(sim, st, st.wallSeconds + elapsed());
+  writeAtomically(fs::path(dir) / "summary.json", summaryJson(params, r, rattlerThreshold));
   return r;
 }
 

@@ -1,24 +1,56 @@
 #pragma once
 /// \file Run.hpp
-/// A whole run: initial configuration, time stepping to run.strain, series.csv every
-/// run.output_strain, summary.json at the end (INTERFACE.md §Output directory).
+/// A whole run: initial configuration (or a checkpoint), time stepping to run.strain, series.csv
+/// and a trajectory frame every run.output_strain, checkpoint.h5 every run.checkpoint_strain, at
+/// the end and on SIGINT/SIGTERM, summary.json at the end (INTERFACE.md §Output directory).
+#include <stdexcept>
 #include <string>
 
+#include "Vec3.hpp"
 #include "config/Params.hpp"
+#include "sim/Configuration.hpp"
 
 namespace shearjam {
 
+/// Steady-state results (the content of summary.json, in the run's units).
 struct RunSummary {
   double eta_r = 0, eta_r_err = 0;
-  double N1 = 0, N2 = 0, pressure = 0, Z = 0, frictionalFraction = 0;
+  int blockSize = 1, samples = 0;
+  bool errConverged = false;
+  double N1 = 0, N1_err = 0, N2 = 0, N2_err = 0, pressure = 0, pressure_err = 0;
+  double Z = 0, Z_err = 0, frictionalFraction = 0, frictionalFraction_err = 0;
+  double stickingFraction = 0, rollingCappedFraction = 0;
   double shearRate = 0, shearRateErr = 0;  ///< ⟨γ̇⟩ in the run's rate unit
-  bool jammed = false;                     ///< stress control: stopped as shear-jammed
-  double strainAveraged = 0;
+  double shearStress = 0;
+  Sym3 hydro, repulsion, contact;  ///< mean particle stress by part over the window
+  bool jammed = false;             ///< stress control: stopped as shear-jammed
+  double strain = 0, strainAveraged = 0, kn = 0;
   long steps = 0;
   double wallSeconds = 0, cgIterationsMean = 0, maxOverlap = 0;
 };
 
-/// Runs into `dir` (created); returns the summary that summary.json holds.
-RunSummary runSimulation(const Params& params, const std::string& dir);
+/// SIGINT or SIGTERM stopped the run after a checkpoint was written.
+class Interrupted : public std::runtime_error {
+ public:
+  Interrupted(const std::string& what, int signal) : std::runtime_error(what), signal_(signal) {}
+  int signal() const { return signal_; }
+
+ private:
+  int signal_;
+};
+
+/// The starting configuration: generated (system.configuration = ""), an LF_DEM text file, or
+/// the state in one of our checkpoint .h5 files.
+Configuration initialConfiguration(const Params::System& system);
+
+/// Runs into `dir` (created); with `checkpoint`, continues the run it holds (appending to the
+/// series and trajectory in `dir`). Returns the summary that summary.json holds.
+RunSummary runSimulation(const Params& params, const std::string& dir,
+                         const std::string& checkpoint = "");
+
+/// The checkpoint's input must equal `params` except run.strain and run.checkpoint_strain;
+/// throws InputError naming the first key that differs.
+void requireSameInput(const Params& params, const std::string& checkpointInput,
+                      const std::string& checkpointPath);
 
 }  // namespace shearjam

@@ -310,6 +310,11 @@ ContactCensus Simulation::census() {
                        contacts_.state);
 }
 
+ContactRecords Simulation::forceNetwork() {
+  computePairGeometry(config_.box, config_.x, config_.radius, op_.list, geom_);
+  return contactRecords(forceModel_.contact, op_.list, geom_, config_.radius, contacts_.state);
+}
+
 void Simulation::adaptStiffness(double overlap) {
   // k_n "auto", every tenth of an output interval, from the largest overlap of that window:
   // above the target stiffen by the excess (at most ×2; in a flowing suspension the forces do
@@ -326,6 +331,100 @@ void Simulation::adaptStiffness(double overlap) {
     setStiffness(forceModel_.contact.kn * 0.9);
   strainAtAdaptation_ = strain_;
   overlapInWindow_ = -1e300;
+}
+
+}  // namespace shearjam
+
+namespace shearjam {
+namespace {
+template <class V>
+std::vector<typename V::value_type> toHost(const V& v) {
+  auto h = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), v);
+  return std::vector<typename V::value_type>(h.data(), h.data() + h.size());
+}
+
+template <class V>
+void fromHost(const std::vector<typename V::value_type>& data, const V& v, const char* what) {
+  if (data.size() != v.size())
+    throw std::runtime_error(fmt::format("state: {} holds {} values, expected {}", what,
+                                         data.size(), v.size()));
+  auto h = Kokkos::create_mirror_view(v);
+  std::copy(data.begin(), data.end(), h.data());
+  Kokkos::deep_copy(v, h);
+}
+}  // namespace
+
+SimulationState Simulation::state() const {
+  SimulationState s;
+  s.box = config_.box;
+  const auto x = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), config_.x);
+  const int N = static_cast<int>(x.extent(0));
+  s.x.resize(3 * static_cast<size_t>(N));
+  for (int i = 0; i < N; ++i)
+    for (int d = 0; d < 3; ++d) s.x[3 * i + d] = x(i, d);
+  s.radius = toHost(config_.radius);
+  s.strain = strain_, s.time = time_, s.rate = rate_, s.steps = steps_;
+  s.kn = forceModel_.contact.kn;
+  s.strainAtAdaptation = strainAtAdaptation_, s.overlapInWindow = overlapInWindow_;
+  s.driftSinceBuild = driftSinceBuild_, s.strainSinceBuild = strainSinceBuild_;
+  s.needBuild = needBuild_ ? 1 : 0;
+  if (!needBuild_) {
+    s.offsets = toHost(op_.list.offsets);
+    s.neighbors = toHost(op_.list.neighbors);
+    s.neighbors.resize(static_cast<size_t>(op_.list.pairs));
+    const auto c = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), contacts_.state);
+    for (int k = 0; k < op_.list.pairs; ++k) {
+      const ContactState& e = c(k);
+      s.xi.insert(s.xi.end(), {e.xi.x, e.xi.y, e.xi.z});
+      s.psi.insert(s.psi.end(), {e.psi.x, e.psi.y, e.psi.z});
+      s.flags.push_back(e.flags);
+    }
+  }
+  s.W = toHost(W_);
+  if (stressControl_) s.parts = toHost(parts_);
+  return s;
+}
+
+void Simulation::restore(const SimulationState& s) {
+  const int N = static_cast<int>(config_.radius.extent(0));
+  if (s.particles() != N || s.x.size() != 3 * s.radius.size())
+    throw std::runtime_error(
+        fmt::format("state: {} particles, but this simulation has {}", s.particles(), N));
+  config_.box = s.box;
+  auto x = Kokkos::create_mirror_view(config_.x);
+  for (int i = 0; i < N; ++i)
+    for (int d = 0; d < 3; ++d) x(i, d) = s.x[3 * i + d];
+  Kokkos::deep_copy(config_.x, x);
+  fromHost(s.radius, config_.radius, "radius");
+  strain_ = s.strain, time_ = s.time, rate_ = s.rate, steps_ = s.steps;
+  setStiffness(s.kn);
+  strainAtAdaptation_ = s.strainAtAdaptation, overlapInWindow_ = s.overlapInWindow;
+  driftSinceBuild_ = s.driftSinceBuild, strainSinceBuild_ = s.strainSinceBuild;
+  needBuild_ = s.needBuild != 0;
+  if (!needBuild_) {
+    const int pairs = static_cast<int>(s.neighbors.size());
+    if (s.offsets.size() != static_cast<size_t>(N) + 1 || s.flags.size() != s.neighbors.size() ||
+        s.xi.size() != 3 * s.neighbors.size() || s.psi.size() != s.xi.size())
+      throw std::runtime_error("state: the neighbor list and contact arrays do not match");
+    NeighborList list;
+    list.offsets = View1<int>("NeighborList::offsets", N + 1);
+    list.neighbors = View1<int>("NeighborList::neighbors", pairs);
+    list.pairs = pairs;
+    fromHost(s.offsets, list.offsets, "neighbor offsets");
+    fromHost(s.neighbors, list.neighbors, "neighbors");
+    ContactStates states("Contacts::state", pairs);
+    auto h = Kokkos::create_mirror_view(states);
+    for (int k = 0; k < pairs; ++k) {
+      h(k).xi = Vec3{s.xi[3 * k], s.xi[3 * k + 1], s.xi[3 * k + 2]};
+      h(k).psi = Vec3{s.psi[3 * k], s.psi[3 * k + 1], s.psi[3 * k + 2]};
+      h(k).flags = s.flags[k];
+    }
+    Kokkos::deep_copy(states, h);
+    op_.list = list;
+    carryContactHistory(list, states, list, contacts_);  // same list: copies, finds mirrors
+  }
+  fromHost(s.W, W_, "velocities");
+  if (stressControl_) fromHost(s.parts, parts_, "stress-control velocities");
 }
 
 }  // namespace shearjam

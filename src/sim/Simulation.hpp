@@ -7,10 +7,12 @@
 
 #include "BlockJacobi.hpp"
 #include "ConjugateGradient.hpp"
+#include "ContactRecords.hpp"
 #include "Rattlers.hpp"
 #include "Stress.hpp"
 #include "config/Params.hpp"
 #include "sim/Configuration.hpp"
+#include "sim/SimulationState.hpp"
 
 namespace shearjam {
 
@@ -52,6 +54,12 @@ class Simulation {
   /// Solves for the velocities at the current positions (no motion): fills velocities().
   StepInfo evaluate();
 
+  /// The state between steps (host copy), for checkpoints.
+  SimulationState state() const;
+  /// Continues from a state taken by state() of a run with the same parameters: the following
+  /// steps are bit-identical to those of that run (same thread count and backend).
+  void restore(const SimulationState& s);
+
   double strain() const { return strain_; }
   double time() const { return time_; }
   double rate() const { return rate_; }
@@ -70,6 +78,8 @@ class Simulation {
   /// Contact states (sticking, sliding, rolling-capped) as of the last velocity evaluation;
   /// interacting pairs at the current positions. Observing does not change the trajectory.
   ContactCensus census();
+  /// The touching pairs at the current positions with their forces [internal units].
+  ContactRecords forceNetwork();
   /// η_r = σ_xy/(η0 ⟨γ̇⟩) of a particle stress [run's units] over a mean rate [internal].
   double relativeViscosity(const Sym3& particleStress, double meanRate) const;
   /// σ_xy with the solvent's η0γ̇ [run's stress unit].

@@ -1,0 +1,29 @@
+#pragma once
+/// \file Checkpoint.hpp
+/// checkpoint.h5: the simulation state, the run's bookkeeping and the resolved input, written
+/// atomically (a new file, fsync, rename over the old one), so a crash at any moment leaves the
+/// previous good checkpoint or the new one, never a torn file.
+#include <string>
+
+#include "sim/Configuration.hpp"
+#include "sim/RunState.hpp"
+#include "sim/SimulationState.hpp"
+
+namespace shearjam {
+
+struct Checkpoint {
+  std::string input;  ///< the resolved input (TOML) of the run
+  SimulationState sim;
+  RunState run;
+  int threads = 0;      ///< host threads of the run (bit-identical restarts need the same)
+  std::string backend;  ///< Kokkos execution space
+};
+
+/// Writes `path` atomically (through `path`.tmp).
+void writeCheckpoint(const std::string& path, const Checkpoint& c);
+/// Reads a checkpoint; throws naming the file if it is not one.
+Checkpoint readCheckpoint(const std::string& path);
+/// The configuration held by a checkpoint (positions, radii, box, strain).
+Configuration configurationOf(const SimulationState& s);
+
+}  // namespace shearjam

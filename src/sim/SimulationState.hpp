@@ -1,0 +1,32 @@
+#pragma once
+/// \file SimulationState.hpp
+/// Everything a Simulation carries from one step to the next, as host arrays: what a checkpoint
+/// stores so that a restart continues bit-identically (same thread count and backend).
+/// The neighbor list is kept as built (not rebuilt at the restart), because its rebuild times and
+/// entry order enter the sums; the PCG warm starts (W, and the stress-control columns) too.
+#include <vector>
+
+#include "Box.hpp"
+
+namespace shearjam {
+
+struct SimulationState {
+  Box box;
+  std::vector<double> x;       ///< N × 3, row-major
+  std::vector<double> radius;  ///< N
+  double strain = 0, time = 0, rate = 0;
+  long steps = 0;
+  double kn = 0;  ///< current k_n (k_t, k_r follow from the ratios)
+  double strainAtAdaptation = 0, overlapInWindow = -1e300;
+  double driftSinceBuild = 0, strainSinceBuild = 0;
+  int needBuild = 1;
+  std::vector<int> offsets, neighbors;  ///< the CSR neighbor list
+  std::vector<double> xi, psi;          ///< springs per list entry, entries × 3
+  std::vector<int> flags;               ///< contact state per list entry
+  std::vector<double> W;                ///< 6N: non-affine velocities of the last solve
+  std::vector<double> parts;            ///< stress control: 6N × 2 (column-major), else empty
+
+  int particles() const { return static_cast<int>(radius.size()); }
+};
+
+}  // namespace shearjam
