@@ -98,8 +98,9 @@ std::string slab(const std::string& file, const std::string& dataset,
   std::string full;
   for (hsize_t d : dims) full += (full.empty() ? "" : " ") + std::to_string(d);
   return fmt::format(
-      "<DataItem ItemType=\"HyperSlab\" Dimensions=\"{}\">\n"
-      "<DataItem Dimensions=\"3 {}\" Format=\"XML\">{} {} {}</DataItem>\n"
+      "<DataItem ItemType=\"HyperSlab\" Type=\"HyperSlab\" Dimensions=\"{}\" "
+      "NumberType=\"Float\" Precision=\"8\">\n"
+      "<DataItem Dimensions=\"3 {}\" NumberType=\"UInt\" Format=\"XML\">{} {} {}</DataItem>\n"
       "<DataItem Dimensions=\"{}\" NumberType=\"Float\" Precision=\"8\" "
       "Format=\"HDF\">{}:/{}</DataItem>\n</DataItem>\n",
       matrix ? fmt::format("{} {}", rows, cols) : std::to_string(rows), dims.size(), start, stride,
@@ -296,7 +297,7 @@ void Trajectory::writeXdmf() const {
   auto dims = [&](const char* group) { return sets_.at(valuePath(group)).dims(); };
   std::string t =
       "<?xml version=\"1.0\" ?>\n<!DOCTYPE Xdmf SYSTEM \"Xdmf.dtd\" []>\n"
-      "<Xdmf Version=\"3.0\">\n<Domain>\n"
+      "<Xdmf Version=\"2.0\">\n<Domain>\n"
       "<Grid Name=\"particles\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
   for (long k = 0; k < frames(); ++k) {
     t += fmt::format(
@@ -324,8 +325,10 @@ void Trajectory::writeXdmf() const {
     t += fmt::format(
         "<Grid Name=\"contacts_{}\" GridType=\"Uniform\">\n<Time Value=\"{:.10g}\"/>\n"
         "<Topology TopologyType=\"Polyline\" NumberOfElements=\"{}\" NodesPerElement=\"2\">\n"
-        "<DataItem ItemType=\"HyperSlab\" Dimensions=\"{} 2\">\n"
-        "<DataItem Dimensions=\"3 2\" Format=\"XML\">0 0 1 1 {} 2</DataItem>\n"
+        "<DataItem ItemType=\"HyperSlab\" Type=\"HyperSlab\" Dimensions=\"{} 2\" "
+        "NumberType=\"Int\">\n"
+        "<DataItem Dimensions=\"3 2\" NumberType=\"UInt\" Format=\"XML\">0 0 1 1 {} 2"
+        "</DataItem>\n"
         "<DataItem Dimensions=\"{} 2\" NumberType=\"Int\" Format=\"HDF\">{}:/xdmf/line_nodes"
         "</DataItem>\n</DataItem>\n</Topology>\n<Geometry GeometryType=\"XYZ\">\n{}</Geometry>\n",
         k, strains_[k], C, C, C, lineNodes_, name,
