@@ -13,6 +13,8 @@ add_executable(shearjam_tests
   FlowCurveTest.cpp
   SimulationTest.cpp
   StatisticsTest.cpp
+  CheckpointTest.cpp
+  TrajectoryTest.cpp
 )
 target_link_libraries(shearjam_tests PRIVATE shearjam_core GTest::gtest)
 target_compile_definitions(shearjam_tests PRIVATE

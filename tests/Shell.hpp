@@ -37,14 +37,20 @@ inline std::filesystem::path scratchDir(const std::string& name) {
   return dir;
 }
 
-inline Outcome shell(const std::string& args) {
-  const std::string cmd = std::string(SHEARJAM_BINARY) + " " + args + " 2>&1";
+/// Runs a /bin/sh command line.
+inline Outcome sh(const std::string& command) {
+  const std::string cmd = command + " 2>&1";
   std::unique_ptr<FILE, int (*)(FILE*)> pipe(popen(cmd.c_str(), "r"), pclose);
   std::string out;
   std::array<char, 256> buf{};
   while (fgets(buf.data(), buf.size(), pipe.get())) out += buf.data();
   const int raw = pclose(pipe.release());
   return {WEXITSTATUS(raw), out};
+}
+
+/// Runs shearjam with these arguments.
+inline Outcome shell(const std::string& args) {
+  return sh(std::string(SHEARJAM_BINARY) + " " + args);
 }
 
 }  // namespace shearjam::test

@@ -21,7 +21,7 @@ std::string defaultOutputDir(const std::string& input) {
 
 namespace {
 /// What a run leaves in its directory; any of them marks the directory as taken.
-const char* const kRunOutputs[] = {"summary.json", "series.csv",  "trajectory.h5",
+const char* const kRunOutputs[] = {"summary.json",    "series.csv",    "trajectory.h5",
                                    "trajectory.xdmf", "checkpoint.h5", "error.txt",
                                    "failed.h5"};
 
@@ -49,13 +49,12 @@ std::string prepareOutput(const RunOptions& o, const Params& p) {
 std::string restartCheckpoint(RunOptions& o) {
   fs::path c(o.restart);
   if (fs::is_directory(c)) c /= "checkpoint.h5";
-  if (!fs::exists(c))
-    throw InputError(fmt::format("--restart {}: no such checkpoint", c.string()));
+  if (!fs::exists(c)) throw InputError(fmt::format("--restart {}: no such checkpoint", c.string()));
   const fs::path dir = c.parent_path().empty() ? fs::path(".") : c.parent_path();
   if (!o.out.empty() && fs::weakly_canonical(o.out) != fs::weakly_canonical(dir))
-    throw InputError(fmt::format(
-        "--restart {}: a run continues in its own directory {}; drop --out {}", c.string(),
-        dir.string(), o.out));
+    throw InputError(
+        fmt::format("--restart {}: a run continues in its own directory {}; drop --out {}",
+                    c.string(), dir.string(), o.out));
   o.out = dir.string();
   return c.string();
 }

@@ -11,9 +11,13 @@
 
 namespace shearjam {
 
-std::string versionNumber() { return SHEARJAM_VERSION; }
+std::string versionNumber() {
+  return SHEARJAM_VERSION;
+}
 
-std::string backendName() { return ExecSpace::name(); }
+std::string backendName() {
+  return ExecSpace::name();
+}
 
 std::string kokkosVersionString() {
   const int v = kokkosVersionNumber();

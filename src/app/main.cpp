@@ -8,8 +8,8 @@
 
 #include "app/Commands.hpp"
 #include "app/Version.hpp"
-#include "sim/Run.hpp"
 #include "config/Params.hpp"
+#include "sim/Run.hpp"
 
 int main(int argc, char* argv[]) {
   // Without OMP_PROC_BIND, Kokkos 3.4 warns on every start; unbound threads are the safe default
@@ -88,7 +88,7 @@ int main(int argc, char* argv[]) {
     if (*sweep) return shearjam::sweepCommand(sweepFile, sweepOut);
   } catch (const shearjam::Interrupted& e) {
     std::cerr << "stopped: " << e.what() << "\ncontinue with: shearjam run " << runOpts.input
-              << " --restart <that checkpoint> (and the same --set options)\n";
+              << " --restart " << e.checkpoint() << " (with the same --set options)\n";
     return 128 + e.signal();
   } catch (const shearjam::InputError& e) {
     std::cerr << "error: " << e.what() << '\n';

@@ -14,7 +14,9 @@ namespace {
 
 constexpr int kFormatVersion = 1;
 
-std::vector<hsize_t> dims1(size_t n) { return {static_cast<hsize_t>(n)}; }
+std::vector<hsize_t> dims1(size_t n) {
+  return {static_cast<hsize_t>(n)};
+}
 
 void writeInterval(hid_t loc, const std::string& name, const Interval& v) {
   std::vector<double> d{v.time, v.strain, v.maxOverlap};
@@ -86,9 +88,9 @@ void writeCheckpoint(const std::string& path, const Checkpoint& c) {
     writeInterval(run, "total", r.total);
     writeInterval(run, "steady", r.steady);
     writeInterval(run, "interval", r.interval);
-    h5::writeArray(run, "schedule",
-                   std::vector<double>{r.startStrain, r.nextOutput, r.nextCheckpoint, r.wallSeconds},
-                   {4});
+    h5::writeArray(
+        run, "schedule",
+        std::vector<double>{r.startStrain, r.nextOutput, r.nextCheckpoint, r.wallSeconds}, {4});
     h5::writeArray(run, "output_lengths", std::vector<long>{r.seriesBytes, r.frames}, {2});
     h5::writeScalar(run, "jammed", r.jammed);
     h5::Handle samples = h5::createGroup(run, "samples");

@@ -61,8 +61,8 @@ Handle openFile(const std::string& path, Mode mode) {
   else
     id = H5Fopen(path.c_str(), mode == Mode::Read ? H5F_ACC_RDONLY : H5F_ACC_RDWR, H5P_DEFAULT);
   if (id < 0)
-    throw std::runtime_error(fmt::format("{}: cannot {} it as HDF5", path,
-                                         mode == Mode::Create ? "create" : "open"));
+    throw std::runtime_error(
+        fmt::format("{}: cannot {} it as HDF5", path, mode == Mode::Create ? "create" : "open"));
   return Handle(id, H5Fclose, path);
 }
 
@@ -115,7 +115,8 @@ void writeArray(hid_t loc, const std::string& name, const std::vector<T>& data,
   hsize_t count = 1;
   for (hsize_t d : dims) count *= d;
   if (count != data.size())
-    throw std::logic_error(fmt::format("HDF5 {}: {} values for {} cells", name, data.size(), count));
+    throw std::logic_error(
+        fmt::format("HDF5 {}: {} values for {} cells", name, data.size(), count));
   Handle space = dataspace(dims);
   Handle dcpl(H5Pcreate(H5P_DATASET_CREATE), H5Pclose, "dataset properties");
   if (compress && count > 0 && !dims.empty()) {
@@ -152,11 +153,11 @@ T readScalar(hid_t loc, const std::string& name) {
   return v[0];
 }
 
-#define SHEARJAM_H5_INSTANTIATE(T)                                                            \
-  template void writeArray<T>(hid_t, const std::string&, const std::vector<T>&,               \
-                              const std::vector<hsize_t>&, bool);                             \
-  template std::vector<T> readArray<T>(hid_t, const std::string&, std::vector<hsize_t>*);     \
-  template T readScalar<T>(hid_t, const std::string&);                                        \
+#define SHEARJAM_H5_INSTANTIATE(T)                                                        \
+  template void writeArray<T>(hid_t, const std::string&, const std::vector<T>&,           \
+                              const std::vector<hsize_t>&, bool);                         \
+  template std::vector<T> readArray<T>(hid_t, const std::string&, std::vector<hsize_t>*); \
+  template T readScalar<T>(hid_t, const std::string&);                                    \
   template void FrameDataset::append<T>(const std::vector<T>&, hsize_t);
 
 namespace {
@@ -167,8 +168,8 @@ Handle stringType(size_t length) {
   return type;
 }
 
-void writeAttribute(hid_t loc, const std::string& name, hid_t type, const std::vector<hsize_t>& dims,
-                    const void* data) {
+void writeAttribute(hid_t loc, const std::string& name, hid_t type,
+                    const std::vector<hsize_t>& dims, const void* data) {
   if (H5Aexists(loc, name.c_str()) > 0) check(H5Adelete(loc, name.c_str()), "replace " + name);
   Handle space = dataspace(dims);
   Handle attr(H5Acreate2(loc, name.c_str(), type, space, H5P_DEFAULT, H5P_DEFAULT), H5Aclose,
@@ -262,7 +263,8 @@ void FrameDataset::append(const std::vector<T>& data, hsize_t rows) {
   hsize_t n = 1;
   for (hsize_t c : count) n *= c;
   if (n != data.size())
-    throw std::logic_error(fmt::format("HDF5 {}: {} values for a frame of {}", name_, data.size(), n));
+    throw std::logic_error(
+        fmt::format("HDF5 {}: {} values for a frame of {}", name_, data.size(), n));
   if (n == 0) return;
   Handle file(H5Dget_space(set_), H5Sclose, "dataspace of " + name_);
   check(H5Sselect_hyperslab(file, H5S_SELECT_SET, start.data(), nullptr, count.data(), nullptr),

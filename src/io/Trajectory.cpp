@@ -57,16 +57,24 @@ const Element kElements[] = {
 /// The shape of one frame (per-contact lists start empty and grow).
 std::vector<hsize_t> cellsOf(Shape shape, hsize_t particles) {
   switch (shape) {
-    case Shape::Tensor: return std::vector<hsize_t>{3, 3};
-    case Shape::PerParticle: return std::vector<hsize_t>{particles, 3};
-    case Shape::PerContact: return std::vector<hsize_t>(1, 0);
-    case Shape::PerContactVector: return std::vector<hsize_t>{0, 3};
-    case Shape::PerContactPair: return std::vector<hsize_t>{0, 2};
-    default: return std::vector<hsize_t>();
+    case Shape::Tensor:
+      return std::vector<hsize_t>{3, 3};
+    case Shape::PerParticle:
+      return std::vector<hsize_t>{particles, 3};
+    case Shape::PerContact:
+      return std::vector<hsize_t>(1, 0);
+    case Shape::PerContactVector:
+      return std::vector<hsize_t>{0, 3};
+    case Shape::PerContactPair:
+      return std::vector<hsize_t>{0, 2};
+    default:
+      return std::vector<hsize_t>();
   }
 }
 
-std::string valuePath(const char* group) { return std::string(group) + "/value"; }
+std::string valuePath(const char* group) {
+  return std::string(group) + "/value";
+}
 
 template <class T>
 std::vector<T> toHost(const Kokkos::View<T*, MemSpace>& v) {
@@ -125,9 +133,9 @@ Frame Frame::capture(Simulation& sim) {
     // U = W + γ̇ y e_x, Ω = W_Ω − (γ̇/2) e_z, in units of aγ̇0 and γ̇0.
     f.velocity.insert(f.velocity.end(), {(W(6 * i, 0) + rate * x(i, 1)) / unit,
                                          W(6 * i + 1, 0) / unit, W(6 * i + 2, 0) / unit});
-    f.angularVelocity.insert(f.angularVelocity.end(),
-                             {W(6 * i + 3, 0) / unit, W(6 * i + 4, 0) / unit,
-                              (W(6 * i + 5, 0) - 0.5 * rate) / unit});
+    f.angularVelocity.insert(
+        f.angularVelocity.end(),
+        {W(6 * i + 3, 0) / unit, W(6 * i + 4, 0) / unit, (W(6 * i + 5, 0) - 0.5 * rate) / unit});
   }
   const ContactRecords r = sim.forceNetwork();
   f.contacts = r.count;
@@ -232,7 +240,8 @@ Trajectory Trajectory::resume(const std::string& path, long frames) {
 
 void Trajectory::openDatasets() {
   sets_.clear();
-  for (const Element& e : kElements) sets_.emplace(valuePath(e.group), h5::FrameDataset(file_, valuePath(e.group)));
+  for (const Element& e : kElements)
+    sets_.emplace(valuePath(e.group), h5::FrameDataset(file_, valuePath(e.group)));
   sets_.emplace("step", h5::FrameDataset(file_, std::string(kPosition) + "/step"));
   sets_.emplace("time", h5::FrameDataset(file_, std::string(kPosition) + "/time"));
 }
@@ -249,10 +258,10 @@ void Trajectory::write(const Frame& f) {
   set("particles/all/box/edges")
       .append(std::vector<double>{f.box.Lx, 0, 0, f.box.offset, f.box.Ly, 0, 0, 0, f.box.Lz});
   const std::pair<const char*, double> scalars[] = {
-      {"observables/strain", gamma},          {"observables/shear_rate", f.shearRate},
-      {"observables/eta_r", f.etaR},          {"observables/N1", f.N1},
-      {"observables/N2", f.N2},               {"observables/pressure", f.pressure},
-      {"observables/Z", f.Z},                 {"observables/lees_edwards_offset", f.box.offset}};
+      {"observables/strain", gamma}, {"observables/shear_rate", f.shearRate},
+      {"observables/eta_r", f.etaR}, {"observables/N1", f.N1},
+      {"observables/N2", f.N2},      {"observables/pressure", f.pressure},
+      {"observables/Z", f.Z},        {"observables/lees_edwards_offset", f.box.offset}};
   for (const auto& [group, v] : scalars) set(group).append(std::vector<double>{v});
   set("observables/stress_hydro").append(tensor(f.stress.hydro));
   set("observables/stress_repulsion").append(tensor(f.stress.repulsion));
@@ -276,8 +285,8 @@ void Trajectory::write(const Frame& f) {
     // XDMF line connectivity 0 1, 2 3, ... over the endpoints (ParaView needs it as data).
     lineNodes_ = std::max(f.contacts, 2 * lineNodes_);
     if (h5::exists(file_, "xdmf/line_nodes")) H5Ldelete(file_, "xdmf/line_nodes", H5P_DEFAULT);
-    h5::Handle group = h5::exists(file_, "xdmf") ? h5::openGroup(file_, "xdmf")
-                                                 : h5::createGroup(file_, "xdmf");
+    h5::Handle group =
+        h5::exists(file_, "xdmf") ? h5::openGroup(file_, "xdmf") : h5::createGroup(file_, "xdmf");
     std::vector<int> nodes(2 * static_cast<size_t>(lineNodes_));
     for (size_t k = 0; k < nodes.size(); ++k) nodes[k] = static_cast<int>(k);
     h5::writeArray(group, "line_nodes", nodes, {static_cast<hsize_t>(lineNodes_), 2}, true);
@@ -312,9 +321,10 @@ void Trajectory::writeXdmf() const {
         N, name);
     for (const char* v : {"velocity", "angular_velocity"}) {
       const std::string group = std::string("particles/all/") + v;
-      t += fmt::format("<Attribute Name=\"{}\" AttributeType=\"Vector\" Center=\"Node\">\n{}"
-                       "</Attribute>\n",
-                       v, slab(name, group + "/value", dims(group.c_str()), k, N, 3));
+      t += fmt::format(
+          "<Attribute Name=\"{}\" AttributeType=\"Vector\" Center=\"Node\">\n{}"
+          "</Attribute>\n",
+          v, slab(name, group + "/value", dims(group.c_str()), k, N, 3));
     }
     t += "</Grid>\n";
   }

@@ -10,7 +10,8 @@
 ///   observables/             strain, shear_rate, eta_r, N1, N2, pressure, Z, lees_edwards_offset,
 ///                            stress_{hydro,repulsion,contact} (F × 3 × 3)
 ///   observables/contacts/    count (F), branch, tangential_force, rolling_torque (F × C × 3),
-///                            normal_force, state (F × C), endpoints (F × 2C × 3, for the XDMF lines)
+///                            normal_force, state (F × C), endpoints (F × 2C × 3, for the XDMF
+///                            lines)
 ///   connectivity/contacts    value: F × C × 2 particle indices (i < j), fill −1
 /// Every time-dependent group holds step and time (hard links to those of position).
 /// Units: lengths a, time 1/γ̇0 (or 1/γ̇ when F0 = 0), forces F0 (or 6πη0a²γ̇), stresses σ0.
@@ -32,8 +33,9 @@ struct Frame {
   double shearRate = 0, etaR = 0, N1 = 0, N2 = 0, pressure = 0, Z = 0;
   StressReport stress;
   int contacts = 0;
-  std::vector<int> pair, state;                                         ///< C × 2, C
-  std::vector<double> branch, normalForce, tangentialForce, rollingTorque;  ///< C × 3, C, C × 3, C × 3
+  std::vector<int> pair, state;  ///< C × 2, C
+  std::vector<double> branch, normalForce, tangentialForce,
+      rollingTorque;  ///< C × 3, C, C × 3, C × 3
 
   /// Positions, velocities (U = U∞ + W, Ω = Ω∞ + W_Ω of the last solve) and the contact
   /// network of `sim`, without changing its trajectory. Observables are left to the caller.

@@ -26,7 +26,9 @@ namespace fs = std::filesystem;
 namespace {
 
 volatile std::sig_atomic_t g_signal = 0;
-extern "C" void onSignal(int s) { g_signal = s; }
+extern "C" void onSignal(int s) {
+  g_signal = s;
+}
 
 /// SIGINT/SIGTERM only set a flag while a run is live; the loop checkpoints and stops between
 /// steps. SA_RESTART: a signal during a write does not fail the write.
@@ -49,7 +51,8 @@ class SignalGuard {
   SignalGuard& operator=(const SignalGuard&) = delete;
 
  private:
-  struct sigaction oldInt_ {}, oldTerm_ {};
+  struct sigaction oldInt_ {
+  }, oldTerm_{};
 };
 
 void writeAtomically(const fs::path& path, const std::string& text) {
@@ -289,9 +292,9 @@ RunSummary runSimulation(const Params& params, const std::string& dir,
         progress.done();
         const int s = g_signal;
         throw Interrupted(fmt::format("{} at strain {:.4f} (step {}): checkpoint written to {}",
-                                      s == SIGINT ? "SIGINT" : "SIGTERM", sim.strain(),
-                                      sim.steps(), checkpointPath.string()),
-                          s);
+                                      s == SIGINT ? "SIGINT" : "SIGTERM", sim.strain(), sim.steps(),
+                                      checkpointPath.string()),
+                          s, checkpointPath.string());
       }
       const StepInfo info = sim.step();
       st.interval.add(info);

@@ -32,11 +32,14 @@ struct RunSummary {
 /// SIGINT or SIGTERM stopped the run after a checkpoint was written.
 class Interrupted : public std::runtime_error {
  public:
-  Interrupted(const std::string& what, int signal) : std::runtime_error(what), signal_(signal) {}
+  Interrupted(const std::string& what, int signal, const std::string& checkpoint)
+      : std::runtime_error(what), signal_(signal), checkpoint_(checkpoint) {}
   int signal() const { return signal_; }
+  const std::string& checkpoint() const { return checkpoint_; }
 
  private:
   int signal_;
+  std::string checkpoint_;
 };
 
 /// The starting configuration: generated (system.configuration = ""), an LF_DEM text file, or

@@ -47,12 +47,12 @@ struct Samples {
 struct RunState {
   Interval total, steady, interval;  ///< whole run, after the transient, current output interval
   Samples samples;
-  double startStrain = 0;    ///< strain at the start of the run (run.strain counts from here)
-  double nextOutput = 0;     ///< strain of the next series row / trajectory frame
-  double nextCheckpoint = 0; ///< strain of the next periodic checkpoint
-  long seriesBytes = 0;      ///< length of series.csv at this state
-  long frames = 0;           ///< trajectory frames at this state
-  double wallSeconds = 0;    ///< wall time of the sessions before this one
+  double startStrain = 0;     ///< strain at the start of the run (run.strain counts from here)
+  double nextOutput = 0;      ///< strain of the next series row / trajectory frame
+  double nextCheckpoint = 0;  ///< strain of the next periodic checkpoint
+  long seriesBytes = 0;       ///< length of series.csv at this state
+  long frames = 0;            ///< trajectory frames at this state
+  double wallSeconds = 0;     ///< wall time of the sessions before this one
   int jammed = 0;
 };
 

@@ -346,8 +346,8 @@ std::vector<typename V::value_type> toHost(const V& v) {
 template <class V>
 void fromHost(const std::vector<typename V::value_type>& data, const V& v, const char* what) {
   if (data.size() != v.size())
-    throw std::runtime_error(fmt::format("state: {} holds {} values, expected {}", what,
-                                         data.size(), v.size()));
+    throw std::runtime_error(
+        fmt::format("state: {} holds {} values, expected {}", what, data.size(), v.size()));
   auto h = Kokkos::create_mirror_view(v);
   std::copy(data.begin(), data.end(), h.data());
   Kokkos::deep_copy(v, h);

@@ -1,0 +1,71 @@
+#!/usr/bin/python3
+"""The force network of Fig. 4(a,b): frictional contacts of one frame projected on the
+flow-gradient (x-y) plane, line width and darkness proportional to the contact force.
+
+usage: plot_network.py RUN_DIR [RUN_DIR ...] [--frame K] [--out PNG] [--label NAME ...]
+One panel per run (e.g. mu_r = 0 and mu_r = 0.5 at the same stress); frame K (default: the last).
+Lines go from each particle to the Lees-Edwards nearest image of its partner, so bonds across
+the boundary stick out of the box as in the paper's pictures. Needs numpy, h5py, matplotlib.
+"""
+import argparse
+import os
+import sys
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+from matplotlib.collections import LineCollection  # noqa: E402
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import shearjam_run  # noqa: E402
+
+
+def network(run, frame):
+    """Segments (C x 2 x 2, x-y) and force magnitudes of the frictional contacts of a frame."""
+    c = run.contacts(frame)
+    frictional = (c["state"] & shearjam_run.FRICTION_ACTIVE) != 0
+    start = run.position[frame][c["pair"][frictional, 0]]
+    end = start + c["branch"][frictional]
+    force = np.hypot(c["normal_force"][frictional],
+                     np.linalg.norm(c["tangential_force"][frictional], axis=1))
+    return np.stack([start[:, :2], end[:, :2]], axis=1), force
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("runs", nargs="+")
+    ap.add_argument("--frame", type=int, default=-1)
+    ap.add_argument("--out", help="PNG (default: network.png in the first run directory)")
+    ap.add_argument("--label", nargs="*", default=[])
+    a = ap.parse_args()
+    fig, axes = plt.subplots(1, len(a.runs), figsize=(5 * len(a.runs), 5), squeeze=False)
+    for k, (d, ax) in enumerate(zip(a.runs, axes[0])):
+        run = shearjam_run.load(d)
+        if run.frames == 0:
+            sys.exit(f"{d}: no trajectory frames")
+        frame = a.frame % run.frames
+        seg, force = network(run, frame)
+        scale = force.max() if len(force) else 1.0
+        w = force / scale
+        ax.add_collection(LineCollection(seg, linewidths=0.3 + 3.0 * w,
+                                         colors=plt.cm.Greys(0.25 + 0.75 * w)))
+        L = run.box
+        ax.add_patch(plt.Rectangle((0, 0), L[0], L[1], fill=False, lw=0.5, ls="--"))
+        ax.set_xlim(-0.1 * L[0], 1.1 * L[0])
+        ax.set_ylim(-0.1 * L[1], 1.1 * L[1])
+        ax.set_aspect("equal")
+        ax.set_xlabel("x (flow) / a")
+        ax.set_ylabel("y (gradient) / a")
+        label = a.label[k] if k < len(a.label) else os.path.basename(os.path.normpath(d))
+        ax.set_title(f"{label}\nstrain {run.strain[frame]:.3g}: {len(force)} frictional "
+                     f"contacts, max |F| {scale:.3g}", fontsize=9)
+    out = a.out or os.path.join(a.runs[0], "network.png")
+    fig.tight_layout()
+    fig.savefig(out, dpi=150)
+    print(out)
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,249 @@
+// Checkpoints and restarts: the state round trip, bit-identical continuation (in process and
+// through the command line, after a SIGTERM at a random moment), atomic writes, and the
+// output-directory protection.
+#include <fmt/format.h>
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <filesystem>
+#include <random>
+
+#include "Shell.hpp"
+#include "io/Checkpoint.hpp"
+#include "io/Hdf5.hpp"
+#include "sim/Simulation.hpp"
+
+using namespace shearjam;
+namespace fs = std::filesystem;
+using test::shell;
+using test::slurp;
+
+namespace {
+
+Params frictionalParams(const std::string& control) {
+  Params p;
+  p.system.N = 100;
+  p.system.phi = 0.45;
+  p.shear.control = control;
+  p.shear.stress = 10;
+  p.shear.rate = 10;
+  p.physics.mu_s = 1;
+  p.physics.mu_r = 0.5;
+  p.integrator.method = "midpoint";
+  p.run.output_strain = 0.01;  // k_n "auto" adapts every 0.001 of strain: it must carry over
+  return p;
+}
+
+void expectSameState(const SimulationState& a, const SimulationState& b) {
+  EXPECT_EQ(a.x, b.x);
+  EXPECT_EQ(a.strain, b.strain);
+  EXPECT_EQ(a.time, b.time);
+  EXPECT_EQ(a.rate, b.rate);
+  EXPECT_EQ(a.steps, b.steps);
+  EXPECT_EQ(a.kn, b.kn);
+  EXPECT_EQ(a.box.offset, b.box.offset);
+  EXPECT_EQ(a.neighbors, b.neighbors);
+  EXPECT_EQ(a.xi, b.xi);
+  EXPECT_EQ(a.psi, b.psi);
+  EXPECT_EQ(a.flags, b.flags);
+  EXPECT_EQ(a.W, b.W);
+  EXPECT_EQ(a.parts, b.parts);
+}
+
+/// Summary text without the wall-clock field.
+std::string withoutWallTime(std::string s) {
+  const auto at = s.find("\"wall_seconds\"");
+  return at == std::string::npos ? s : s.erase(at, s.find('\n', at) - at);
+}
+
+const std::string kInput = std::string(SHEARJAM_SOURCE_DIR) + "/inputs/quickstart.toml";
+const std::string kSmall =
+    " --set system.N=120 --set run.output_strain=0.05 --set run.checkpoint_strain=0.1"
+    " --set run.transient_strain=0.05";
+
+}  // namespace
+
+TEST(Checkpoint, RestartContinuesBitIdentically) {
+  // 2n steps straight vs n steps, checkpoint file, new Simulation, n steps: every array equal.
+  // Holds for any thread count as long as it is the same (our reductions are deterministic).
+  const fs::path dir = test::scratchDir("checkpoint_restart");
+  for (const char* control : {"stress", "rate"}) {
+    const Params p = frictionalParams(control);
+    const int n = 60;
+    Simulation straight(p, generatePacking(p.system));
+    Simulation first(p, generatePacking(p.system));
+    for (int k = 0; k < n; ++k) straight.step(), first.step();
+    Checkpoint c;
+    c.input = toToml(p);
+    c.sim = first.state();
+    const std::string path = (dir / (std::string(control) + ".h5")).string();
+    writeCheckpoint(path, c);
+    const Checkpoint back = readCheckpoint(path);
+    expectSameState(c.sim, back.sim);
+    Simulation second(p, configurationOf(back.sim));
+    second.restore(back.sim);
+    for (int k = 0; k < n; ++k) {
+      const StepInfo a = straight.step(), b = second.step();
+      ASSERT_EQ(a.dt, b.dt) << control << " step " << k;
+      ASSERT_EQ(a.stress.contact.xy, b.stress.contact.xy) << control << " step " << k;
+    }
+    const SimulationState a = straight.state(), b = second.state();
+    expectSameState(a, b);
+    int springs = 0;
+    for (double v : a.xi) springs += v != 0;
+    EXPECT_GT(springs, 10) << control << ": the test must carry stretched springs";
+    EXPECT_NE(c.sim.kn, a.kn) << control << ": k_n adapted in the second half";
+  }
+}
+
+TEST(Checkpoint, RoundTripsTheRunBookkeeping) {
+  const fs::path dir = test::scratchDir("checkpoint_roundtrip");
+  Checkpoint c;
+  c.input = "[system]\nN = 3\n";
+  c.threads = 7;
+  c.backend = "OpenMP";
+  c.sim.radius = {1, 1.4, 1};
+  c.sim.x = {0.1, 0.2, 0.3, 1, 2, 3, 4, 5, 6};
+  c.sim.offsets = {0, 0, 0, 0};
+  c.sim.W.assign(18, 0.5);
+  c.run.total.time = 1.5, c.run.total.steps = 12, c.run.total.hydro.xy = -3.25;
+  c.run.steady.contact.yz = 2.5, c.run.interval.maxOverlap = 0.01;
+  c.run.samples.eta = {1, 2, 3}, c.run.samples.time = {0.1, 0.2, 0.3};
+  c.run.startStrain = 0.5, c.run.nextOutput = 0.55, c.run.nextCheckpoint = 1.0;
+  c.run.seriesBytes = 12345, c.run.frames = 9, c.run.wallSeconds = 77, c.run.jammed = 1;
+  const std::string path = (dir / "c.h5").string();
+  writeCheckpoint(path, c);
+  const Checkpoint r = readCheckpoint(path);
+  EXPECT_EQ(r.input, c.input);
+  EXPECT_EQ(r.threads, 7);
+  EXPECT_EQ(r.backend, "OpenMP");
+  EXPECT_EQ(r.sim.x, c.sim.x);
+  EXPECT_EQ(r.run.total.time, 1.5);
+  EXPECT_EQ(r.run.total.steps, 12);
+  EXPECT_EQ(r.run.total.hydro.xy, -3.25);
+  EXPECT_EQ(r.run.steady.contact.yz, 2.5);
+  EXPECT_EQ(r.run.interval.maxOverlap, 0.01);
+  EXPECT_EQ(r.run.samples.eta, c.run.samples.eta);
+  EXPECT_EQ(r.run.samples.time, c.run.samples.time);
+  EXPECT_EQ(r.run.nextCheckpoint, 1.0);
+  EXPECT_EQ(r.run.seriesBytes, 12345);
+  EXPECT_EQ(r.run.frames, 9);
+  EXPECT_EQ(r.run.wallSeconds, 77);
+  EXPECT_EQ(r.run.jammed, 1);
+}
+
+TEST(Checkpoint, AnInterruptedWriteNeverReplacesTheGoodCheckpoint) {
+  const fs::path dir = test::scratchDir("checkpoint_atomic");
+  const std::string path = (dir / "checkpoint.h5").string();
+  Checkpoint good;
+  good.input = "good";
+  good.sim.radius = {1};
+  good.sim.x = {1, 2, 3};
+  good.sim.offsets = {0, 0};
+  writeCheckpoint(path, good);
+  // A writer killed midway leaves a torn temporary beside the good file, never in its place.
+  const std::string valid = slurp(path);
+  std::ofstream(path + ".tmp", std::ios::binary) << valid.substr(0, valid.size() / 2);
+  EXPECT_EQ(readCheckpoint(path).input, "good");
+  // A torn file itself is refused with its name, not half read.
+  try {
+    readCheckpoint(path + ".tmp");
+    ADD_FAILURE() << "a torn checkpoint was accepted";
+  } catch (const std::exception& e) {
+    EXPECT_NE(std::string(e.what()).find("checkpoint.h5.tmp"), std::string::npos) << e.what();
+  }
+  // The next write goes through the stale temporary.
+  Checkpoint next = good;
+  next.input = "next";
+  writeCheckpoint(path, next);
+  EXPECT_EQ(readCheckpoint(path).input, "next");
+  EXPECT_FALSE(fs::exists(path + ".tmp"));
+}
+
+TEST(Checkpoint, SigtermAtARandomMomentThenRestartReproducesTheStraightRun) {
+  const fs::path dir = test::scratchDir("checkpoint_sigterm");
+  const std::string straight = (dir / "straight").string(), killed = (dir / "killed").string();
+  const std::string common = kInput + kSmall + " --set run.strain=0.2";
+  const auto t0 = std::chrono::steady_clock::now();
+  ASSERT_EQ(shell("run " + common + " --out " + straight).status, 0);
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  // SIGTERM somewhere in the middle 15–60% of the run (a random step); the seed is printed.
+  const unsigned seed = std::random_device{}();
+  std::mt19937 rng(seed);
+  const double delay = std::uniform_real_distribution<double>(0.15, 0.6)(rng) * seconds;
+  const test::Outcome k = test::sh(fmt::format(
+      "{} run {} --out {} 2>&1 & pid=$!; sleep {:.3f}; kill -TERM $pid; wait $pid; echo \"rc=$?\"",
+      SHEARJAM_BINARY, common, killed, delay));
+  ASSERT_NE(k.output.find("rc=143"), std::string::npos)
+      << "seed " << seed << ", delay " << delay << " s: the run must stop on SIGTERM\n"
+      << k.output;
+  ASSERT_NE(k.output.find("checkpoint written"), std::string::npos) << k.output;
+  EXPECT_FALSE(fs::exists(fs::path(killed) / "summary.json"));
+  const test::Outcome r = shell("run " + common + " --restart " + killed);
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_EQ(slurp(fs::path(straight) / "series.csv"), slurp(fs::path(killed) / "series.csv"))
+      << "seed " << seed;
+  EXPECT_EQ(withoutWallTime(slurp(fs::path(straight) / "summary.json")),
+            withoutWallTime(slurp(fs::path(killed) / "summary.json")));
+  const Checkpoint a = readCheckpoint((fs::path(straight) / "checkpoint.h5").string());
+  const Checkpoint b = readCheckpoint((fs::path(killed) / "checkpoint.h5").string());
+  expectSameState(a.sim, b.sim);
+  // The trajectories: the same frames, none lost or doubled.
+  h5::Handle fa = h5::openFile((fs::path(straight) / "trajectory.h5").string(), h5::Mode::Read);
+  h5::Handle fb = h5::openFile((fs::path(killed) / "trajectory.h5").string(), h5::Mode::Read);
+  for (const char* set : {"particles/all/position/value", "particles/all/position/step",
+                          "observables/contacts/normal_force/value", "observables/eta_r/value"}) {
+    std::vector<hsize_t> da, db;
+    const auto va = h5::readArray<double>(fa, set, &da), vb = h5::readArray<double>(fb, set, &db);
+    EXPECT_EQ(da, db) << set;
+    ASSERT_EQ(va.size(), vb.size()) << set;
+    for (size_t q = 0; q < va.size(); ++q)
+      ASSERT_TRUE(va[q] == vb[q] || (std::isnan(va[q]) && std::isnan(vb[q]))) << set << " " << q;
+    EXPECT_EQ(da[0], 4u) << set << ": one frame per 0.05 of strain";
+  }
+}
+
+TEST(Checkpoint, RestartWithALargerStrainExtendsTheRun) {
+  // 0.1, then --restart with run.strain = 0.2: the same as 0.2 straight.
+  const fs::path dir = test::scratchDir("checkpoint_extend");
+  const std::string straight = (dir / "straight").string(), parts = (dir / "parts").string();
+  ASSERT_EQ(shell("run " + kInput + kSmall + " --set run.strain=0.2 --out " + straight).status, 0);
+  ASSERT_EQ(shell("run " + kInput + kSmall + " --set run.strain=0.1 --out " + parts).status, 0);
+  const test::Outcome r = shell("run " + kInput + kSmall + " --set run.strain=0.2 --restart " +
+                                parts + "/checkpoint.h5");
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_EQ(slurp(fs::path(straight) / "series.csv"), slurp(fs::path(parts) / "series.csv"));
+  EXPECT_EQ(withoutWallTime(slurp(fs::path(straight) / "summary.json")),
+            withoutWallTime(slurp(fs::path(parts) / "summary.json")));
+}
+
+TEST(Checkpoint, OutputDirectoryHoldingARunIsProtected) {
+  const fs::path dir = test::scratchDir("checkpoint_protect");
+  const std::string out = (dir / "run").string();
+  const std::string args = kInput + kSmall + " --set run.strain=0.06";
+  ASSERT_EQ(shell("run " + args + " --out " + out).status, 0);
+  const std::string series = slurp(fs::path(out) / "series.csv");
+  // A finished run.
+  test::Outcome o = shell("run " + args + " --out " + out);
+  EXPECT_EQ(o.status, 1);
+  EXPECT_NE(o.output.find("--restart"), std::string::npos) << o.output;
+  EXPECT_NE(o.output.find("--force"), std::string::npos) << o.output;
+  EXPECT_EQ(slurp(fs::path(out) / "series.csv"), series) << "nothing was touched";
+  // An interrupted one (a checkpoint, no summary) is protected too.
+  fs::remove(fs::path(out) / "summary.json");
+  EXPECT_EQ(shell("run " + args + " --out " + out).status, 1);
+  EXPECT_EQ(slurp(fs::path(out) / "series.csv"), series);
+  // A restart may not change the physics, and continues in its own directory.
+  o = shell("run " + args + " --set physics.mu_s=2 --restart " + out);
+  EXPECT_EQ(o.status, 1);
+  EXPECT_NE(o.output.find("physics.mu_s"), std::string::npos) << o.output;
+  o = shell("run " + args + " --restart " + out + " --out " + (dir / "elsewhere").string());
+  EXPECT_EQ(o.status, 1);
+  EXPECT_NE(o.output.find("own directory"), std::string::npos) << o.output;
+  EXPECT_EQ(slurp(fs::path(out) / "series.csv"), series);
+  // --force replaces it.
+  o = shell("run " + args + " --set run.output_strain=0.025 --out " + out + " --force");
+  ASSERT_EQ(o.status, 0) << o.output;
+  EXPECT_NE(slurp(fs::path(out) / "series.csv"), series);
+}
