@@ -57,3 +57,27 @@ TEST(FlowCurve, RefusesARateControlledInput) {
   EXPECT_NE(r.status, 0);
   EXPECT_NE(r.output.find("shear.control = \"stress\""), std::string::npos) << r.output;
 }
+
+TEST(FlowCurve, ResumesAnInterruptedPointFromItsCheckpoint) {
+  // A point with a checkpoint but no summary (as left by a kill) continues where it stopped:
+  // its series ends up as long as a straight run's.
+  const auto dir = test::scratchDir("flowcurve_resume");
+  const fs::path input = dir / "fc.toml";
+  std::ofstream(input) << "[system]\nN = 60\nphi = 0.3\n[shear]\ncontrol = \"stress\"\n"
+                          "[run]\nstrain = 0.02\ntransient_strain = 0.005\noutput_strain = 0.005\n";
+  const fs::path out = dir / "out", point = out / "stress=2";
+  ASSERT_EQ(test::shell("run " + input.string() + " --set shear.stress=2 --set run.strain=0.01 " +
+                        "--out " + point.string())
+                .status,
+            0);
+  fs::remove(point / "summary.json");
+  const test::Outcome r =
+      test::shell("flowcurve " + input.string() + " --stress 2 --out " + out.string());
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("resuming"), std::string::npos) << r.output;
+  std::istringstream series(slurp(point / "series.csv"));
+  int rows = -1;  // the header
+  for (std::string line; std::getline(series, line);) ++rows;
+  EXPECT_EQ(rows, 4) << "0.02 of strain in rows of 0.005, none doubled";
+  EXPECT_TRUE(fs::exists(point / "summary.json"));
+}

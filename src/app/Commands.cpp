@@ -20,25 +20,17 @@ std::string defaultOutputDir(const std::string& input) {
 }
 
 namespace {
-/// What a run leaves in its directory; any of them marks the directory as taken.
-const char* const kRunOutputs[] = {"summary.json",    "series.csv",    "trajectory.h5",
-                                   "trajectory.xdmf", "checkpoint.h5", "error.txt",
-                                   "failed.h5"};
-
 /// Creates DIR and writes the resolved input there. A directory that holds a run (finished or
 /// interrupted) is refused unless --force (which clears that run first) or --restart.
 std::string prepareOutput(const RunOptions& o, const Params& p) {
   const std::string dir = o.out.empty() ? defaultOutputDir(o.input) : o.out;
-  for (const char* name : kRunOutputs) {
-    const fs::path f = fs::path(dir) / name;
-    if (!fs::exists(f) || !o.restart.empty()) continue;
-    if (!o.force)
-      throw InputError(fmt::format(
-          "{}: holds a run ({}); continue it with --restart {}, overwrite it with --force, or "
-          "choose another directory with --out",
-          dir, name, (fs::path(dir) / "checkpoint.h5").string()));
-    fs::remove(f);
-  }
+  const std::string taken = o.restart.empty() ? runOutputIn(dir) : "";
+  if (!taken.empty() && !o.force)
+    throw InputError(fmt::format(
+        "{}: holds a run ({}); continue it with --restart {}, overwrite it with --force, or "
+        "choose another directory with --out",
+        dir, taken, (fs::path(dir) / "checkpoint.h5").string()));
+  if (!taken.empty()) removeRunOutputs(dir);
   fs::create_directories(dir);
   writeInput(fs::path(dir) / "input.toml", p);
   return dir;

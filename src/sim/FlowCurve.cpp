@@ -67,9 +67,14 @@ std::string runFlowCurve(const Params& base, const std::vector<double>& stresses
       std::cerr << fmt::format("[{}/{}] {}: finished, kept\n", k + 1, stresses.size(),
                                point.string());
       r = readSummary(summary.string());
+    } else if (fs::exists(point / "checkpoint.h5") && !force) {
+      // Interrupted: continue from its checkpoint.
+      std::cerr << fmt::format("[{}/{}] {}: resuming\n", k + 1, stresses.size(), point.string());
+      r = runSimulation(p, point.string(), (point / "checkpoint.h5").string());
     } else {
       std::cerr << fmt::format("[{}/{}] {}\n", k + 1, stresses.size(), point.string());
       fs::create_directories(point);
+      removeRunOutputs(point.string());
       std::ofstream(point / "input.toml") << toToml(p);
       r = runSimulation(p, point.string());
     }

@@ -188,6 +188,22 @@ std::string summaryJson(const Params& params, const RunSummary& r, int rattlerTh
 
 }  // namespace
 
+namespace {
+const char* const kRunOutputs[] = {"summary.json",    "series.csv",    "trajectory.h5",
+                                   "trajectory.xdmf", "checkpoint.h5", "error.txt",
+                                   "failed.h5"};
+}
+
+std::string runOutputIn(const std::string& dir) {
+  for (const char* name : kRunOutputs)
+    if (fs::exists(fs::path(dir) / name)) return name;
+  return "";
+}
+
+void removeRunOutputs(const std::string& dir) {
+  for (const char* name : kRunOutputs) fs::remove(fs::path(dir) / name);
+}
+
 Configuration initialConfiguration(const Params::System& system) {
   if (system.configuration.empty()) return generatePacking(system);
   if (fs::path(system.configuration).extension() == ".h5")

@@ -51,6 +51,12 @@ Configuration initialConfiguration(const Params::System& system);
 RunSummary runSimulation(const Params& params, const std::string& dir,
                          const std::string& checkpoint = "");
 
+/// The first file of a run found in `dir` (summary, series, trajectory, checkpoint, ...), or ""
+/// when `dir` holds none.
+std::string runOutputIn(const std::string& dir);
+/// Removes every file a run writes from `dir` (a fresh run with --force).
+void removeRunOutputs(const std::string& dir);
+
 /// The checkpoint's input must equal `params` except run.strain and run.checkpoint_strain;
 /// throws InputError naming the first key that differs.
 void requireSameInput(const Params& params, const std::string& checkpointInput,
