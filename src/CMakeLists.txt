@@ -1,7 +1,7 @@
 # The host side: parameters, simulation loop, I/O, sweeps. Owns the Views, calls kernels/.
 # Input parsing needs no Kokkos: its own library, so toml++ never meets nvcc (Debian's toml++ 3.3
 # does not compile under nvcc 11.8) when Kokkos is a CUDA build.
-add_library(shearjam_config STATIC config/Params.cpp)
+add_library(shearjam_config STATIC config/Params.cpp config/Sweep.cpp)
 target_include_directories(shearjam_config PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(shearjam_config PUBLIC tomlplusplus::tomlplusplus fmt::fmt)
 target_compile_options(shearjam_config PRIVATE -Wall -Wextra -Wshadow)
@@ -14,6 +14,8 @@ add_library(shearjam_core STATIC
   sim/Statistics.cpp
   sim/Run.cpp
   sim/FlowCurve.cpp
+  sim/Sweep.cpp
+  app/Scheduler.cpp
   io/Hdf5.cpp
   io/Checkpoint.cpp
   io/Trajectory.cpp

@@ -15,6 +15,7 @@ add_executable(shearjam_tests
   StatisticsTest.cpp
   CheckpointTest.cpp
   TrajectoryTest.cpp
+  SweepTest.cpp
 )
 target_link_libraries(shearjam_tests PRIVATE shearjam_core GTest::gtest)
 target_compile_definitions(shearjam_tests PRIVATE

@@ -2,15 +2,22 @@
 
 #include <fmt/format.h>
 
+#include <unistd.h>
+
+#include <atomic>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <sstream>
 
+#include "app/Scheduler.hpp"
 #include "config/Params.hpp"
+#include "config/Sweep.hpp"
 #include "sim/Configuration.hpp"
 #include "sim/FlowCurve.hpp"
 #include "sim/Run.hpp"
+#include "sim/Sweep.hpp"
 
 namespace shearjam {
 namespace fs = std::filesystem;
@@ -53,10 +60,24 @@ std::string restartCheckpoint(RunOptions& o) {
 
 }  // namespace
 
-void writeInput(const fs::path& path, const Params& p) {
-  const fs::path tmp = path.string() + ".tmp";
-  std::ofstream(tmp) << toToml(p);
+namespace {
+std::string slurp(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+/// Through a per-process temporary, so concurrent ranks never see half a file.
+void writeTextAtomically(const fs::path& path, const std::string& text) {
+  const fs::path tmp = fmt::format("{}.{}.tmp", path.string(), getpid());
+  std::ofstream(tmp) << text;
   fs::rename(tmp, path);
+}
+}  // namespace
+
+void writeInput(const fs::path& path, const Params& p) {
+  writeTextAtomically(path, toToml(p));
 }
 
 int runCommand(const RunOptions& options) {
@@ -112,9 +133,41 @@ int initCommand(const RunOptions& o) {
   return 0;
 }
 
-int sweepCommand(const std::string& sweepFile, const std::string&) {
-  std::cerr << fmt::format("error: {}: sweeps are not built yet (issue 7)\n", sweepFile);
-  return 1;
+int sweepCommand(const std::string& sweepFile, const std::string& out, bool force) {
+  const SweepPlan plan = readSweep(sweepFile);
+  const std::string dir = out.empty() ? defaultOutputDir(sweepFile) : out;
+  const int n = static_cast<int>(plan.points.size());
+  fs::create_directories(dir);  // every rank: whoever starts first
+  const fs::path copy = fs::path(dir) / "sweep.toml";
+  if (!fs::exists(copy) || fs::weakly_canonical(copy) != fs::weakly_canonical(sweepFile))
+    writeTextAtomically(copy, slurp(sweepFile));
+  std::atomic<int> failed{0};
+  const Ranks ranks = forEachItem(n, [&](int k) {
+    const SweepPoint& point = plan.points[k];
+    std::vector<std::string> overrides = plan.set;
+    for (const auto& o : point.overrides()) overrides.push_back(o);
+    const Params p = loadParams(plan.base, overrides);
+    const std::string label = fmt::format("[{}/{}]", k + 1, n);
+    try {
+      if (runPoint(p, (fs::path(dir) / point.name()).string(), force, label) == PointStatus::Failed)
+        ++failed;
+    } catch (const Interrupted& e) {
+      if (!launchedByMpi()) throw;
+      // Under mpirun: this rank's point is checkpointed; leave now (mpirun stops the others,
+      // whose signal handlers checkpoint theirs). Re-running the sweep resumes every point.
+      std::cerr << "stopped: " << e.what() << '\n';
+      std::_Exit(128 + e.signal());
+    }
+  });
+  if (ranks.rank != 0) return failed > 0 ? 1 : 0;
+  const std::string csv = writeSweepTable(plan, dir);
+  std::cout << fmt::format("{} points: {}\n", n, fs::absolute(csv).string());
+  if (failed > 0) {
+    std::cerr << fmt::format("{} points failed on this rank (see their error.txt)\n",
+                             failed.load());
+    return 1;
+  }
+  return 0;
 }
 
 }  // namespace shearjam

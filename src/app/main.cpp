@@ -75,6 +75,8 @@ int main(int argc, char* argv[]) {
                                    "spread over ranks");
   sweep->add_option("sweep", sweepFile, "sweep file (TOML)")->required()->check(CLI::ExistingFile);
   sweep->add_option("--out", sweepOut, "output directory (default runs/<sweep name>)");
+  bool sweepForce = false;
+  sweep->add_flag("--force", sweepForce, "rerun points that finished or failed");
 
   try {
     app.parse(static_cast<int>(ourArgs.size()), ourArgs.data());
@@ -85,7 +87,7 @@ int main(int argc, char* argv[]) {
     if (*run) return shearjam::runCommand(runOpts);
     if (*init) return shearjam::initCommand(initOpts);
     if (*flow) return shearjam::flowCurveCommand(flowOpts, stresses);
-    if (*sweep) return shearjam::sweepCommand(sweepFile, sweepOut);
+    if (*sweep) return shearjam::sweepCommand(sweepFile, sweepOut, sweepForce);
   } catch (const shearjam::Interrupted& e) {
     std::cerr << "stopped: " << e.what() << "\ncontinue with: shearjam run " << runOpts.input
               << " --restart " << e.checkpoint() << " (with the same --set options)\n";

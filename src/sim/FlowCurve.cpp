@@ -7,6 +7,8 @@
 #include <iostream>
 #include <sstream>
 
+#include "sim/Sweep.hpp"
+
 namespace shearjam {
 namespace fs = std::filesystem;
 
@@ -61,23 +63,10 @@ std::string runFlowCurve(const Params& base, const std::vector<double>& stresses
     Params p = base;
     p.shear.stress = stresses[k];
     const fs::path point = fs::path(dir) / flowCurvePointName(stresses[k]);
-    const fs::path summary = point / "summary.json";
-    RunSummary r;
-    if (fs::exists(summary) && !force) {
-      std::cerr << fmt::format("[{}/{}] {}: finished, kept\n", k + 1, stresses.size(),
-                               point.string());
-      r = readSummary(summary.string());
-    } else if (fs::exists(point / "checkpoint.h5") && !force) {
-      // Interrupted: continue from its checkpoint.
-      std::cerr << fmt::format("[{}/{}] {}: resuming\n", k + 1, stresses.size(), point.string());
-      r = runSimulation(p, point.string(), (point / "checkpoint.h5").string());
-    } else {
-      std::cerr << fmt::format("[{}/{}] {}\n", k + 1, stresses.size(), point.string());
-      fs::create_directories(point);
-      removeRunOutputs(point.string());
-      std::ofstream(point / "input.toml") << toToml(p);
-      r = runSimulation(p, point.string());
-    }
+    const std::string label = fmt::format("[{}/{}]", k + 1, stresses.size());
+    const PointStatus status = runPoint(p, point.string(), force, label);
+    if (status == PointStatus::Failed) continue;  // error.txt says why; the table skips it
+    const RunSummary r = readSummary((point / "summary.json").string());
     const double s = stresses[k];
     table +=
         fmt::format("{:g},{:.8g},{:.4g},{:.6g},{:.6g},{:.6g},{:.6g},{:.8g},{:.4g},{},{:.6g},{:.1f}",

@@ -1,0 +1,127 @@
+// Sweeps: reading sweep files, one directory per point, the same sweep.csv with and without MPI,
+// and an interrupted sweep that resumes only what is missing.
+#include <fmt/format.h>
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "Shell.hpp"
+#include "config/Params.hpp"
+#include "config/Sweep.hpp"
+
+using namespace shearjam;
+namespace fs = std::filesystem;
+using test::slurp;
+
+namespace {
+
+/// A base input and a 4-point sweep over it (each point about half a second on one thread).
+fs::path writeSweep(const fs::path& dir) {
+  std::ofstream(dir / "base.toml") << "[system]\nN = 80\nphi = 0.4\n[shear]\ncontrol = "
+                                      "\"stress\"\n[run]\nstrain = 0.04\ntransient_strain = "
+                                      "0.01\noutput_strain = 0.01\n";
+  std::ofstream(dir / "sweep.toml") << "base = \"base.toml\"\n[set]\n\"physics.mu_r\" = 0.5\n"
+                                       "[vary]\n\"shear.stress\" = [1.0, 10.0]\n"
+                                       "\"physics.mu_s\" = [1.0, \"inf\"]\n";
+  return dir / "sweep.toml";
+}
+
+int count(const std::string& text, const std::string& what) {
+  int n = 0;
+  for (auto at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) ++n;
+  return n;
+}
+
+// One thread per process: serial and MPI runs must do identical arithmetic.
+const std::string kOneThread = "OMP_NUM_THREADS=1 ";
+
+}  // namespace
+
+TEST(Sweep, ReadsTheProductExplicitPointsAndNamesThem) {
+  const fs::path dir = test::scratchDir("sweep_read");
+  std::ofstream(dir / "base.toml") << "[system]\nN = 50\n";
+  std::ofstream(dir / "s.toml") << "base = \"base.toml\"\n[set]\n\"system.phi\" = 0.3\n"
+                                   "[vary]\n\"shear.stress\" = [1, 10, 100]\n"
+                                   "\"physics.mu_r\" = [0.0, 0.5]\n"
+                                   "[[point]]\n\"physics.mu_s\" = \"inf\"\n";
+  const SweepPlan plan = readSweep((dir / "s.toml").string());
+  EXPECT_EQ(plan.base, (dir / "base.toml").lexically_normal().string());
+  EXPECT_EQ(plan.set, std::vector<std::string>{"system.phi=0.3"});
+  ASSERT_EQ(plan.points.size(), 7u) << "3 x 2 product plus one explicit point";
+  EXPECT_EQ(plan.keys, (std::vector<std::string>{"physics.mu_r", "shear.stress", "physics.mu_s"}));
+  EXPECT_EQ(plan.points[0].name(), "physics.mu_r=0,shear.stress=1");
+  EXPECT_EQ(plan.points[1].name(), "physics.mu_r=0,shear.stress=10") << "last key fastest";
+  EXPECT_EQ(plan.points[3].name(), "physics.mu_r=0.5,shear.stress=1");
+  EXPECT_EQ(plan.points[6].name(), "physics.mu_s=inf");
+  const Params p = loadParams(plan.base, plan.points[6].overrides());
+  EXPECT_TRUE(std::isinf(p.physics.mu_s));
+}
+
+TEST(Sweep, RefusesBadKeysAndValuesNamingThePoint) {
+  const fs::path dir = test::scratchDir("sweep_bad");
+  std::ofstream(dir / "base.toml") << "[system]\nN = 50\n";
+  std::ofstream(dir / "a.toml") << "base = \"base.toml\"\n[vary]\n\"physics.mu_q\" = [1]\n";
+  std::ofstream(dir / "b.toml") << "base = \"base.toml\"\n[vary]\n\"system.phi\" = [0.3, 0.9]\n";
+  std::ofstream(dir / "c.toml") << "[vary]\n\"system.phi\" = [0.3]\n";
+  for (const auto& [file, words] : {std::pair<std::string, std::string>{"a.toml", "physics.mu_q"},
+                                    {"b.toml", "system.phi=0.9"},
+                                    {"c.toml", "base"}}) {
+    try {
+      readSweep((dir / file).string());
+      ADD_FAILURE() << file << " was accepted";
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(file), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find(words), std::string::npos) << e.what();
+    }
+  }
+}
+
+TEST(Sweep, MpiAndSerialSweepsWriteTheSameTable) {
+  if (test::sh("command -v mpirun").status != 0) GTEST_SKIP() << "no mpirun";
+  const fs::path dir = test::scratchDir("sweep_mpi");
+  const fs::path sweep = writeSweep(dir);
+  const test::Outcome serial = test::sh(kOneThread + SHEARJAM_BINARY + " sweep " + sweep.string() +
+                                        " --out " + (dir / "serial").string());
+  ASSERT_EQ(serial.status, 0) << serial.output;
+  const test::Outcome mpi =
+      test::sh(kOneThread +
+               "OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 mpirun -np 2 "
+               "--oversubscribe " +
+               SHEARJAM_BINARY + " sweep " + sweep.string() + " --out " + (dir / "mpi").string());
+  ASSERT_EQ(mpi.status, 0) << mpi.output;
+  const std::string table = slurp(dir / "serial" / "sweep.csv");
+  EXPECT_EQ(table, slurp(dir / "mpi" / "sweep.csv"));
+  EXPECT_EQ(count(table, "\n"), 5) << table;
+  EXPECT_EQ(count(table, ",finished,"), 4) << table;
+  EXPECT_NE(table.find("physics.mu_s=inf,shear.stress=10,inf,10,finished,"), std::string::npos)
+      << table;
+  for (const char* point : {"physics.mu_s=1,shear.stress=1", "physics.mu_s=inf,shear.stress=10"})
+    EXPECT_TRUE(fs::exists(dir / "mpi" / point / "summary.json")) << point;
+}
+
+TEST(Sweep, AKilledSweepResumesOnlyWhatIsMissing) {
+  const fs::path dir = test::scratchDir("sweep_resume");
+  const fs::path sweep = writeSweep(dir);
+  const std::string run = kOneThread + SHEARJAM_BINARY + " sweep " + sweep.string() + " --out ";
+  ASSERT_EQ(test::sh(run + (dir / "straight").string()).status, 0);
+  // Kill (SIGTERM) a little after the first point finished, while the second runs.
+  const fs::path killed = dir / "killed";
+  const std::string first = (killed / "physics.mu_s=1,shear.stress=1" / "summary.json").string();
+  const test::Outcome k = test::sh(
+      fmt::format("{}{} 2>&1 & pid=$!; n=0; while [ ! -e '{}' ] && [ $n -lt 3000 ]; do sleep 0.02; "
+                  "n=$((n+1)); done; sleep 0.15; "
+                  "kill -TERM $pid; wait $pid; echo \"rc=$?\"",
+                  run, killed.string(), first));
+  ASSERT_NE(k.output.find("rc=143"), std::string::npos) << k.output;
+  EXPECT_FALSE(fs::exists(killed / "sweep.csv")) << "the table is written at the end";
+  const test::Outcome again = test::sh(run + killed.string());
+  ASSERT_EQ(again.status, 0) << again.output;
+  EXPECT_EQ(count(again.output, "finished, kept"), 1) << again.output;
+  EXPECT_EQ(count(again.output, "resuming"), 1) << again.output;
+  EXPECT_EQ(slurp(dir / "straight" / "sweep.csv"), slurp(killed / "sweep.csv"))
+      << "restarts are bit-identical, so the tables are too";
+  // Once more: nothing left to run.
+  const test::Outcome done = test::sh(run + killed.string());
+  EXPECT_EQ(count(done.output, "finished, kept"), 4) << done.output;
+}
