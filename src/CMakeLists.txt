@@ -15,6 +15,7 @@ add_library(shearjam_core STATIC
   sim/Run.cpp
   sim/FlowCurve.cpp
   sim/Sweep.cpp
+  sim/Correlation.cpp
   app/Scheduler.cpp
   io/Hdf5.cpp
   io/Checkpoint.cpp

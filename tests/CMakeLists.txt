@@ -16,6 +16,7 @@ add_executable(shearjam_tests
   CheckpointTest.cpp
   TrajectoryTest.cpp
   SweepTest.cpp
+  CorrelationTest.cpp
 )
 target_link_libraries(shearjam_tests PRIVATE shearjam_core GTest::gtest)
 target_compile_definitions(shearjam_tests PRIVATE

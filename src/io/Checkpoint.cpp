@@ -82,6 +82,7 @@ void writeCheckpoint(const std::string& path, const Checkpoint& c) {
     h5::writeArray(sim, "contact_flags", s.flags, dims1(s.flags.size()));
     h5::writeArray(sim, "velocity_nonaffine", s.W, dims1(s.W.size()));
     h5::writeArray(sim, "velocity_parts", s.parts, dims1(s.parts.size()));
+    h5::writeArray(sim, "nonaffine_displacement", s.displacement, dims1(s.displacement.size()));
 
     const RunState& r = c.run;
     h5::Handle run = h5::createGroup(file, "run");
@@ -93,6 +94,9 @@ void writeCheckpoint(const std::string& path, const Checkpoint& c) {
         std::vector<double>{r.startStrain, r.nextOutput, r.nextCheckpoint, r.wallSeconds}, {4});
     h5::writeArray(run, "output_lengths", std::vector<long>{r.seriesBytes, r.frames}, {2});
     h5::writeScalar(run, "jammed", r.jammed);
+    h5::writeArray(run, "correlation_sums", r.correlationSums, dims1(r.correlationSums.size()));
+    h5::writeArray(run, "correlation_counts", r.correlationCounts,
+                   dims1(r.correlationCounts.size()));
     h5::Handle samples = h5::createGroup(run, "samples");
     Samples copy = r.samples;
     copy.forEach([&](const char* name, const std::vector<double>& v) {
@@ -141,6 +145,7 @@ Checkpoint readCheckpoint(const std::string& path) {
     s.flags = h5::readArray<int>(sim, "contact_flags");
     s.W = h5::readArray<double>(sim, "velocity_nonaffine");
     s.parts = h5::readArray<double>(sim, "velocity_parts");
+    s.displacement = h5::readArray<double>(sim, "nonaffine_displacement");
 
     RunState& r = c.run;
     h5::Handle run = h5::openGroup(file, "run");
@@ -155,6 +160,8 @@ Checkpoint readCheckpoint(const std::string& path) {
     r.wallSeconds = schedule[3];
     r.seriesBytes = lengths[0], r.frames = lengths[1];
     r.jammed = h5::readScalar<int>(run, "jammed");
+    r.correlationSums = h5::readArray<double>(run, "correlation_sums");
+    r.correlationCounts = h5::readArray<double>(run, "correlation_counts");
     h5::Handle samples = h5::openGroup(run, "samples");
     r.samples.forEach([&](const char* name, std::vector<double>& v) {
       v = h5::readArray<double>(samples, name);

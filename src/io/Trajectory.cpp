@@ -32,6 +32,7 @@ const Element kElements[] = {
     {kPosition, Shape::PerParticle, false, "a"},
     {"particles/all/velocity", Shape::PerParticle, false, "a gammadot0"},
     {"particles/all/angular_velocity", Shape::PerParticle, false, "gammadot0"},
+    {"particles/all/nonaffine_velocity_mean", Shape::PerParticle, false, "a gammadot0"},
     {"particles/all/box/edges", Shape::Tensor, false, "a"},
     {"observables/strain", Shape::Scalar, false, ""},
     {"observables/shear_rate", Shape::Scalar, false, "gammadot0"},
@@ -255,6 +256,9 @@ void Trajectory::write(const Frame& f) {
   set(kPosition).append(f.position);
   set("particles/all/velocity").append(f.velocity);
   set("particles/all/angular_velocity").append(f.angularVelocity);
+  set("particles/all/nonaffine_velocity_mean")
+      .append(f.meanNonaffineVelocity.empty() ? std::vector<double>(f.position.size(), kNaN)
+                                              : f.meanNonaffineVelocity);
   set("particles/all/box/edges")
       .append(std::vector<double>{f.box.Lx, 0, 0, f.box.offset, f.box.Ly, 0, 0, 0, f.box.Lz});
   const std::pair<const char*, double> scalars[] = {
@@ -319,7 +323,7 @@ void Trajectory::writeXdmf() const {
         "<DataItem Dimensions=\"{}\" NumberType=\"Float\" Precision=\"8\" "
         "Format=\"HDF\">{}:/particles/all/radius</DataItem>\n</Attribute>\n",
         N, name);
-    for (const char* v : {"velocity", "angular_velocity"}) {
+    for (const char* v : {"velocity", "angular_velocity", "nonaffine_velocity_mean"}) {
       const std::string group = std::string("particles/all/") + v;
       t += fmt::format(
           "<Attribute Name=\"{}\" AttributeType=\"Vector\" Center=\"Node\">\n{}"

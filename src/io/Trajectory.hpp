@@ -4,7 +4,8 @@
 ///
 /// Layout (F frames, N particles, C_k contacts in frame k, capacities grow as needed):
 ///   h5md/                    version 1.1, author, creator; modules/lees_edwards documents the box
-///   particles/all/           position, velocity, angular_velocity (F × N × 3, time-dependent),
+///   particles/all/           position, velocity, angular_velocity, nonaffine_velocity_mean
+///                            (F × N × 3, time-dependent; the last is averaged over the interval),
 ///                            radius, species (0 small, 1 large), id (N, fixed),
 ///                            box/ (periodic, edges: F × 3 × 3 sheared cell vectors as rows)
 ///   observables/             strain, shear_rate, eta_r, N1, N2, pressure, Z, lees_edwards_offset,
@@ -30,6 +31,8 @@ struct Frame {
   double time = 0, strain = 0;
   Box box;
   std::vector<double> position, velocity, angularVelocity;  ///< N × 3 each
+  /// N × 3: the non-affine displacement over the output interval / its duration (set by the run)
+  std::vector<double> meanNonaffineVelocity;
   double shearRate = 0, etaR = 0, N1 = 0, N2 = 0, pressure = 0, Z = 0;
   StressReport stress;
   int contacts = 0;

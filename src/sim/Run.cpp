@@ -13,9 +13,11 @@
 #include <sstream>
 #include <vector>
 
+#include "VelocityCorrelation.hpp"
 #include "app/Version.hpp"
 #include "io/Checkpoint.hpp"
 #include "io/Trajectory.hpp"
+#include "sim/Correlation.hpp"
 #include "sim/RunState.hpp"
 #include "sim/Simulation.hpp"
 #include "sim/Statistics.hpp"
@@ -95,6 +97,41 @@ class Progress {
   bool tty_;
 };
 
+constexpr double kCorrelationBin = 0.25;  ///< bin width of c(r) [a]
+
+/// Mean non-affine velocities of the interval (N × 3, reported units), from the displacement.
+View2<double> meanNonaffineVelocity(const Simulation& sim, double interval) {
+  const View2<double>& D = sim.nonaffineDisplacement();
+  View2<double> v("Run::meanNonaffineVelocity", D.extent(0), 3);
+  const double scale = 1 / (interval * sim.rateUnit());
+  Kokkos::parallel_for(
+      "Run::meanNonaffineVelocity", RangePolicy(0, static_cast<int>(D.extent(0))),
+      KOKKOS_LAMBDA(const int i) {
+        for (int q = 0; q < 3; ++q) v(i, q) = D(i, q) * scale;
+      });
+  return v;
+}
+
+/// Adds one sample of the pair sums of c(r) into the run's bins.
+void addCorrelationSample(const Simulation& sim, const View2<double>& v, RunState& st) {
+  const Box& b = sim.box();
+  const int bins = static_cast<int>(0.5 * std::min({b.Lx, b.Ly, b.Lz}) / kCorrelationBin);
+  View1<double> sums("Run::correlationSums", bins), counts("Run::correlationCounts", bins);
+  addVelocityCorrelation(b, sim.configuration().x, v, kCorrelationBin, sums, counts);
+  auto hs = Kokkos::create_mirror_view_and_copy(HostSpace(), sums);
+  auto hc = Kokkos::create_mirror_view_and_copy(HostSpace(), counts);
+  st.correlationSums.resize(bins, 0.0), st.correlationCounts.resize(bins, 0.0);
+  for (int k = 0; k < bins; ++k) st.correlationSums[k] += hs(k), st.correlationCounts[k] += hc(k);
+}
+
+std::vector<double> rowMajor(const View2<double>& v) {
+  auto h = Kokkos::create_mirror_view_and_copy(HostSpace(), v);
+  std::vector<double> out(h.extent(0) * h.extent(1));
+  for (size_t i = 0; i < h.extent(0); ++i)
+    for (size_t j = 0; j < h.extent(1); ++j) out[i * h.extent(1) + j] = h(i, j);
+  return out;
+}
+
 const char* kSeriesHeader =
     "strain,time,shear_rate,eta_r,N1,N2,pressure,Z,contacts_per_particle,"
     "frictional_fraction,sticking_fraction,rolling_capped_fraction,max_overlap,dt,"
@@ -137,6 +174,10 @@ RunSummary summarize(const Simulation& sim, const RunState& st, double wallSecon
   r.cgIterationsMean =
       st.total.steps ? static_cast<double>(st.total.cgIterations) / st.total.steps : 0;
   r.maxOverlap = st.total.maxOverlap;
+  const CorrelationFit fit =
+      fitExponential(st.correlationSums, st.correlationCounts, kCorrelationBin);
+  r.correlationLength = fit.xi, r.correlationLengthErr = fit.xiErr;
+  r.correlationAlpha = fit.alpha, r.correlationPoints = fit.points;
   return r;
 }
 
@@ -181,6 +222,12 @@ std::string summaryJson(const Params& params, const RunSummary& r, int rattlerTh
   field("max_overlap", r.maxOverlap), field("kn", r.kn);
   field("strain", r.strain), field("strain_averaged", r.strainAveraged);
   t += fmt::format("  \"samples\": {},\n  \"steps\": {},\n", r.samples, r.steps);
+  // c(r) = α exp(−r/ξ) of the mean non-affine velocities over each output interval.
+  field("correlation_length", r.correlationLength);
+  field("correlation_length_err", r.correlationLengthErr);
+  field("xi_over_2a", r.correlationLength / 2), field("correlation_alpha", r.correlationAlpha);
+  t += fmt::format("  \"correlation_fit_points\": {},\n", r.correlationPoints);
+  field("correlation_window_strain", params.run.output_strain);
   field("wall_seconds", r.wallSeconds), field("cg_iterations_mean", r.cgIterationsMean);
   t += fmt::format("  \"threads\": {},\n  \"input\": {}\n}}\n", hostConcurrency(), toJson(params));
   return t;
@@ -189,9 +236,9 @@ std::string summaryJson(const Params& params, const RunSummary& r, int rattlerTh
 }  // namespace
 
 namespace {
-const char* const kRunOutputs[] = {"summary.json",    "series.csv",    "trajectory.h5",
-                                   "trajectory.xdmf", "checkpoint.h5", "error.txt",
-                                   "failed.h5"};
+const char* const kRunOutputs[] = {"summary.json",  "series.csv",      "correlation.csv",
+                                   "trajectory.h5", "trajectory.xdmf", "checkpoint.h5",
+                                   "error.txt",     "failed.h5"};
 }
 
 std::string runOutputIn(const std::string& dir) {
@@ -340,7 +387,11 @@ RunSummary runSimulation(const Params& params, const std::string& dir,
       series.flush();
       if (!series) throw std::runtime_error(fmt::format("{}: cannot write", seriesPath.string()));
       st.seriesBytes = static_cast<long>(series.tellp());
+      const View2<double> vbar = meanNonaffineVelocity(sim, iv.time);
+      if (sim.strain() > transientEnd) addCorrelationSample(sim, vbar, st);
+      sim.clearDisplacement();
       Frame frame = Frame::capture(sim);
+      frame.meanNonaffineVelocity = rowMajor(vbar);
       frame.shearRate = iv.rate() / sim.rateUnit();
       frame.etaR = etaR, frame.N1 = N1, frame.N2 = N2, frame.pressure = P, frame.Z = net.Z;
       frame.stress = s;
@@ -380,6 +431,9 @@ RunSummary runSimulation(const Params& params, const std::string& dir,
                              sim.strain(), params.shear.jam_viscosity);
   saveCheckpoint();  // the final state: `--restart` with a larger run.strain extends the run
   const RunSummary r = summarize(sim, st, st.wallSeconds + elapsed());
+  if (!st.correlationCounts.empty())
+    writeCorrelationTable((fs::path(dir) / "correlation.csv").string(), st.correlationSums,
+                          st.correlationCounts, kCorrelationBin, sim.box().Lz);
   writeAtomically(fs::path(dir) / "summary.json", summaryJson(params, r, rattlerThreshold));
   return r;
 }

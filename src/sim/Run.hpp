@@ -27,6 +27,9 @@ struct RunSummary {
   double strain = 0, strainAveraged = 0, kn = 0;
   long steps = 0;
   double wallSeconds = 0, cgIterationsMean = 0, maxOverlap = 0;
+  /// Non-affine velocity correlation c = α exp(−r/ξ) over the steady state (ξ in a).
+  double correlationLength = 0, correlationLengthErr = 0, correlationAlpha = 0;
+  int correlationPoints = 0;
 };
 
 /// SIGINT or SIGTERM stopped the run after a checkpoint was written.

@@ -53,6 +53,8 @@ struct RunState {
   long seriesBytes = 0;       ///< length of series.csv at this state
   long frames = 0;            ///< trajectory frames at this state
   double wallSeconds = 0;     ///< wall time of the sessions before this one
+  /// Velocity correlation pair sums and counts per bin, summed over the steady-state rows.
+  std::vector<double> correlationSums, correlationCounts;
   int jammed = 0;
 };
 

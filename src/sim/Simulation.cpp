@@ -50,6 +50,15 @@ void setPairForces(const PartForces& f, const View2<double>& b, int col, bool ad
       });
 }
 
+/// D += W_translation dt: the non-affine displacement of the step.
+void accumulateDisplacement(const View2<double>& W, double dt, const View2<double>& D) {
+  Kokkos::parallel_for(
+      "Simulation::displacement", RangePolicy(0, static_cast<int>(D.extent(0))),
+      KOKKOS_LAMBDA(const int i) {
+        for (int q = 0; q < 3; ++q) D(i, q) += W(6 * i + q, 0) * dt;
+      });
+}
+
 /// W(:,0) = rate · U(:,0) + U(:,1): the stress-controlled velocities (MODEL.md §Stress control).
 void combineColumns(const View2<double>& U, double rate, const View2<double>& W) {
   Kokkos::parallel_for(
@@ -110,6 +119,7 @@ Simulation::Simulation(const Params& p, Configuration c) : params_(p), config_(s
   rhs_ = View2<double>("Simulation::rhs", 6 * N, stressControl_ ? 2 : 1);
   if (stressControl_) parts_ = View2<double>("Simulation::parts", 6 * N, 2);
   x0_ = Positions("Simulation::x0", N);
+  displacement_ = View2<double>("Simulation::displacement", N, 3);
   const double aMax = largestRadius(config_.radius);
   cutoffMax_ = 2 * aMax * (1 + 0.5 * ph.lub_cutoff) + params_.neighbor.skin;
   const Box& b = config_.box;
@@ -287,6 +297,7 @@ StepInfo Simulation::step() {
     requireFinite(wMax);
   }
   advance(W_, dt, from);
+  accumulateDisplacement(W_, dt, displacement_);
   info.dt = dt;
   time_ += dt;
   strain_ += rate_ * dt;
@@ -308,6 +319,10 @@ ContactCensus Simulation::census() {
   computePairGeometry(config_.box, config_.x, config_.radius, op_.list, geom_);
   return contactCensus(op_.list, geom_, config_.radius, params_.physics.lub_cutoff,
                        contacts_.state);
+}
+
+void Simulation::clearDisplacement() {
+  Kokkos::deep_copy(displacement_, 0.0);
 }
 
 ContactRecords Simulation::forceNetwork() {
@@ -382,6 +397,7 @@ SimulationState Simulation::state() const {
   }
   s.W = toHost(W_);
   if (stressControl_) s.parts = toHost(parts_);
+  s.displacement = toHost(displacement_);
   return s;
 }
 
@@ -424,6 +440,7 @@ void Simulation::restore(const SimulationState& s) {
     carryContactHistory(list, states, list, contacts_);  // same list: copies, finds mirrors
   }
   fromHost(s.W, W_, "velocities");
+  fromHost(s.displacement, displacement_, "non-affine displacement");
   if (stressControl_) fromHost(s.parts, parts_, "stress-control velocities");
 }
 

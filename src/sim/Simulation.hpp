@@ -73,6 +73,10 @@ class Simulation {
   const Configuration& configuration() const { return config_; }
   /// Non-affine velocities W (6N × 1: U − U∞, Ω − Ω∞ per particle).
   const View2<double>& velocities() const { return W_; }
+  /// Σ W dt of the translations since clearDisplacement() (N × 3, internal units): divided by
+  /// the elapsed time, the mean non-affine velocity of the window (paper, Fig. 4c).
+  const View2<double>& nonaffineDisplacement() const { return displacement_; }
+  void clearDisplacement();
   /// Contact number of non-rattlers (threshold contacts) and the contact count.
   ContactNetwork network(int threshold);
   /// Contact states (sticking, sliding, rolling-capped) as of the last velocity evaluation;
@@ -127,7 +131,8 @@ class Simulation {
   ContactHistory contacts_;
   ContactStates contactsStart_;  ///< springs at the start of a midpoint step
   View2<double> W_, rhs_;
-  View2<double> parts_;  ///< stress control: velocities of columns A (unit rate) and B
+  View2<double> displacement_;  ///< N × 3 non-affine displacement since the last clear
+  View2<double> parts_;         ///< stress control: velocities of columns A (unit rate) and B
   Positions x0_;
 };
 

@@ -25,6 +25,7 @@ struct SimulationState {
   std::vector<int> flags;               ///< contact state per list entry
   std::vector<double> W;                ///< 6N: non-affine velocities of the last solve
   std::vector<double> parts;            ///< stress control: 6N × 2 (column-major), else empty
+  std::vector<double> displacement;     ///< N × 3 (column-major) non-affine displacement
 
   int particles() const { return static_cast<int>(radius.size()); }
 };
