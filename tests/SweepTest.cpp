@@ -44,18 +44,25 @@ TEST(Sweep, ReadsTheProductExplicitPointsAndNamesThem) {
   std::ofstream(dir / "s.toml") << "base = \"base.toml\"\n[set]\n\"system.phi\" = 0.3\n"
                                    "[vary]\n\"shear.stress\" = [1, 10, 100]\n"
                                    "\"physics.mu_r\" = [0.0, 0.5]\n"
-                                   "[[point]]\n\"physics.mu_s\" = \"inf\"\n";
+                                   "[[point]]\n\"physics.mu_s\" = \"inf\"\n"
+                                   "[[point]]\n\"physics.mu_s\" = 1.0\n";
   const SweepPlan plan = readSweep((dir / "s.toml").string());
   EXPECT_EQ(plan.base, (dir / "base.toml").lexically_normal().string());
   EXPECT_EQ(plan.set, std::vector<std::string>{"system.phi=0.3"});
-  ASSERT_EQ(plan.points.size(), 7u) << "3 x 2 product plus one explicit point";
-  EXPECT_EQ(plan.keys, (std::vector<std::string>{"physics.mu_r", "shear.stress", "physics.mu_s"}));
-  EXPECT_EQ(plan.points[0].name(), "physics.mu_r=0,shear.stress=1");
-  EXPECT_EQ(plan.points[1].name(), "physics.mu_r=0,shear.stress=10") << "last key fastest";
-  EXPECT_EQ(plan.points[3].name(), "physics.mu_r=0.5,shear.stress=1");
-  EXPECT_EQ(plan.points[6].name(), "physics.mu_s=inf");
-  const Params p = loadParams(plan.base, plan.points[6].overrides());
+  ASSERT_EQ(plan.points.size(), 12u) << "two explicit points × the 3 × 2 product";
+  EXPECT_EQ(plan.keys, (std::vector<std::string>{"physics.mu_s", "physics.mu_r", "shear.stress"}));
+  EXPECT_EQ(plan.points[0].name(), "physics.mu_s=inf,physics.mu_r=0,shear.stress=1");
+  EXPECT_EQ(plan.points[1].name(), "physics.mu_s=inf,physics.mu_r=0,shear.stress=10")
+      << "last key fastest";
+  EXPECT_EQ(plan.points[3].name(), "physics.mu_s=inf,physics.mu_r=0.5,shear.stress=1");
+  EXPECT_EQ(plan.points[6].name(), "physics.mu_s=1,physics.mu_r=0,shear.stress=1");
+  const Params p = loadParams(plan.base, plan.points[0].overrides());
   EXPECT_TRUE(std::isinf(p.physics.mu_s));
+  EXPECT_EQ(p.shear.stress, 1.0);
+  // Explicit points alone: just those.
+  std::ofstream(dir / "t.toml") << "base = \"base.toml\"\n[[point]]\n\"system.phi\" = 0.3\n"
+                                   "[[point]]\n\"system.phi\" = 0.35\n";
+  EXPECT_EQ(readSweep((dir / "t.toml").string()).points.size(), 2u);
 }
 
 TEST(Sweep, RefusesBadKeysAndValuesNamingThePoint) {

@@ -133,10 +133,18 @@ int initCommand(const RunOptions& o) {
   return 0;
 }
 
-int sweepCommand(const std::string& sweepFile, const std::string& out, bool force) {
+int sweepCommand(const std::string& sweepFile, const std::string& out, bool force, bool dryRun) {
   const SweepPlan plan = readSweep(sweepFile);
   const std::string dir = out.empty() ? defaultOutputDir(sweepFile) : out;
   const int n = static_cast<int>(plan.points.size());
+  if (dryRun) {
+    for (const SweepPoint& point : plan.points) {
+      const std::string taken = runOutputIn((fs::path(dir) / point.name()).string());
+      std::cout << fmt::format("{}  {}\n", point.name(), taken.empty() ? "to run" : "has " + taken);
+    }
+    std::cout << fmt::format("{} points into {}\n", n, dir);
+    return 0;
+  }
   fs::create_directories(dir);  // every rank: whoever starts first
   const fs::path copy = fs::path(dir) / "sweep.toml";
   if (!fs::exists(copy) || fs::weakly_canonical(copy) != fs::weakly_canonical(sweepFile))

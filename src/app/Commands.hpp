@@ -22,8 +22,10 @@ int initCommand(const RunOptions& options);
 /// Runs INPUT at each imposed stress into DIR/stress=<σ>/, writes DIR/flowcurve.csv and plots it.
 int flowCurveCommand(const RunOptions& options, const std::vector<double>& stresses);
 /// Runs every point of a sweep file into DIR/<point>/ (spread over MPI ranks under mpirun),
-/// keeping finished points and resuming interrupted ones; writes DIR/sweep.csv.
-int sweepCommand(const std::string& sweepFile, const std::string& out, bool force);
+/// keeping finished points and resuming interrupted ones; writes DIR/sweep.csv. `dryRun`: only
+/// list the points and what their directories hold.
+int sweepCommand(const std::string& sweepFile, const std::string& out, bool force,
+                 bool dryRun = false);
 
 /// Writes the resolved input (atomically: a reader never sees half a file).
 void writeInput(const std::filesystem::path& path, const Params& params);

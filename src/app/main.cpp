@@ -77,6 +77,8 @@ int main(int argc, char* argv[]) {
   sweep->add_option("--out", sweepOut, "output directory (default runs/<sweep name>)");
   bool sweepForce = false;
   sweep->add_flag("--force", sweepForce, "rerun points that finished or failed");
+  bool sweepDry = false;
+  sweep->add_flag("--dry-run", sweepDry, "list the points (checks every one) and exit");
 
   try {
     app.parse(static_cast<int>(ourArgs.size()), ourArgs.data());
@@ -87,7 +89,7 @@ int main(int argc, char* argv[]) {
     if (*run) return shearjam::runCommand(runOpts);
     if (*init) return shearjam::initCommand(initOpts);
     if (*flow) return shearjam::flowCurveCommand(flowOpts, stresses);
-    if (*sweep) return shearjam::sweepCommand(sweepFile, sweepOut, sweepForce);
+    if (*sweep) return shearjam::sweepCommand(sweepFile, sweepOut, sweepForce, sweepDry);
   } catch (const shearjam::Interrupted& e) {
     std::cerr << "stopped: " << e.what() << "\ncontinue with: shearjam run " << runOpts.input
               << " --restart " << e.checkpoint() << " (with the same --set options)\n";

@@ -80,7 +80,7 @@ SweepPlan readSweep(const std::string& path) {
     for (const auto& [key, node] : *set)
       plan.set.push_back(std::string(key.str()) + "=" +
                          tomlText(node, fmt::format("{} [set] {}", path, key.str())));
-  // [vary]: the cartesian product, the last key varying fastest.
+  // [vary]: lists whose cartesian product multiplies the points.
   std::vector<std::pair<std::string, std::vector<std::string>>> lists;
   if (const toml::table* vary = root["vary"].as_table())
     for (const auto& [key, node] : *vary) {
@@ -90,20 +90,9 @@ SweepPlan readSweep(const std::string& path) {
       std::vector<std::string> values;
       for (const toml::node& v : *a) values.push_back(tomlText(v, where));
       lists.emplace_back(std::string(key.str()), values);
-      addKey(plan, std::string(key.str()));
     }
-  if (!lists.empty()) {
-    std::vector<size_t> index(lists.size(), 0);
-    while (true) {
-      SweepPoint p;
-      for (size_t d = 0; d < lists.size(); ++d)
-        p.values.emplace_back(lists[d].first, lists[d].second[index[d]]);
-      plan.points.push_back(p);
-      size_t d = lists.size();
-      while (d > 0 && ++index[d - 1] == lists[d - 1].second.size()) index[--d] = 0;
-      if (d == 0) break;
-    }
-  }
+  // [[point]]s: explicit points.
+  std::vector<SweepPoint> explicitPoints;
   if (const toml::node_view points = root["point"]) {
     const toml::array* a = points.as_array();
     if (!a) throw InputError(fmt::format("{}: point must be an array of tables ([[point]])", path));
@@ -111,13 +100,29 @@ SweepPlan readSweep(const std::string& path) {
       const toml::table* t = (*a)[k].as_table();
       if (!t) throw InputError(fmt::format("{}: [[point]] {} is not a table", path, k + 1));
       SweepPoint p;
-      for (const auto& [key, node] : *t) {
+      for (const auto& [key, node] : *t)
         p.values.emplace_back(
             std::string(key.str()),
             tomlText(node, fmt::format("{} [[point]] {} {}", path, k + 1, key.str())));
-        addKey(plan, std::string(key.str()));
-      }
+      explicitPoints.push_back(p);
+    }
+  }
+  // Keys: the points' first (they lead every name), then [vary]'s.
+  for (const SweepPoint& p : explicitPoints)
+    for (const auto& kv : p.values) addKey(plan, kv.first);
+  for (const auto& list : lists) addKey(plan, list.first);
+  // Every explicit point (or one empty point) times the product of [vary], last key fastest.
+  if (explicitPoints.empty()) explicitPoints.push_back(SweepPoint{});
+  for (const SweepPoint& e : explicitPoints) {
+    std::vector<size_t> index(lists.size(), 0);
+    while (true) {
+      SweepPoint p = e;
+      for (size_t d = 0; d < lists.size(); ++d)
+        p.values.emplace_back(lists[d].first, lists[d].second[index[d]]);
       plan.points.push_back(p);
+      size_t d = lists.size();
+      while (d > 0 && ++index[d - 1] == lists[d - 1].second.size()) index[--d] = 0;
+      if (d == 0) break;
     }
   }
   if (plan.points.empty()) plan.points.push_back(SweepPoint{});

@@ -1,7 +1,8 @@
 #pragma once
 /// \file Sweep.hpp
-/// Sweep files (INTERFACE.md §Sweep file): a base input, overrides for every point, and points
-/// as the cartesian product of [vary] lists and/or explicit [[point]] tables.
+/// Sweep files (INTERFACE.md §Sweep file): a base input, overrides for every point, and points:
+/// the cartesian product of the [vary] lists, for each explicit [[point]] if there are any
+/// (e.g. three {mu_s, mu_r} pairs × eleven stresses); explicit points alone without [vary].
 #include <string>
 #include <utility>
 #include <vector>
@@ -23,10 +24,10 @@ struct SweepPlan {
   std::string path;              ///< the sweep file
   std::string base;              ///< the base input (resolved against the sweep file)
   std::vector<std::string> set;  ///< [set]: assignments applied to every point
-  /// The keys that vary: those of [vary] (alphabetical: TOML tables keep no order), then new
-  /// ones of the [[point]]s.
+  /// The keys that vary: those of the [[point]]s, then those of [vary] (each alphabetical: TOML
+  /// tables keep no order).
   std::vector<std::string> keys;
-  std::vector<SweepPoint> points;  ///< product of [vary] (last key fastest), then [[point]]s
+  std::vector<SweepPoint> points;  ///< each [[point]] × the product of [vary] (last key fastest)
 };
 
 /// Reads and checks a sweep file: every key must be an input key, and every point must make a
