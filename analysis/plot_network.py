@@ -33,6 +33,22 @@ def network(run, frame):
     return np.stack([start[:, :2], end[:, :2]], axis=1), force
 
 
+def draw(ax, run, seg, force):
+    """Draws one network into ax: width and darkness proportional to |F|/max|F|."""
+    scale = force.max() if len(force) else 1.0
+    w = force / scale
+    ax.add_collection(LineCollection(seg, linewidths=0.3 + 3.0 * w,
+                                     colors=plt.cm.Greys(0.25 + 0.75 * w)))
+    L = run.box
+    ax.add_patch(plt.Rectangle((0, 0), L[0], L[1], fill=False, lw=0.5, ls="--"))
+    ax.set_xlim(-0.1 * L[0], 1.1 * L[0])
+    ax.set_ylim(-0.1 * L[1], 1.1 * L[1])
+    ax.set_aspect("equal")
+    ax.set_xlabel("x (flow) / a")
+    ax.set_ylabel("y (gradient) / a")
+    return scale
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("runs", nargs="+")
@@ -47,17 +63,7 @@ def main():
             sys.exit(f"{d}: no trajectory frames")
         frame = a.frame % run.frames
         seg, force = network(run, frame)
-        scale = force.max() if len(force) else 1.0
-        w = force / scale
-        ax.add_collection(LineCollection(seg, linewidths=0.3 + 3.0 * w,
-                                         colors=plt.cm.Greys(0.25 + 0.75 * w)))
-        L = run.box
-        ax.add_patch(plt.Rectangle((0, 0), L[0], L[1], fill=False, lw=0.5, ls="--"))
-        ax.set_xlim(-0.1 * L[0], 1.1 * L[0])
-        ax.set_ylim(-0.1 * L[1], 1.1 * L[1])
-        ax.set_aspect("equal")
-        ax.set_xlabel("x (flow) / a")
-        ax.set_ylabel("y (gradient) / a")
+        scale = draw(ax, run, seg, force)
         label = a.label[k] if k < len(a.label) else os.path.basename(os.path.normpath(d))
         ax.set_title(f"{label}\nstrain {run.strain[frame]:.3g}: {len(force)} frictional "
                      f"contacts, max |F| {scale:.3g}", fontsize=9)

@@ -33,3 +33,8 @@ foreach(threads 1 2)
     DISCOVERY_TIMEOUT 60
     DISCOVERY_MODE PRE_TEST)  # list tests at ctest time: a GPU build cannot start Kokkos here
 endforeach()
+
+# The analysis scripts' own tests (Debian's python3 with numpy).
+if(EXISTS /usr/bin/python3)
+  add_test(NAME analysis.phij COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/analysis/test_phij.py)
+endif()

@@ -101,7 +101,7 @@ TEST(Sweep, MpiAndSerialSweepsWriteTheSameTable) {
   EXPECT_EQ(table, slurp(dir / "mpi" / "sweep.csv"));
   EXPECT_EQ(count(table, "\n"), 5) << table;
   EXPECT_EQ(count(table, ",finished,"), 4) << table;
-  EXPECT_NE(table.find("physics.mu_s=inf,shear.stress=10,inf,10,finished,"), std::string::npos)
+  EXPECT_NE(table.find("\"physics.mu_s=inf,shear.stress=10\",inf,10,finished,"), std::string::npos)
       << table;
   for (const char* point : {"physics.mu_s=1,shear.stress=1", "physics.mu_s=inf,shear.stress=10"})
     EXPECT_TRUE(fs::exists(dir / "mpi" / point / "summary.json")) << point;

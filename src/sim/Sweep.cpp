@@ -92,7 +92,7 @@ std::string writeSweepTable(const SweepPlan& plan, const std::string& dir) {
   t += "\n";
   for (size_t k = 0; k < plan.points.size(); ++k) {
     const SweepPoint& p = plan.points[k];
-    t += p.name();
+    t += "\"" + p.name() + "\"";  // quoted: names hold commas
     for (const auto& key : plan.keys) {
       std::string v;
       for (const auto& [pk, pv] : p.values)

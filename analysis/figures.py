@@ -1,0 +1,278 @@
+#!/usr/bin/python3
+"""The paper's figures from sweep results: one command per figure, one for all.
+
+  figures.py fig1  SWEEP_DIR [...]   eta_r(phi) with phi_J fits, Z(phi) with isostatic lines
+  figures.py fig2a SWEEP_DIR [...]   flow curves eta_r(sigma/sigma0), DST slope eta_r ~ sigma
+  figures.py fig2b SWEEP_DIR [...]   eta_r(phi) at imposed rate, phi_J fits per pair
+  figures.py fig2c SWEEP_DIR [...]   N1/sigma and N2/sigma vs sigma/sigma0
+  figures.py fig2d SWEEP_DIR [...]   phi_J(mu_s, mu_r): lines of phi_J vs mu_r, one per mu_s
+  figures.py fig3  SWEEP_DIR [...]   flow curves near phi = 0.56, vs sigma/sigma0 and sigma [Pa]
+  figures.py fig4  SWEEP_DIR [...]   force networks at the largest stress (a, b), c(r) (c), xi/2a (d)
+  figures.py all   RUNS_DIR [--quick] every figure from RUNS_DIR/f1[_quick], f2a..., into --out
+
+Each writes FIG.csv (the plotted numbers) and FIG.png into --out (default: the first SWEEP_DIR).
+Needs Debian's python3-numpy, python3-matplotlib (and h5py for fig4's networks).
+"""
+import argparse
+import csv
+import math
+import os
+import sys
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+here = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, here)
+import phij  # noqa: E402
+import sweeps  # noqa: E402
+from sweeps import number  # noqa: E402
+
+PAIRS = ("physics.mu_s", "physics.mu_r")
+ISOSTATIC = {("0", "0"): 6.0, ("inf", "0"): 4.0, ("inf", "inf"): 2.4}
+
+
+def write_csv(path, rows, fields):
+    with open(path, "w", newline="") as f:
+        w = csv.DictWriter(f, fieldnames=fields, extrasaction="ignore")
+        w.writeheader()
+        w.writerows(rows)
+    print(path)
+
+
+def finished(rows):
+    return [r for r in rows if r["status"] == "finished"]
+
+
+def pair_label(values):
+    return "{" + ", ".join(values) + "}"
+
+
+def table_rows(table, extra):
+    out = []
+    for r in table["rows"]:
+        row = {k: r.get(k, "") for k in table["keys"]}
+        row["status"] = r["status"]
+        for k in extra:
+            row[k] = r.get(k, "")
+        out.append(row)
+    return out
+
+
+def phi_scan(table, out, name, title, z_panel):
+    """eta_r(phi) per {mu_s, mu_r} with the fits (fig1, fig2b); Z(phi) as a second panel."""
+    keys, fits = phij.fit_groups(table, list(PAIRS))
+    fig, axes = plt.subplots(1, 2 if z_panel else 1, figsize=(10 if z_panel else 5.5, 4.5),
+                             squeeze=False)
+    ax = axes[0][0]
+    for (values, rows), fit in zip(sweeps.group(table, list(PAIRS)), fits):
+        ok = finished(rows)
+        phi = np.array([number(r, "system.phi") for r in ok])
+        eta = np.array([number(r, "eta_r") for r in ok])
+        err = np.array([number(r, "eta_r_err") for r in ok])
+        lab = pair_label(values)
+        if math.isfinite(fit["phi_J"]):
+            lab += f": phi_J = {fit['phi_J']:.3f} +- {fit['phi_J_err']:.3f}"
+        h = ax.errorbar(phi, eta, yerr=err, fmt="o", label=lab)
+        jam = [number(r, "system.phi") for r in rows if r["status"] == "jammed"]
+        if jam:
+            ax.plot(jam, [ax.get_ylim()[1]] * len(jam), "x", color=h[0].get_color())
+        if math.isfinite(fit["phi_J"]) and len(phi):
+            x = np.linspace(min(phi) * 0.95, fit["phi_J"] * 0.995, 200)
+            ax.plot(x, (1 - x / fit["phi_J"]) ** -2, "-", color=h[0].get_color())
+        if z_panel:
+            axes[0][1].errorbar(phi, [number(r, "Z") for r in ok],
+                                yerr=[number(r, "Z_err", 0) for r in ok], fmt="o",
+                                color=h[0].get_color(), label=pair_label(values))
+            iso = ISOSTATIC.get(tuple(values))
+            if iso:
+                axes[0][1].axhline(iso, ls="--", color=h[0].get_color(), lw=0.8)
+            if math.isfinite(fit["phi_J"]):
+                axes[0][1].axvline(fit["phi_J"], ls=":", color=h[0].get_color(), lw=0.8)
+    ax.set_yscale("log")
+    ax.set_xlabel("phi")
+    ax.set_ylabel("eta_r")
+    ax.set_title(title, fontsize=9)
+    ax.legend(fontsize=7)
+    if z_panel:
+        axes[0][1].set_xlabel("phi")
+        axes[0][1].set_ylabel("Z (non-rattlers)")
+        axes[0][1].legend(fontsize=7)
+    fig.tight_layout()
+    fig.savefig(os.path.join(out, name + ".png"), dpi=130)
+    print(os.path.join(out, name + ".png"))
+    write_csv(os.path.join(out, name + ".csv"),
+              table_rows(table, ["eta_r", "eta_r_err", "Z", "Z_err", "strain_averaged", "kn"]),
+              table["keys"] + ["status", "eta_r", "eta_r_err", "Z", "Z_err", "strain_averaged",
+                               "kn"])
+    write_csv(os.path.join(out, name + "_phij.csv"), fits,
+              keys + ["phi_J", "phi_J_err", "chi2_dof", "points"])
+
+
+def flow_curves(table, out, name, y, ylabel, title, physical=False, dst_line=False):
+    fig, axes = plt.subplots(1, 2 if physical else 1, figsize=(10 if physical else 5.5, 4.5),
+                             squeeze=False)
+    for values, rows in sweeps.group(table, list(PAIRS)):
+        ok = sorted(finished(rows), key=lambda r: number(r, "shear.stress"))
+        s = np.array([number(r, "shear.stress") for r in ok])
+        lab = pair_label(values)
+        for k, ax in enumerate(axes[0]):
+            x = s if k == 0 else np.array([number(r, "shear_stress_Pa") for r in ok])
+            for col, style in zip(y, ("o-", "s--")):
+                v = np.array([number(r, col) for r in ok])
+                if col.startswith("N"):
+                    v = v / s
+                err = np.array([number(r, col + "_err", 0) for r in ok])
+                if col.startswith("N"):
+                    err = err / s
+                ax.errorbar(x, v, yerr=err, fmt=style, label=f"{lab} {col}" if len(y) > 1 else lab)
+    for k, ax in enumerate(axes[0]):
+        ax.set_xscale("log")
+        if ylabel == "eta_r":
+            ax.set_yscale("log")
+        ax.set_xlabel("sigma/sigma0" if k == 0 else "sigma [Pa]")
+        ax.set_ylabel(ylabel)
+        ax.legend(fontsize=7)
+        ax.set_title(title, fontsize=9)
+    if dst_line:
+        ax = axes[0][0]
+        lo, hi = ax.get_xlim()
+        e = ax.get_ylim()
+        x = np.array([lo, hi])
+        ax.plot(x, e[0] * x / lo, "k:", lw=0.8, label="eta_r ~ sigma (DST)")
+        ax.set_ylim(e)
+        ax.legend(fontsize=7)
+    fig.tight_layout()
+    fig.savefig(os.path.join(out, name + ".png"), dpi=130)
+    print(os.path.join(out, name + ".png"))
+    cols = ["eta_r", "eta_r_err", "shear_rate", "N1", "N1_err", "N2", "N2_err", "Z",
+            "frictional_fraction", "xi_over_2a", "shear_stress_Pa", "strain_averaged"]
+    write_csv(os.path.join(out, name + ".csv"), table_rows(table, cols),
+              table["keys"] + ["status"] + cols)
+
+
+def fig2d(table, out):
+    keys, fits = phij.fit_groups(table, list(PAIRS))
+    fig, ax = plt.subplots(figsize=(5.5, 4.5))
+    by_mus = {}
+    for f in fits:
+        by_mus.setdefault(f["physics.mu_s"], []).append(f)
+    for mus, rows in by_mus.items():
+        rows = sorted(rows, key=lambda f: float(f["physics.mu_r"]))
+        mur = np.array([float(f["physics.mu_r"]) for f in rows])
+        x = np.where(mur > 0, mur, 1e-4)  # mu_r = 0 drawn at the left edge
+        ax.errorbar(x, [f["phi_J"] for f in rows], yerr=[f["phi_J_err"] for f in rows], fmt="o-",
+                    label=f"mu_s = {mus}")
+    ax.set_xscale("log")
+    ax.set_xlabel("mu_r (0 drawn at 1e-4)")
+    ax.set_ylabel("phi_J")
+    ax.legend(fontsize=7)
+    fig.tight_layout()
+    fig.savefig(os.path.join(out, "fig2d.png"), dpi=130)
+    print(os.path.join(out, "fig2d.png"))
+    write_csv(os.path.join(out, "fig2d.csv"), fits, keys + ["phi_J", "phi_J_err", "chi2_dof",
+                                                          "points"])
+
+
+def fig4(table, out):
+    import plot_network  # noqa: E402
+    import shearjam_run  # noqa: E402
+    groups = sweeps.group(table, list(PAIRS))
+    top = max(number(r, "shear.stress") for r in table["rows"])
+    fig, axes = plt.subplots(2, 2, figsize=(10, 9))
+    corr_rows = []
+    for k, (values, rows) in enumerate(groups[:2]):
+        ax = axes[0][k]
+        snap = [r for r in finished(rows) if number(r, "shear.stress") == top]
+        if snap:
+            run = shearjam_run.load(snap[0]["dir"])
+            seg, force = plot_network.network(run, run.frames - 1)
+            plot_network.draw(ax, run, seg, force)
+            ax.set_title(f"{pair_label(values)} sigma/sigma0 = {top:g}: {len(force)} frictional "
+                         f"contacts", fontsize=8)
+            path = os.path.join(snap[0]["dir"], "correlation.csv")
+            if os.path.exists(path):
+                c = np.genfromtxt(path, delimiter=",", names=True)
+                h = axes[1][0].plot(c["r_over_Lz"], c["c"], "o", ms=3, label=pair_label(values))
+                xi, alpha = number(snap[0], "correlation_length"), number(snap[0],
+                                                                         "correlation_alpha")
+                Lz = run.box[2]
+                r = c["r"]
+                axes[1][0].plot(r / Lz, alpha * np.exp(-r / xi), "-", color=h[0].get_color())
+                for row in c:
+                    corr_rows.append({"mu_s": values[0], "mu_r": values[1], "sigma": top,
+                                      "r": row["r"], "r_over_Lz": row["r_over_Lz"], "c": row["c"]})
+        ok = sorted(finished(rows), key=lambda r: number(r, "shear.stress"))
+        axes[1][1].errorbar([number(r, "shear.stress") for r in ok],
+                            [number(r, "xi_over_2a") for r in ok],
+                            yerr=[number(r, "correlation_length_err", 0) / 2 for r in ok],
+                            fmt="o-", label=pair_label(values))
+    axes[1][0].set_xlabel("r/L_z")
+    axes[1][0].set_ylabel("c(r)")
+    axes[1][0].set_yscale("log")
+    axes[1][0].legend(fontsize=7)
+    axes[1][1].set_xscale("log")
+    axes[1][1].set_xlabel("sigma/sigma0")
+    axes[1][1].set_ylabel("xi/2a")
+    axes[1][1].legend(fontsize=7)
+    fig.tight_layout()
+    fig.savefig(os.path.join(out, "fig4.png"), dpi=130)
+    print(os.path.join(out, "fig4.png"))
+    write_csv(os.path.join(out, "fig4_correlation.csv"), corr_rows,
+              ["mu_s", "mu_r", "sigma", "r", "r_over_Lz", "c"])
+    cols = ["eta_r", "xi_over_2a", "correlation_length", "correlation_length_err",
+            "correlation_alpha", "frictional_fraction", "strain_averaged"]
+    write_csv(os.path.join(out, "fig4.csv"), table_rows(table, cols),
+              table["keys"] + ["status"] + cols)
+
+
+def make(fig, dirs, out):
+    table = sweeps.read(dirs)
+    os.makedirs(out, exist_ok=True)
+    if fig == "fig1":
+        phi_scan(table, out, "fig1", "rate control, F0 = 0", True)
+    elif fig == "fig2b":
+        phi_scan(table, out, "fig2b", "rate control, F0 = 0", False)
+    elif fig == "fig2a":
+        flow_curves(table, out, "fig2a", ["eta_r"], "eta_r", "phi = 0.45", dst_line=True)
+    elif fig == "fig2c":
+        flow_curves(table, out, "fig2c", ["N1", "N2"], "N/sigma", "phi = 0.45")
+    elif fig == "fig2d":
+        fig2d(table, out)
+    elif fig == "fig3":
+        flow_curves(table, out, "fig3", ["eta_r"], "eta_r", "phi = 0.56", physical=True)
+    elif fig == "fig4":
+        fig4(table, out)
+    else:
+        raise SystemExit(f"unknown figure {fig}")
+
+
+ALL = {"fig1": ["f1"], "fig2a": ["f2a"], "fig2b": ["f2b", "f1"], "fig2c": ["f2a"],
+       "fig2d": ["f2d"], "fig3": ["f3"], "fig4": ["f4"]}
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("figure")
+    ap.add_argument("dirs", nargs="+")
+    ap.add_argument("--out")
+    ap.add_argument("--quick", action="store_true", help="all: use the *_quick sweeps")
+    a = ap.parse_args()
+    if a.figure != "all":
+        make(a.figure, a.dirs, a.out or a.dirs[0])
+        return
+    root, out = a.dirs[0], a.out or a.dirs[0]
+    for fig, names in ALL.items():
+        dirs = [os.path.join(root, n + ("_quick" if a.quick else "")) for n in names]
+        dirs = [d for d in dirs if os.path.exists(os.path.join(d, "sweep.csv"))]
+        if not dirs:
+            print(f"{fig}: no sweep found ({', '.join(names)}); skipped")
+            continue
+        make(fig, dirs, out)
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,78 @@
+#!/usr/bin/python3
+"""phi_J from a volume-fraction scan: the weighted fit of eta_r = (1 - phi/phi_J)^-2.
+
+The law is linear in 1/phi_J after eta_r^(-1/2) = 1 - phi/phi_J, so the fit is a one-parameter
+weighted least squares on y = eta_r^(-1/2), with sigma_y = sigma_eta / (2 eta_r^(3/2)). It returns
+phi_J, its standard error (scaled by sqrt(chi2/dof) when the scatter exceeds the error bars) and
+chi2/dof, the fit quality.
+
+usage: phij.py SWEEP_DIR [...] [--by KEY ...]   -> SWEEP_DIR/phij.csv, one row per group
+Groups are the points with equal values of every varied key except system.phi (or --by). Points
+that shear-jammed, failed, or have eta_r_err = 0 are left out.
+"""
+import argparse
+import csv
+import math
+import os
+import sys
+
+import numpy as np
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import sweeps  # noqa: E402
+
+
+def fit_phij(phi, eta, err):
+    """(phi_J, phi_J_err, chi2_per_dof, points) of eta = (1 - phi/phi_J)^-2."""
+    phi, eta, err = (np.asarray(a, dtype=float) for a in (phi, eta, err))
+    keep = (eta > 1) & (err > 0) & np.isfinite(eta) & np.isfinite(err)
+    phi, eta, err = phi[keep], eta[keep], err[keep]
+    n = len(phi)
+    if n < 2:
+        return math.nan, math.nan, math.nan, n
+    y = eta ** -0.5                      # = 1 - b phi, b = 1/phi_J
+    sy = 0.5 * err * eta ** -1.5
+    w = 1 / sy ** 2
+    b = np.sum(w * phi * (1 - y)) / np.sum(w * phi ** 2)
+    sb = 1 / math.sqrt(np.sum(w * phi ** 2))
+    chi2 = float(np.sum(w * (1 - y - b * phi) ** 2) / (n - 1))
+    if chi2 > 1:
+        sb *= math.sqrt(chi2)
+    return 1 / b, sb / b ** 2, chi2, n
+
+
+def fit_groups(table, by=None):
+    """Rows of (group values..., phi_J, phi_J_err, chi2_dof, points) of a sweep table."""
+    keys = by if by is not None else [k for k in table["keys"] if k != "system.phi"]
+    groups = sweeps.group(table, keys)
+    out = []
+    for values, rows in groups:
+        ok = [r for r in rows if r["status"] == "finished"]
+        phi = [float(r["system.phi"]) for r in ok]
+        fit = fit_phij(phi, [float(r["eta_r"]) for r in ok], [float(r["eta_r_err"]) for r in ok])
+        out.append(dict(zip(keys, values), phi_J=fit[0], phi_J_err=fit[1], chi2_dof=fit[2],
+                        points=fit[3]))
+    return keys, out
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("dirs", nargs="+")
+    ap.add_argument("--by", nargs="*")
+    a = ap.parse_args()
+    table = sweeps.read(a.dirs)
+    keys, rows = fit_groups(table, a.by)
+    path = os.path.join(a.dirs[0], "phij.csv")
+    with open(path, "w", newline="") as f:
+        w = csv.DictWriter(f, fieldnames=keys + ["phi_J", "phi_J_err", "chi2_dof", "points"])
+        w.writeheader()
+        w.writerows(rows)
+    for r in rows:
+        print(", ".join(f"{k}={r[k]}" for k in keys),
+              f"phi_J = {r['phi_J']:.4f} +- {r['phi_J_err']:.4f} (chi2/dof {r['chi2_dof']:.2f}, "
+              f"{r['points']} points)")
+    print(path)
+
+
+if __name__ == "__main__":
+    main()
