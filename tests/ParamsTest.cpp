@@ -9,6 +9,7 @@
 
 #include "Shell.hpp"
 #include "config/Params.hpp"
+#include "config/Sweep.hpp"
 
 using namespace shearjam;
 
@@ -159,13 +160,18 @@ TEST(Params, ShippedInputsAreValid) {
   int count = 0;
   for (const auto& entry :
        fs::recursive_directory_iterator(fs::path(SHEARJAM_SOURCE_DIR) / "inputs")) {
-    if (entry.path().extension() != ".toml" ||
-        entry.path().filename().string().rfind("sweep", 0) == 0)
-      continue;
-    EXPECT_NO_THROW(loadParams(entry.path().string())) << entry.path();
+    if (entry.path().extension() != ".toml") continue;
+    // Sweep files (they name a base input) are checked point by point.
+    std::ifstream in(entry.path());
+    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    const bool sweep = text.rfind("base = ", 0) == 0 || text.find("\nbase = ") != std::string::npos;
+    if (sweep)
+      EXPECT_NO_THROW(readSweep(entry.path().string())) << entry.path();
+    else
+      EXPECT_NO_THROW(loadParams(entry.path().string())) << entry.path();
     ++count;
   }
-  EXPECT_GE(count, 1);
+  EXPECT_GE(count, 15);
 }
 
 // --- the command-line contract: exit status and one-line errors ---------------------------------

@@ -231,3 +231,24 @@ TEST(Simulation, SeriesRowsHaveOneValuePerColumn) {
   EXPECT_EQ(rows, 2);
   EXPECT_NE(header.find("frictional_fraction"), std::string::npos);
 }
+
+TEST(Simulation, AutoStiffnessNeverSoftensBelowOneForceUnitAtTheTargetOverlap) {
+  // A dilute frictional flow (F0 = 0, φ = 0.25): its few contacts stay shallow, so k_n "auto"
+  // softens every window; it must stop at (force unit)/overlap_target, here γ̇/0.03.
+  Params p = rateParams();
+  p.physics.F0 = 0;
+  p.physics.mu_s = kInfinity;
+  p.physics.mu_r = kInfinity;
+  p.system.N = 100;
+  p.system.phi = 0.25;
+  p.run.output_strain = 0.005;  // adapts every 0.0005 of strain
+  Simulation sim(p, randomPacking(100, 0.25, 3));
+  EXPECT_DOUBLE_EQ(sim.knFloor(), p.shear.rate / p.physics.overlap_target);
+  bool reached = false;
+  while (sim.strain() < 0.1) {
+    sim.step();
+    ASSERT_GE(sim.kn(), sim.knFloor()) << "strain " << sim.strain();
+    reached = reached || sim.kn() == sim.knFloor();
+  }
+  EXPECT_TRUE(reached) << "the floor was active (k_n " << sim.kn() << ")";
+}

@@ -109,6 +109,11 @@ Simulation::Simulation(const Params& p, Configuration c) : params_(p), config_(s
   const double forceScale = stressControl_ ? ph.F0 * std::max(1.0, params_.shear.stress)
                                            : (ph.F0 > 0 ? std::max(ph.F0, 10 * rate_) : 10 * rate_);
   setStiffness(ph.knAuto() ? forceScale / ph.overlap_target : ph.kn * forceUnit);
+  // The softest spring "auto" may use holds one force unit (F0, or the hydrodynamic 6πη0a²γ̇)
+  // at the target overlap. Without this floor, a dilute flow whose few contacts stay shallow
+  // (lubrication keeps them so) softens k_n without bound until the contacts, and their
+  // friction, vanish.
+  knFloor_ = forceUnit / ph.overlap_target;
   forceModel_.contact.muS = ph.mu_s;
   forceModel_.contact.muR = ph.mu_r;
   forceModel_.contact.criticalLoad = ph.critical_load * forceUnit;
@@ -334,8 +339,8 @@ void Simulation::adaptStiffness(double overlap) {
   // k_n "auto", every tenth of an output interval, from the largest overlap of that window:
   // above the target stiffen by the excess (at most ×2; in a flowing suspension the forces do
   // not depend on k_n, so overlap ∝ 1/k_n); below half the target soften by 10% (slowly: a
-  // network still building up would otherwise be softened into deep overlaps); no contacts, no
-  // change.
+  // network still building up would otherwise be softened into deep overlaps), never below
+  // knFloor_; no contacts, no change.
   if (!params_.physics.knAuto()) return;
   overlapInWindow_ = std::max(overlapInWindow_, overlap);
   if (std::fabs(strain_ - strainAtAdaptation_) < 0.1 * params_.run.output_strain) return;
@@ -343,7 +348,7 @@ void Simulation::adaptStiffness(double overlap) {
   if (ratio > 1)
     setStiffness(forceModel_.contact.kn * std::min(ratio, 2.0));
   else if (ratio > 0 && ratio < 0.5)
-    setStiffness(forceModel_.contact.kn * 0.9);
+    setStiffness(std::max(forceModel_.contact.kn * 0.9, knFloor_));
   strainAtAdaptation_ = strain_;
   overlapInWindow_ = -1e300;
 }

@@ -65,6 +65,8 @@ class Simulation {
   double rate() const { return rate_; }
   long steps() const { return steps_; }
   double kn() const { return forceModel_.contact.kn; }
+  /// k_n "auto": the softest stiffness it may reach (one force unit at the target overlap).
+  double knFloor() const { return knFloor_; }
   const ContactLaw& contactLaw() const { return forceModel_.contact; }
   /// Spring history (valid on entries i < j of neighborList()).
   const ContactHistory& contacts() const { return contacts_; }
@@ -121,6 +123,7 @@ class Simulation {
   long steps_ = 0;
   double driftSinceBuild_ = 0, strainSinceBuild_ = 0, cutoffMax_ = 0;
   double strainAtAdaptation_ = 0, overlapInWindow_ = -1e300;
+  double knFloor_ = 0;  ///< k_n "auto" never softens below this [internal]
   bool needBuild_ = true;
   PairForceModel forceModel_;
   ResistanceOperator op_;
