@@ -115,3 +115,19 @@ TEST(StressControl, StopsAsShearJammedBeyondTheJammingViscosity) {
   EXPECT_LT(r.strainAveraged, 0.05);
   EXPECT_NE(slurp(dir / "summary.json").find("\"jammed\": true"), std::string::npos);
 }
+
+TEST(StressControl, RateControlledRunAlsoStopsBeyondTheJammingViscosity) {
+  // Under imposed rate the first row with η_r > η_jam ends the run as jammed.
+  const fs::path dir = test::scratchDir("jammed_rate");
+  Params p = stressParams(80, 0.45, 1);
+  p.shear.control = "rate";
+  p.shear.jam_viscosity = 1.5;
+  p.run.strain = 1;
+  p.run.transient_strain = 0;
+  p.run.output_strain = 0.02;
+  const RunSummary r = runSimulation(p, dir.string());
+  EXPECT_TRUE(r.jammed);
+  EXPECT_GT(r.eta_r, 1.5);
+  EXPECT_NEAR(r.strain, 0.02, 1e-3) << "stopped after the first row";
+  EXPECT_NE(slurp(dir / "summary.json").find("\"jammed\": true"), std::string::npos);
+}

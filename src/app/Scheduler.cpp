@@ -95,7 +95,14 @@ Ranks forEachItem(int count, const std::function<void(int)>& work) {
       attempt(item);
     }
   }
-  MPI_Barrier(MPI_COMM_WORLD);
+  // Wait for the others without spinning (MPI_Barrier busy-polls a core for as long as the
+  // slowest rank's last item runs).
+  MPI_Request barrier;
+  MPI_Ibarrier(MPI_COMM_WORLD, &barrier);
+  for (int done = 0; !done;) {
+    MPI_Test(&barrier, &done, MPI_STATUS_IGNORE);
+    if (!done) std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
   MPI_Finalize();
   if (failure) std::rethrow_exception(failure);
   return r;

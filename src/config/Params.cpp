@@ -135,8 +135,9 @@ const std::vector<KeySpec>& keySpecs() {
       numberKey(&P::shear, &P::Shear::rate, "shear", "rate", {0, 1e12, true, false},
                 "imposed shear rate [gammadot0]"),
 
-      numberKey(&P::shear, &P::Shear::jam_viscosity, "shear", "jam_viscosity", {1, 1e15},
-                "stress control: stop as shear-jammed when eta_r exceeds this over an interval"),
+      numberKey(
+          &P::shear, &P::Shear::jam_viscosity, "shear", "jam_viscosity", {1, 1e15},
+          "stop as shear-jammed when eta_r exceeds this over an output interval (either control)"),
 
       numberKey(&P::units, &P::Units::force_nN, "units", "force_nN", {0, 1e12},
                 "F0 in nN, to report sigma in Pa and gammadot in 1/s; 0 = not given"),

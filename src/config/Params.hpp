@@ -52,7 +52,7 @@ struct Params {
     double stress = 10.0;            ///< imposed σ_xy [σ0] (stress control)
     double rate = 1.0;               ///< imposed γ̇ [γ̇0] (rate control)
 
-    double jam_viscosity = 1e6;  ///< stress control: η_r beyond which a run is shear-jammed
+    double jam_viscosity = 1e6;  ///< η_r beyond which a run is shear-jammed (stops)
 
     bool stressControlled() const { return control == "stress"; }
   } shear;

@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <iostream>
 #include <limits>
 
 #include "ContactRecords.hpp"
@@ -299,7 +300,15 @@ void Trajectory::write(const Frame& f) {
   contactCounts_.push_back(f.contacts);
   if (H5Fflush(file_, H5F_SCOPE_GLOBAL) < 0)
     throw std::runtime_error(fmt::format("{}: cannot flush", path_));
-  writeXdmf();
+}
+
+Trajectory::~Trajectory() {
+  if (file_.id() < 0) return;  // moved from
+  try {
+    writeXdmf();
+  } catch (const std::exception& e) {
+    std::cerr << "warning: " << e.what() << '\n';
+  }
 }
 
 void Trajectory::writeXdmf() const {

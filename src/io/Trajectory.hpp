@@ -53,13 +53,20 @@ class Trajectory {
   /// Opens an existing `path` and drops its frames from `frames` on (a restart continues there).
   static Trajectory resume(const std::string& path, long frames);
 
+  Trajectory(Trajectory&&) = default;
+  Trajectory& operator=(Trajectory&&) = default;
+  /// Brings the XDMF up to date on the way out.
+  ~Trajectory();
+
   void write(const Frame& f);
   long frames() const { return static_cast<long>(strains_.size()); }
+  /// Rewrites trajectory.xdmf for the frames so far (atomically). Its size grows with the
+  /// frames, so the run calls it with each checkpoint, not each frame.
+  void writeXdmf() const;
 
  private:
   explicit Trajectory(const std::string& path) : path_(path) {}
   void openDatasets();
-  void writeXdmf() const;
 
   std::string path_;
   h5::Handle file_;

@@ -318,7 +318,7 @@ RunSummary runSimulation(const Params& params, const std::string& dir,
     series.open(seriesPath, std::ios::trunc);
     series << kSeriesHeader;
     series.flush();
-    st.seriesBytes = static_cast<long>(series.tellp());
+    st.seriesBytes = static_cast<long>(fs::file_size(seriesPath));
     trajectory.emplace(
         Trajectory::create(trajectoryPath.string(), simHolder->state().radius, toToml(params)));
   }
@@ -344,6 +344,7 @@ RunSummary runSimulation(const Params& params, const std::string& dir,
     c.threads = hostConcurrency();
     c.backend = backendName();
     writeCheckpoint(checkpointPath.string(), c);
+    trajectory->writeXdmf();
   };
 
   Progress progress(params.run.strain);
@@ -371,6 +372,9 @@ RunSummary runSimulation(const Params& params, const std::string& dir,
       const StressReport s = iv.mean();
       const Sym3 t = s.total();
       const double etaR = sim.relativeViscosity(t, iv.rate());
+      // Rate control: a row beyond the jamming viscosity means the network no longer flows
+      // (k_n climbs and dt shrinks without end); stop like a stress-controlled run.
+      if (!sim.stressControlled() && etaR > params.shear.jam_viscosity) st.jammed = 1;
       const ContactNetwork net = sim.network(rattlerThreshold);
       const ContactCensus census = sim.census();
       const double N1 = t.xx - t.yy, N2 = t.yy - t.zz, P = -(t.xx + t.yy + t.zz) / 3;
@@ -386,7 +390,7 @@ RunSummary runSimulation(const Params& params, const std::string& dir,
              << sym(s.hydro) << ',' << sym(s.repulsion) << ',' << sym(s.contact) << '\n';
       series.flush();
       if (!series) throw std::runtime_error(fmt::format("{}: cannot write", seriesPath.string()));
-      st.seriesBytes = static_cast<long>(series.tellp());
+      st.seriesBytes = static_cast<long>(fs::file_size(seriesPath));  // the length on disk
       const View2<double> vbar = meanNonaffineVelocity(sim, iv.time);
       if (sim.strain() > transientEnd) addCorrelationSample(sim, vbar, st);
       sim.clearDisplacement();
