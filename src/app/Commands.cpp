@@ -143,6 +143,8 @@ int sweepCommand(const std::string& sweepFile, const std::string& out, bool forc
       std::cout << fmt::format("{}  {}\n", point.name(), taken.empty() ? "to run" : "has " + taken);
     }
     std::cout << fmt::format("{} points into {}\n", n, dir);
+    if (fs::exists(dir))  // the table of what is there now (a sweep still running, or stopped)
+      std::cout << fmt::format("table: {}\n", writeSweepTable(plan, dir));
     return 0;
   }
   fs::create_directories(dir);  // every rank: whoever starts first

@@ -23,7 +23,7 @@ int initCommand(const RunOptions& options);
 int flowCurveCommand(const RunOptions& options, const std::vector<double>& stresses);
 /// Runs every point of a sweep file into DIR/<point>/ (spread over MPI ranks under mpirun),
 /// keeping finished points and resuming interrupted ones; writes DIR/sweep.csv. `dryRun`: only
-/// list the points and what their directories hold.
+/// list the points and what their directories hold, and rewrite DIR/sweep.csv from them.
 int sweepCommand(const std::string& sweepFile, const std::string& out, bool force,
                  bool dryRun = false);
 
