@@ -71,9 +71,10 @@ TEST(Sweep, RefusesBadKeysAndValuesNamingThePoint) {
   std::ofstream(dir / "a.toml") << "base = \"base.toml\"\n[vary]\n\"physics.mu_q\" = [1]\n";
   std::ofstream(dir / "b.toml") << "base = \"base.toml\"\n[vary]\n\"system.phi\" = [0.3, 0.9]\n";
   std::ofstream(dir / "c.toml") << "[vary]\n\"system.phi\" = [0.3]\n";
-  for (const auto& [file, words] : {std::pair<std::string, std::string>{"a.toml", "physics.mu_q"},
-                                    {"b.toml", "system.phi=0.9"},
-                                    {"c.toml", "base"}}) {
+  // (A named vector: nvcc 11.8 cannot deduce a braced list in a range-for.)
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"a.toml", "physics.mu_q"}, {"b.toml", "system.phi=0.9"}, {"c.toml", "base"}};
+  for (const auto& [file, words] : cases) {
     try {
       readSweep((dir / file).string());
       ADD_FAILURE() << file << " was accepted";

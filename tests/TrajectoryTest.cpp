@@ -195,9 +195,12 @@ TEST(Trajectory, ParaViewOpensTheXdmf) {
     }
   }
   const fs::path png = dir / "render.png";
-  const test::Outcome o =
-      test::sh(fmt::format("xvfb-run -a /usr/bin/pvbatch {}/analysis/render_xdmf.py {} {}",
-                           SHEARJAM_SOURCE_DIR, (dir / "trajectory.xdmf").string(), png.string()));
+  // One X server at a time: concurrent `xvfb-run -a` race for a display number.
+  const std::string command = fmt::format(
+      "flock /tmp/shearjam-xvfb.lock xvfb-run -a /usr/bin/pvbatch {}/analysis/render_xdmf.py {} {}",
+      SHEARJAM_SOURCE_DIR, (dir / "trajectory.xdmf").string(), png.string());
+  test::Outcome o = test::sh(command);
+  if (o.output.find("frames ") == std::string::npos) o = test::sh(command);  // X failed to start
   EXPECT_NE(o.output.find(fmt::format("frames 2 particles {} contacts {}", p.system.N, contacts)),
             std::string::npos)
       << o.output;
