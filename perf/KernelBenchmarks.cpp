@@ -1,0 +1,211 @@
+// Google Benchmark micro-benchmarks of each kernel on the issue-8 reference system
+// (ReferenceCase.hpp), taken after 200 steps of start-up so that the contact network and the
+// neighbor list are those of a sheared suspension. Threads: OMP_NUM_THREADS.
+//   build/perf/shearjam_kernel_bench [--benchmark_filter=...] [--benchmark_format=json]
+#include <benchmark/benchmark.h>
+
+#include <Kokkos_Core.hpp>
+#include <map>
+#include <memory>
+
+#include "BlockJacobi.hpp"
+#include "ConjugateGradient.hpp"
+#include "ContactRecords.hpp"
+#include "PairForces.hpp"
+#include "ReferenceCase.hpp"
+#include "ResistanceOperator.hpp"
+#include "Stress.hpp"
+#include "sim/Simulation.hpp"
+
+using namespace shearjam;
+
+namespace {
+
+/// The reference state at N particles, with its own operator and work arrays (built once).
+struct Reference {
+  Params params;
+  std::unique_ptr<Simulation> sim;
+  PairGeometries geom;
+  ResistanceOperator op;
+  BlockJacobi precond;
+  CgWorkspace work;
+  View2<double> b, x;
+  PartForces forces;
+  ContactHistory contacts;
+
+  explicit Reference(int N) : params(referenceParams(N)) {
+    sim = std::make_unique<Simulation>(params, generatePacking(params.system));
+    for (int k = 0; k < 200; ++k) sim->step();
+    const Configuration& c = sim->configuration();
+    op.radius = c.radius;
+    op.sixPiEta = 1;
+    op.list = sim->neighborList();
+    computePairGeometry(c.box, c.x, c.radius, op.list, geom);
+    op.update(geom, params.physics.lub_cutoff, params.physics.lub_regularization);
+    precond.update(op);
+    b = View2<double>("bench::b", 6 * N, 1);
+    x = View2<double>("bench::x", 6 * N, 1);
+    op.affineForcing(geom, 1.0, b, 0);
+    forces = PartForces("bench::forces", N);
+    contacts.state = ContactStates("bench::state", sim->contacts().state.extent(0));
+    Kokkos::deep_copy(contacts.state, sim->contacts().state);
+    contacts.mirror = sim->contacts().mirror;
+  }
+};
+
+/// Built once per N; cleared before Kokkos finalizes.
+std::map<int, std::unique_ptr<Reference>> cache;
+
+Reference& reference(int N) {
+  auto& r = cache[N];
+  if (!r) r = std::make_unique<Reference>(N);
+  return *r;
+}
+
+PairForceModel forceModel(const Reference& r) {
+  PairForceModel model;
+  model.F0 = r.params.physics.F0, model.debyeLength = r.params.physics.debye_length;
+  model.xiMax = r.params.physics.lub_cutoff, model.contact = r.sim->contactLaw();
+  return model;
+}
+
+void counters(benchmark::State& state, const Reference& r) {
+  const double N = static_cast<double>(r.op.radius.extent(0));
+  state.counters["N"] = N;
+  state.counters["entries"] = r.op.list.pairs;
+  state.counters["particles/s"] =
+      benchmark::Counter(N, benchmark::Counter::kIsIterationInvariantRate);
+}
+
+void BM_NeighborBuild(benchmark::State& state) {
+  Reference& r = reference(static_cast<int>(state.range(0)));
+  const Configuration& c = r.sim->configuration();
+  NeighborList list;
+  for (auto _ : state) {
+    buildNeighborList(c.box, c.x, c.radius, r.params.physics.lub_cutoff, r.params.neighbor.skin,
+                      list);
+    Kokkos::fence();
+  }
+  counters(state, r);
+}
+
+void BM_PairGeometry(benchmark::State& state) {
+  Reference& r = reference(static_cast<int>(state.range(0)));
+  const Configuration& c = r.sim->configuration();
+  for (auto _ : state) {
+    computePairGeometry(c.box, c.x, c.radius, r.op.list, r.geom);
+    Kokkos::fence();
+  }
+  counters(state, r);
+}
+
+void BM_LubricationCoefficients(benchmark::State& state) {
+  Reference& r = reference(static_cast<int>(state.range(0)));
+  for (auto _ : state) {
+    r.op.update(r.geom, r.params.physics.lub_cutoff, r.params.physics.lub_regularization);
+    Kokkos::fence();
+  }
+  counters(state, r);
+}
+
+void BM_ContactUpdate(benchmark::State& state) {
+  // Constrain (turn and cap the springs) and advance them by one step.
+  Reference& r = reference(static_cast<int>(state.range(0)));
+  const ContactLaw& law = r.sim->contactLaw();
+  const View2<double>& W = r.sim->velocities();
+  for (auto _ : state) {
+    constrainContacts(law, r.op.list, r.geom, r.contacts);
+    advanceContacts(r.op.list, r.geom, r.op.radius, W, 1.0, 1e-4, r.contacts.state,
+                    r.contacts.state);
+    Kokkos::fence();
+  }
+  counters(state, r);
+}
+
+void BM_PairForces(benchmark::State& state) {
+  Reference& r = reference(static_cast<int>(state.range(0)));
+  const PairForceModel model = forceModel(r);
+  for (auto _ : state) {
+    computePairForces(model, r.op.radius, r.op.list, r.geom, r.contacts, r.forces);
+    Kokkos::fence();
+  }
+  counters(state, r);
+}
+
+void BM_OperatorApply(benchmark::State& state) {
+  Reference& r = reference(static_cast<int>(state.range(0)));
+  for (auto _ : state) {
+    r.op.apply(r.b, r.x);
+    Kokkos::fence();
+  }
+  counters(state, r);
+}
+
+void BM_BlockJacobiUpdate(benchmark::State& state) {
+  Reference& r = reference(static_cast<int>(state.range(0)));
+  for (auto _ : state) {
+    r.precond.update(r.op);
+    Kokkos::fence();
+  }
+  counters(state, r);
+}
+
+void BM_PcgSolve(benchmark::State& state) {
+  // One solve of R x = b (unit-rate forcing) from x = 0 to the run's tolerance.
+  Reference& r = reference(static_cast<int>(state.range(0)));
+  int iterations = 0;
+  for (auto _ : state) {
+    Kokkos::deep_copy(r.x, 0.0);
+    const CgResult cg = conjugateGradient(r.op, r.precond, r.b, r.x, r.params.solver.tolerance,
+                                          static_cast<int>(r.params.solver.max_iterations), r.work);
+    iterations = cg.iterations;
+  }
+  counters(state, r);
+  state.counters["cg_iterations"] = iterations;
+}
+
+void BM_Stress(benchmark::State& state) {
+  Reference& r = reference(static_cast<int>(state.range(0)));
+  StressSum sum;
+  sum.radius = r.op.radius, sum.list = r.op.list, sum.geom = r.geom, sum.lub = r.op.pairs;
+  sum.forces = forceModel(r), sum.contacts = r.contacts, sum.W = r.x;
+  sum.column = 0, sum.rate = 1, sum.sixPiEta = 1, sum.nonHydro = true;
+  for (auto _ : state) benchmark::DoNotOptimize(computeStress(sum));
+  counters(state, r);
+}
+
+void BM_Step(benchmark::State& state) {
+  // One whole midpoint step (two stress-controlled solves) of the reference run.
+  Reference& r = reference(static_cast<int>(state.range(0)));
+  long cg = 0, steps = 0;
+  for (auto _ : state) {
+    cg += r.sim->step().cgIterations;
+    ++steps;
+  }
+  counters(state, r);
+  state.counters["cg_iterations/step"] = static_cast<double>(cg) / steps;
+}
+
+}  // namespace
+
+BENCHMARK(BM_NeighborBuild)->Arg(500)->Arg(2000)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_PairGeometry)->Arg(500)->Arg(2000)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_LubricationCoefficients)->Arg(500)->Arg(2000)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_ContactUpdate)->Arg(500)->Arg(2000)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_PairForces)->Arg(500)->Arg(2000)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_OperatorApply)->Arg(500)->Arg(2000)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_BlockJacobiUpdate)->Arg(500)->Arg(2000)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_PcgSolve)->Arg(500)->Arg(2000)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Stress)->Arg(500)->Arg(2000)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_Step)->Arg(500)->Arg(2000)->Unit(benchmark::kMillisecond);
+
+int main(int argc, char** argv) {
+  setenv("OMP_PROC_BIND", "false", 0);
+  Kokkos::ScopeGuard kokkos(argc, argv);
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  cache.clear();
+  return 0;
+}
