@@ -78,7 +78,9 @@ int main(int argc, char* argv[]) {
   bool sweepForce = false;
   sweep->add_flag("--force", sweepForce, "rerun points that finished or failed");
   bool sweepDry = false;
-  sweep->add_flag("--dry-run", sweepDry, "list the points (checks every one), rewrite DIR/sweep.csv from what is there, and exit");
+  sweep->add_flag(
+      "--dry-run", sweepDry,
+      "list the points (checks every one), rewrite DIR/sweep.csv from what is there, and exit");
 
   try {
     app.parse(static_cast<int>(ourArgs.size()), ourArgs.data());
