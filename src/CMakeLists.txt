@@ -20,6 +20,7 @@ add_library(shearjam_core STATIC
   io/Hdf5.cpp
   io/Checkpoint.cpp
   io/Trajectory.cpp
+  io/TextFile.cpp
 )
 target_include_directories(shearjam_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(shearjam_core PUBLIC shearjam_kernels shearjam_config fmt::fmt HDF5::HDF5)

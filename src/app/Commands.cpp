@@ -2,8 +2,6 @@
 
 #include <fmt/format.h>
 
-#include <unistd.h>
-
 #include <atomic>
 #include <cstdlib>
 #include <filesystem>
@@ -14,6 +12,7 @@
 #include "app/Scheduler.hpp"
 #include "config/Params.hpp"
 #include "config/Sweep.hpp"
+#include "io/TextFile.hpp"
 #include "sim/Configuration.hpp"
 #include "sim/FlowCurve.hpp"
 #include "sim/Run.hpp"
@@ -67,17 +66,10 @@ std::string slurp(const std::string& path) {
   s << in.rdbuf();
   return s.str();
 }
-
-/// Through a per-process temporary, so concurrent ranks never see half a file.
-void writeTextAtomically(const fs::path& path, const std::string& text) {
-  const fs::path tmp = fmt::format("{}.{}.tmp", path.string(), getpid());
-  std::ofstream(tmp) << text;
-  fs::rename(tmp, path);
-}
 }  // namespace
 
 void writeInput(const fs::path& path, const Params& p) {
-  writeTextAtomically(path, toToml(p));
+  writeFileAtomically(path, toToml(p));
 }
 
 int runCommand(const RunOptions& options) {
@@ -150,7 +142,7 @@ int sweepCommand(const std::string& sweepFile, const std::string& out, bool forc
   fs::create_directories(dir);  // every rank: whoever starts first
   const fs::path copy = fs::path(dir) / "sweep.toml";
   if (!fs::exists(copy) || fs::weakly_canonical(copy) != fs::weakly_canonical(sweepFile))
-    writeTextAtomically(copy, slurp(sweepFile));
+    writeFileAtomically(copy, slurp(sweepFile));
   std::atomic<int> failed{0};
   const Ranks ranks = forEachItem(n, [&](int k) {
     const SweepPoint& point = plan.points[k];

@@ -11,6 +11,8 @@
 
 #include "ContactRecords.hpp"
 #include "app/Version.hpp"
+#include "io/TextFile.hpp"
+#include "sim/HostCopy.hpp"
 
 namespace shearjam {
 namespace fs = std::filesystem;
@@ -78,22 +80,6 @@ std::string valuePath(const char* group) {
   return std::string(group) + "/value";
 }
 
-template <class T>
-std::vector<T> toHost(const Kokkos::View<T*, MemSpace>& v) {
-  auto h = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), v);
-  return std::vector<T>(h.data(), h.data() + h.extent(0));
-}
-
-/// Row-major host copy of a (LayoutLeft) n × m view.
-template <class T>
-std::vector<T> rowsOf(const View2<T>& v) {
-  auto h = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), v);
-  std::vector<T> out(h.extent(0) * h.extent(1));
-  for (size_t i = 0; i < h.extent(0); ++i)
-    for (size_t j = 0; j < h.extent(1); ++j) out[i * h.extent(1) + j] = h(i, j);
-  return out;
-}
-
 std::vector<double> tensor(const Sym3& s) {
   return {s.xx, s.xy, s.xz, s.xy, s.yy, s.yz, s.xz, s.yz, s.zz};
 }
@@ -141,12 +127,12 @@ Frame Frame::capture(Simulation& sim) {
   }
   const ContactRecords r = sim.forceNetwork();
   f.contacts = r.count;
-  f.pair = rowsOf(r.pair);
-  f.branch = rowsOf(r.branch);
-  f.normalForce = toHost(r.normalForce);
-  f.tangentialForce = rowsOf(r.tangentialForce);
-  f.rollingTorque = rowsOf(r.rollingTorque);
-  f.state = toHost(r.flags);
+  f.pair = rowMajor(r.pair);
+  f.branch = rowMajor(r.branch);
+  f.normalForce = toHostVector(r.normalForce);
+  f.tangentialForce = rowMajor(r.tangentialForce);
+  f.rollingTorque = rowMajor(r.rollingTorque);
+  f.state = toHostVector(r.flags);
   for (double& v : f.normalForce) v /= unit;
   for (double& v : f.tangentialForce) v /= unit;
   for (double& v : f.rollingTorque) v /= unit;
@@ -367,13 +353,7 @@ void Trajectory::writeXdmf() const {
              dims("observables/contacts/tangential_force"), k, C, 3));
   }
   t += "</Grid>\n</Domain>\n</Xdmf>\n";
-  const fs::path tmp = xdmf.string() + ".tmp";
-  {
-    std::ofstream out(tmp);
-    out << t;
-    if (!out) throw std::runtime_error(fmt::format("{}: cannot write", tmp.string()));
-  }
-  fs::rename(tmp, xdmf);
+  writeFileAtomically(xdmf, t);
 }
 
 }  // namespace shearjam

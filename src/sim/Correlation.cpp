@@ -1,5 +1,7 @@
 #include "sim/Correlation.hpp"
 
+#include "io/TextFile.hpp"
+
 #include <fmt/format.h>
 
 #include <cmath>
@@ -50,9 +52,7 @@ void writeCorrelationTable(const std::string& path, const std::vector<double>& s
     const double r = (b + 0.5) * width;
     t += fmt::format("{:.6g},{:.6g},{:.8g},{:.0f}\n", r, r / Lz, sums[b] / counts[b], counts[b]);
   }
-  const std::string tmp = path + ".tmp";
-  std::ofstream(tmp) << t;
-  std::filesystem::rename(tmp, path);
+  writeFileAtomically(path, t);
 }
 
 }  // namespace shearjam

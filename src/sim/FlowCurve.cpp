@@ -7,6 +7,7 @@
 #include <iostream>
 #include <sstream>
 
+#include "io/TextFile.hpp"
 #include "sim/Sweep.hpp"
 
 namespace shearjam {
@@ -78,9 +79,7 @@ std::string runFlowCurve(const Params& base, const std::vector<double>& stresses
     table += "\n";
   }
   const fs::path csv = fs::path(dir) / "flowcurve.csv";
-  const fs::path tmp = csv.string() + ".tmp";
-  std::ofstream(tmp) << table;
-  fs::rename(tmp, csv);
+  writeFileAtomically(csv, table);
   return csv.string();
 }
 

@@ -16,8 +16,10 @@
 #include "VelocityCorrelation.hpp"
 #include "app/Version.hpp"
 #include "io/Checkpoint.hpp"
+#include "io/TextFile.hpp"
 #include "io/Trajectory.hpp"
 #include "sim/Correlation.hpp"
+#include "sim/HostCopy.hpp"
 #include "sim/RunState.hpp"
 #include "sim/Simulation.hpp"
 #include "sim/Statistics.hpp"
@@ -56,16 +58,6 @@ class SignalGuard {
   struct sigaction oldInt_ {
   }, oldTerm_{};
 };
-
-void writeAtomically(const fs::path& path, const std::string& text) {
-  const fs::path tmp = path.string() + ".tmp";
-  {
-    std::ofstream out(tmp);
-    out << text;
-    if (!out) throw std::runtime_error(fmt::format("{}: cannot write", tmp.string()));
-  }
-  fs::rename(tmp, path);
-}
 
 std::string sym(const Sym3& s) {
   return fmt::format("{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g}", s.xx, s.yy, s.zz, s.xy,
@@ -122,14 +114,6 @@ void addCorrelationSample(const Simulation& sim, const View2<double>& v, RunStat
   auto hc = Kokkos::create_mirror_view_and_copy(HostSpace(), counts);
   st.correlationSums.resize(bins, 0.0), st.correlationCounts.resize(bins, 0.0);
   for (int k = 0; k < bins; ++k) st.correlationSums[k] += hs(k), st.correlationCounts[k] += hc(k);
-}
-
-std::vector<double> rowMajor(const View2<double>& v) {
-  auto h = Kokkos::create_mirror_view_and_copy(HostSpace(), v);
-  std::vector<double> out(h.extent(0) * h.extent(1));
-  for (size_t i = 0; i < h.extent(0); ++i)
-    for (size_t j = 0; j < h.extent(1); ++j) out[i * h.extent(1) + j] = h(i, j);
-  return out;
 }
 
 const char* kSeriesHeader =
@@ -422,7 +406,7 @@ RunSummary runSimulation(const Params& params, const std::string& dir,
     // A blown-up run: the diagnostic, and the state it reached for a post-mortem (not over the
     // last good checkpoint).
     progress.done();
-    writeAtomically(fs::path(dir) / "error.txt", std::string(e.what()) + "\n");
+    writeFileAtomically(fs::path(dir) / "error.txt", std::string(e.what()) + "\n");
     Checkpoint c;
     c.input = toToml(params), c.sim = sim.state(), c.run = st;
     c.threads = hostConcurrency(), c.backend = backendName();
@@ -438,7 +422,7 @@ RunSummary runSimulation(const Params& params, const std::string& dir,
   if (!st.correlationCounts.empty())
     writeCorrelationTable((fs::path(dir) / "correlation.csv").string(), st.correlationSums,
                           st.correlationCounts, kCorrelationBin, sim.box().Lz);
-  writeAtomically(fs::path(dir) / "summary.json", summaryJson(params, r, rattlerThreshold));
+  writeFileAtomically(fs::path(dir) / "summary.json", summaryJson(params, r, rattlerThreshold));
   return r;
 }
 

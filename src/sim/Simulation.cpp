@@ -6,6 +6,7 @@
 
 #include "ConjugateGradient.hpp"
 #include "Rattlers.hpp"
+#include "sim/HostCopy.hpp"
 
 namespace shearjam {
 namespace {
@@ -358,12 +359,6 @@ void Simulation::adaptStiffness(double overlap) {
 namespace shearjam {
 namespace {
 template <class V>
-std::vector<typename V::value_type> toHost(const V& v) {
-  auto h = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), v);
-  return std::vector<typename V::value_type>(h.data(), h.data() + h.size());
-}
-
-template <class V>
 void fromHost(const std::vector<typename V::value_type>& data, const V& v, const char* what) {
   if (data.size() != v.size())
     throw std::runtime_error(
@@ -382,15 +377,15 @@ SimulationState Simulation::state() const {
   s.x.resize(3 * static_cast<size_t>(N));
   for (int i = 0; i < N; ++i)
     for (int d = 0; d < 3; ++d) s.x[3 * i + d] = x(i, d);
-  s.radius = toHost(config_.radius);
+  s.radius = toHostVector(config_.radius);
   s.strain = strain_, s.time = time_, s.rate = rate_, s.steps = steps_;
   s.kn = forceModel_.contact.kn;
   s.strainAtAdaptation = strainAtAdaptation_, s.overlapInWindow = overlapInWindow_;
   s.driftSinceBuild = driftSinceBuild_, s.strainSinceBuild = strainSinceBuild_;
   s.needBuild = needBuild_ ? 1 : 0;
   if (!needBuild_) {
-    s.offsets = toHost(op_.list.offsets);
-    s.neighbors = toHost(op_.list.neighbors);
+    s.offsets = toHostVector(op_.list.offsets);
+    s.neighbors = toHostVector(op_.list.neighbors);
     s.neighbors.resize(static_cast<size_t>(op_.list.pairs));
     const auto c = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), contacts_.state);
     for (int k = 0; k < op_.list.pairs; ++k) {
@@ -400,9 +395,9 @@ SimulationState Simulation::state() const {
       s.flags.push_back(e.flags);
     }
   }
-  s.W = toHost(W_);
-  if (stressControl_) s.parts = toHost(parts_);
-  s.displacement = toHost(displacement_);
+  s.W = toHostVector(W_);
+  if (stressControl_) s.parts = toHostVector(parts_);
+  s.displacement = toHostVector(displacement_);
   return s;
 }
 

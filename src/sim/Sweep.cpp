@@ -6,6 +6,7 @@
 #include <fstream>
 #include <iostream>
 
+#include "io/TextFile.hpp"
 #include "sim/Run.hpp"
 #include "sim/Simulation.hpp"
 
@@ -108,9 +109,8 @@ std::string writeSweepTable(const SweepPlan& plan, const std::string& dir) {
     }
     t += "\n";
   }
-  const fs::path csv = fs::path(dir) / "sweep.csv", tmp = csv.string() + ".tmp";
-  std::ofstream(tmp) << t;
-  fs::rename(tmp, csv);
+  const fs::path csv = fs::path(dir) / "sweep.csv";
+  writeFileAtomically(csv, t);
   return csv.string();
 }
 
