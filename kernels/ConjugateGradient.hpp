@@ -5,6 +5,7 @@
 /// scalar pair (α, β) per column; a column stops updating once it has converged.
 #include <KokkosBlas1_dot.hpp>
 
+#include "KokkosCompat.hpp"
 #include "Spaces.hpp"
 
 namespace shearjam {

@@ -73,6 +73,21 @@ struct PairResistance {
     f = XA * un * d + YA * tangential(dU, d) - YBi * cross(wi, d) - YBj * cross(wj, d);
     t = YBi * cross(dU, d) + YCii * tangential(wi, d) + YCij * tangential(wj, d);
   }
+
+  /// The (i, j) block of R: row i's response to (U_j, Ω_j), i.e. apply(−U_j, 0, Ω_j).
+  KOKKOS_INLINE_FUNCTION void crossBlock(double m[6][6]) const {
+    const double e[3] = {d.x, d.y, d.z};
+    // [d]× (cross-product matrix): [d]× v = d × v
+    const double dx[3][3] = {{0, -e[2], e[1]}, {e[2], 0, -e[0]}, {-e[1], e[0], 0}};
+    for (int q = 0; q < 3; ++q)
+      for (int s = 0; s < 3; ++s) {
+        const double dd = e[q] * e[s], id = (q == s ? 1.0 : 0.0) - dd;
+        m[q][s] = -(XA * dd + YA * id);  // F from U_j: −[XA dd + YA (I−dd)]
+        m[q][s + 3] = YBj * dx[q][s];    // F from Ω_j: −YB_j Ω_j×d = YB_j [d]× Ω_j
+        m[q + 3][s] = YBi * dx[q][s];    // T from U_j: −YB_i U_j×d = YB_i [d]× U_j
+        m[q + 3][s + 3] = YCij * id;     // T from Ω_j: YC_ij (I−dd)
+      }
+  }
 };
 
 /// Coefficients of the pair (i, j) at gap h (sixPiEta = 6πη0). Zero beyond ξ_max.

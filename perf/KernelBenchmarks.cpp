@@ -8,10 +8,10 @@
 #include <map>
 #include <memory>
 
-#include "BlockJacobi.hpp"
 #include "ConjugateGradient.hpp"
 #include "ContactRecords.hpp"
 #include "PairForces.hpp"
+#include "Preconditioner.hpp"
 #include "ReferenceCase.hpp"
 #include "ResistanceOperator.hpp"
 #include "Stress.hpp"
@@ -27,7 +27,8 @@ struct Reference {
   std::unique_ptr<Simulation> sim;
   PairGeometries geom;
   ResistanceOperator op;
-  BlockJacobi precond;
+  Preconditioner precond[3] = {Preconditioner("block_jacobi"), Preconditioner("sgs"),
+                               Preconditioner("dilu")};
   CgWorkspace work;
   View2<double> b, x;
   PartForces forces;
@@ -42,7 +43,7 @@ struct Reference {
     op.list = sim->neighborList();
     computePairGeometry(c.box, c.x, c.radius, op.list, geom);
     op.update(geom, params.physics.lub_cutoff, params.physics.lub_regularization);
-    precond.update(op);
+    for (auto& m : precond) m.update(op, c.x);
     b = View2<double>("bench::b", 6 * N, 1);
     x = View2<double>("bench::x", 6 * N, 1);
     op.affineForcing(geom, 1.0, b, 0);
@@ -141,27 +142,48 @@ void BM_OperatorApply(benchmark::State& state) {
   counters(state, r);
 }
 
-void BM_BlockJacobiUpdate(benchmark::State& state) {
+// range(1): 0 block Jacobi, 1 symmetric Gauss–Seidel, 2 DILU.
+void BM_PreconditionerUpdate(benchmark::State& state) {
   Reference& r = reference(static_cast<int>(state.range(0)));
+  Preconditioner& m = r.precond[state.range(1)];
   for (auto _ : state) {
-    r.precond.update(r.op);
+    m.update(r.op, r.sim->configuration().x);
     Kokkos::fence();
   }
   counters(state, r);
+  state.SetLabel(Preconditioner::name(m.kind()));
+}
+
+void BM_PreconditionerApply(benchmark::State& state) {
+  // z = M⁻¹ r on two columns, as in a stress-controlled solve.
+  Reference& r = reference(static_cast<int>(state.range(0)));
+  const Preconditioner& m = r.precond[state.range(1)];
+  const int n = r.op.rows();
+  View2<double> rhs("bench::r", n, 2), z("bench::z", n, 2);
+  Kokkos::deep_copy(rhs, 1.0);
+  for (auto _ : state) {
+    m.apply(rhs, z);
+    Kokkos::fence();
+  }
+  counters(state, r);
+  state.counters["colors"] = m.colors();
+  state.SetLabel(Preconditioner::name(m.kind()));
 }
 
 void BM_PcgSolve(benchmark::State& state) {
   // One solve of R x = b (unit-rate forcing) from x = 0 to the run's tolerance.
   Reference& r = reference(static_cast<int>(state.range(0)));
+  const Preconditioner& m = r.precond[state.range(1)];
   int iterations = 0;
   for (auto _ : state) {
     Kokkos::deep_copy(r.x, 0.0);
-    const CgResult cg = conjugateGradient(r.op, r.precond, r.b, r.x, r.params.solver.tolerance,
+    const CgResult cg = conjugateGradient(r.op, m, r.b, r.x, r.params.solver.tolerance,
                                           static_cast<int>(r.params.solver.max_iterations), r.work);
     iterations = cg.iterations;
   }
   counters(state, r);
   state.counters["cg_iterations"] = iterations;
+  state.SetLabel(Preconditioner::name(m.kind()));
 }
 
 void BM_Stress(benchmark::State& state) {
@@ -194,8 +216,13 @@ BENCHMARK(BM_LubricationCoefficients)->Arg(500)->Arg(2000)->Unit(benchmark::kMic
 BENCHMARK(BM_ContactUpdate)->Arg(500)->Arg(2000)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_PairForces)->Arg(500)->Arg(2000)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_OperatorApply)->Arg(500)->Arg(2000)->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_BlockJacobiUpdate)->Arg(500)->Arg(2000)->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_PcgSolve)->Arg(500)->Arg(2000)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_PreconditionerUpdate)
+    ->ArgsProduct({{500, 2000}, {0, 1, 2}})
+    ->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_PreconditionerApply)
+    ->ArgsProduct({{500, 2000}, {0, 1, 2}})
+    ->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_PcgSolve)->ArgsProduct({{500, 2000}, {0, 1, 2}})->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Stress)->Arg(500)->Arg(2000)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_Step)->Arg(500)->Arg(2000)->Unit(benchmark::kMillisecond);
 

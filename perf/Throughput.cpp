@@ -1,9 +1,10 @@
-// End-to-end throughput of the reference case (ReferenceCase.hpp): start-up to a warm-up strain,
-// then a timed window; prints a table row per N and writes JSON.
+// End-to-end throughput of the reference case (ReferenceCase.hpp): a start-up (or a steady-state
+// checkpoint), then a timed window; prints a table row per case and writes JSON.
 //   build/perf/shearjam_throughput [--N 500,2000] [--warmup 1.0] [--measure 0.2]
-//                                  [--mu-r 0] [--method midpoint|euler] [--json FILE]
-// Threads: OMP_NUM_THREADS (run once per thread count). Costs are steady-state: the timing
-// starts after --warmup strain units.
+//       [--from RUN/checkpoint.h5,...] [--mu-r 0] [--method midpoint|euler]
+//       [--preconditioner auto|block_jacobi|sgs|dilu] [--json FILE]
+// --from times from a checkpoint of perf/reference.toml (strain >= 1: the steady state the issue
+// asks for) instead of a fresh packing warmed up by --warmup. Threads: OMP_NUM_THREADS.
 #include <fmt/format.h>
 
 #include <Kokkos_Core.hpp>
@@ -17,6 +18,7 @@
 
 #include "ReferenceCase.hpp"
 #include "app/Version.hpp"
+#include "io/Checkpoint.hpp"
 #include "sim/Simulation.hpp"
 
 using namespace shearjam;
@@ -25,9 +27,17 @@ namespace {
 
 struct Options {
   std::vector<int> sizes{500};
+  std::vector<std::string> from;
   double warmup = 1.0, measure = 0.2, muR = 0;
-  std::string method = "midpoint", json;
+  std::string method = "midpoint", preconditioner = "auto", json;
 };
+
+std::vector<std::string> split(const std::string& list) {
+  std::vector<std::string> items;
+  std::stringstream s(list);
+  for (std::string item; std::getline(s, item, ',');) items.push_back(item);
+  return items;
+}
 
 Options parse(int argc, char** argv) {
   Options o;
@@ -35,8 +45,9 @@ Options parse(int argc, char** argv) {
     const std::string key = argv[k], value = argv[k + 1];
     if (key == "--N") {
       o.sizes.clear();
-      std::stringstream s(value);
-      for (std::string item; std::getline(s, item, ',');) o.sizes.push_back(std::stoi(item));
+      for (const auto& item : split(value)) o.sizes.push_back(std::stoi(item));
+    } else if (key == "--from") {
+      o.from = split(value);
     } else if (key == "--warmup") {
       o.warmup = std::stod(value);
     } else if (key == "--measure") {
@@ -45,6 +56,8 @@ Options parse(int argc, char** argv) {
       o.muR = std::stod(value);
     } else if (key == "--method") {
       o.method = value;
+    } else if (key == "--preconditioner") {
+      o.preconditioner = value;
     } else if (key == "--json") {
       o.json = value;
     } else {
@@ -55,31 +68,64 @@ Options parse(int argc, char** argv) {
   return o;
 }
 
+/// Peak resident memory of this process [bytes] (Linux), 0 if unknown.
+double peakResidentBytes() {
+  std::ifstream status("/proc/self/status");
+  for (std::string line; std::getline(status, line);)
+    if (line.rfind("VmHWM:", 0) == 0) return 1024.0 * std::stod(line.substr(6));
+  return 0;
+}
+
 struct Result {
-  int N = 0;
+  int N = 0, colors = 0;
+  std::string preconditioner;
   long steps = 0;
-  double seconds = 0, strain = 0, cgPerStep = 0, warmupSeconds = 0;
+  double seconds = 0, strain = 0, startStrain = 0, warmupSeconds = 0, bytes = 0;
+  PhaseTimes phases;
 };
 
-Result measure(int N, const Options& o) {
-  const Params p = referenceParams(N, o.muR, o.method);
+void timeWindow(Simulation& sim, const Options& o, Result& r) {
+  PhaseTimes phases;
+  sim.timePhases(&phases);
+  const double start = sim.strain();
+  const long startSteps = sim.steps();
+  Kokkos::fence();
+  const auto t0 = std::chrono::steady_clock::now();
+  while (sim.strain() < start + o.measure) sim.step();
+  Kokkos::fence();
+  r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  sim.timePhases(nullptr);
+  r.N = static_cast<int>(sim.configuration().radius.extent(0));
+  r.steps = sim.steps() - startSteps;
+  r.strain = sim.strain() - start;
+  r.startStrain = start;
+  r.phases = phases;
+  r.colors = sim.preconditioner().colors();
+  r.preconditioner = Preconditioner::name(sim.preconditioner().kind());
+  r.bytes = peakResidentBytes();
+}
+
+Result fresh(int N, const Options& o) {
+  Params p = referenceParams(N, o.muR, o.method);
+  p.solver.preconditioner = o.preconditioner;
   Simulation sim(p, generatePacking(p.system));
   const auto t0 = std::chrono::steady_clock::now();
   while (sim.strain() < o.warmup) sim.step();
-  const auto t1 = std::chrono::steady_clock::now();
-  const double start = sim.strain();
-  const long startSteps = sim.steps();
-  long cg = 0;
-  while (sim.strain() < start + o.measure) cg += sim.step().cgIterations;
-  Kokkos::fence();
-  const auto t2 = std::chrono::steady_clock::now();
   Result r;
-  r.N = N;
-  r.steps = sim.steps() - startSteps;
-  r.strain = sim.strain() - start;
-  r.seconds = std::chrono::duration<double>(t2 - t1).count();
-  r.warmupSeconds = std::chrono::duration<double>(t1 - t0).count();
-  r.cgPerStep = static_cast<double>(cg) / r.steps;
+  r.warmupSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  timeWindow(sim, o, r);
+  return r;
+}
+
+Result fromCheckpoint(const std::string& path, const Options& o) {
+  const Checkpoint c = readCheckpoint(path);
+  Params p = parseParams(c.input, path);
+  p.solver.preconditioner = o.preconditioner;
+  if (p.integrator.method != o.method) p.integrator.method = o.method;
+  Simulation sim(p, configurationOf(c.sim));
+  sim.restore(c.sim);
+  Result r;
+  timeWindow(sim, o, r);
   return r;
 }
 
@@ -91,26 +137,53 @@ int main(int argc, char** argv) {
   const Options o = parse(argc, argv);
   const int threads = hostConcurrency();
   std::cout << fmt::format(
-                   "reference case: phi 0.50, sigma/sigma0 10, mu_s 1, mu_r {:g}, {}; {} "
-                   "on {} threads; warm-up to strain {:g}, timed over {:g}\n",
-                   o.muR, o.method, backendName(), threads, o.warmup, o.measure)
-            << fmt::format("{:>7} {:>12} {:>12} {:>16} {:>12} {:>10}\n", "N", "s/strain",
-                           "steps/strain", "particle-steps/s", "CG it/step", "warm-up s");
+      "reference case: phi 0.50, sigma/sigma0 10, mu_s 1, mu_r {:g}, {}, preconditioner {}; {} "
+      "on {} threads; {}, timed over strain {:g}\n",
+      o.muR, o.method, o.preconditioner, backendName(), threads,
+      o.from.empty() ? fmt::format("warm-up to strain {:g}", o.warmup) : "from checkpoints",
+      o.measure);
+  std::cout << fmt::format("{:>7} {:>9} {:>10} {:>8} {:>14} {:>8} {:>9} {:>10} {:>9}\n", "N",
+                           "from", "s/strain", "steps", "particle-st/s", "CG/step", "CG/solve",
+                           "CG it/s", "MB/1k p");
+  std::vector<Result> results;
+  if (o.from.empty())
+    for (int N : o.sizes) results.push_back(fresh(N, o));
+  else
+    for (const auto& path : o.from) results.push_back(fromCheckpoint(path, o));
   std::string json = "[\n";
-  for (size_t k = 0; k < o.sizes.size(); ++k) {
-    const Result r = measure(o.sizes[k], o);
+  for (size_t k = 0; k < results.size(); ++k) {
+    const Result& r = results[k];
     const double perStrain = r.seconds / r.strain, stepsPerStrain = r.steps / r.strain;
     const double particleSteps = r.N * r.steps / r.seconds;
-    std::cout << fmt::format("{:>7} {:>12.1f} {:>12.0f} {:>16.3g} {:>12.1f} {:>10.1f}\n", r.N,
-                             perStrain, stepsPerStrain, particleSteps, r.cgPerStep, r.warmupSeconds)
+    const double cgPerStep = static_cast<double>(r.phases.iterations) / r.steps;
+    const double cgPerSolve = static_cast<double>(r.phases.iterations) / r.phases.solves;
+    const double cgPerSecond = r.phases.iterations / r.seconds;
+    std::cout << fmt::format(
+        "{:>7} {:>9.3f} {:>10.1f} {:>8.0f} {:>14.3g} {:>8.1f} {:>9.1f} {:>10.0f} {:>9.1f}\n", r.N,
+        r.startStrain, perStrain, stepsPerStrain, particleSteps, cgPerStep, cgPerSolve, cgPerSecond,
+        r.bytes / r.N * 1e-3);
+    std::string shares;
+    std::cout << "        time shares:";
+    for (int p = 0; p < static_cast<int>(Phase::count); ++p) {
+      const double share = r.phases.seconds[p] / r.seconds;
+      std::cout << fmt::format(" {} {:.1f}%", phaseName(static_cast<Phase>(p)), 100 * share);
+      shares +=
+          fmt::format("{}\"{}\": {:.4g}", p ? ", " : "", phaseName(static_cast<Phase>(p)), share);
+    }
+    std::cout << fmt::format(" other {:.1f}%; {}, {} colors\n",
+                             100 * (1 - r.phases.total() / r.seconds), r.preconditioner, r.colors)
               << std::flush;
     json += fmt::format(
         "  {{\"N\": {}, \"threads\": {}, \"backend\": \"{}\", \"method\": \"{}\", \"mu_r\": {}, "
+        "\"preconditioner\": \"{}\", \"colors\": {}, \"start_strain\": {:.6g}, "
         "\"seconds_per_strain\": {:.6g}, \"steps_per_strain\": {:.6g}, "
         "\"particle_steps_per_second\": {:.6g}, \"cg_iterations_per_step\": {:.6g}, "
-        "\"measured_strain\": {:.6g}, \"warmup_strain\": {:g}}}{}\n",
-        r.N, threads, backendName(), o.method, o.muR, perStrain, stepsPerStrain, particleSteps,
-        r.cgPerStep, r.strain, o.warmup, k + 1 < o.sizes.size() ? "," : "");
+        "\"cg_iterations_per_solve\": {:.6g}, \"cg_iterations_per_second\": {:.6g}, "
+        "\"peak_resident_bytes_per_particle\": {:.6g}, \"measured_strain\": {:.6g}, "
+        "\"time_shares\": {{{}}}}}{}\n",
+        r.N, threads, backendName(), o.method, o.muR, r.preconditioner, r.colors, r.startStrain,
+        perStrain, stepsPerStrain, particleSteps, cgPerStep, cgPerSolve, cgPerSecond, r.bytes / r.N,
+        r.strain, shares, k + 1 < results.size() ? "," : "");
   }
   json += "]\n";
   if (!o.json.empty()) std::ofstream(o.json) << json;

@@ -8,6 +8,7 @@ add_executable(shearjam_tests
   NeighborListTest.cpp
   LubricationTest.cpp
   ResistanceOperatorTest.cpp
+  PreconditionerTest.cpp
   ContactTest.cpp
   StressControlTest.cpp
   FlowCurveTest.cpp

@@ -167,6 +167,9 @@ const std::vector<KeySpec>& keySpecs() {
                 "PCG relative residual"),
       numberKey(&P::solver, &P::Solver::max_iterations, "solver", "max_iterations", {1, 1e7},
                 "PCG iteration cap"),
+      wordKey(&P::solver, &P::Solver::preconditioner, "solver", "preconditioner",
+              {"auto", "block_jacobi", "sgs", "dilu"},
+              "PCG preconditioner (auto: the one perf/NOTES.md measured best on this backend)"),
 
       numberKey(&P::neighbor, &P::Neighbor::skin, "neighbor", "skin", {0, 10, true, false},
                 "Verlet skin [a]"),

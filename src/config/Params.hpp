@@ -89,6 +89,8 @@ struct Params {
   struct Solver {
     double tolerance = 1e-8;             ///< relative residual of the PCG solve
     std::int64_t max_iterations = 2000;  ///< PCG iteration cap (error beyond it)
+    /// "auto" (per backend, kernels/SolverTraits.hpp), "block_jacobi", "sgs" or "dilu"
+    std::string preconditioner = "auto";
   } solver;
 
   struct Neighbor {

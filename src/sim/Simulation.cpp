@@ -83,7 +83,8 @@ void advancePositions(const Box& after, const Positions& x0, const View2<double>
 }
 }  // namespace
 
-Simulation::Simulation(const Params& p, Configuration c) : params_(p), config_(std::move(c)) {
+Simulation::Simulation(const Params& p, Configuration c)
+    : params_(p), config_(std::move(c)), precond_(p.solver.preconditioner) {
   const auto& ph = params_.physics;
   const int N = static_cast<int>(config_.radius.extent(0));
   strain_ = strainAtAdaptation_ = config_.strain;
@@ -150,6 +151,7 @@ void Simulation::refreshNeighbors() {
   if (!needBuild_ && 2 * (driftSinceBuild_ + dMax) + (strainSinceBuild_ + dMax) * cutoffMax_ <
                          params_.neighbor.skin)
     return;
+  PhaseScope timed(timing_, Phase::Neighbors);
   const NeighborList old = op_.list;
   buildNeighborList(config_.box, config_.x, config_.radius, params_.physics.lub_cutoff,
                     params_.neighbor.skin, op_.list);
@@ -161,11 +163,21 @@ void Simulation::refreshNeighbors() {
 StepInfo Simulation::solve() {
   ProfilingRegion region("Simulation::solve");
   const auto& ph = params_.physics;
-  computePairGeometry(config_.box, config_.x, config_.radius, op_.list, geom_);
-  op_.update(geom_, ph.lub_cutoff, ph.lub_regularization);
-  constrainContacts(forceModel_.contact, op_.list, geom_, contacts_);
-  computePairForces(forceModel_, config_.radius, op_.list, geom_, contacts_, forces_);
-  const int bad = precond_.update(op_);
+  {
+    PhaseScope timed(timing_, Phase::Coefficients);
+    computePairGeometry(config_.box, config_.x, config_.radius, op_.list, geom_);
+    op_.update(geom_, ph.lub_cutoff, ph.lub_regularization);
+  }
+  {
+    PhaseScope timed(timing_, Phase::Forces);
+    constrainContacts(forceModel_.contact, op_.list, geom_, contacts_);
+    computePairForces(forceModel_, config_.radius, op_.list, geom_, contacts_, forces_);
+  }
+  int bad = 0;
+  {
+    PhaseScope timed(timing_, Phase::Preconditioner);
+    bad = precond_.update(op_, config_.x);
+  }
   if (bad > 0)
     throw SimulationError(
         fmt::format("strain {:.6f}: {} diagonal resistance blocks are not "
@@ -183,6 +195,7 @@ StepInfo Simulation::solve() {
     op_.affineForcing(geom_, 1.0, rhs_, 0);
     setPairForces(forces_, rhs_, 1, false);
     info.cgIterations = solveVelocities(parts_, info.cgResidual);
+    PhaseScope timed(timing_, Phase::Stress);
     const StressParts a = computeStress(stressSum(parts_, 0, 1.0, false));
     const StressParts b = computeStress(stressSum(parts_, 1, 0.0, true));
     const double V = config_.box.volume();
@@ -200,11 +213,13 @@ StepInfo Simulation::solve() {
         "raise physics.kn or lower integrator.disp_max",
         strain_, steps_, worst, params_.run.overlap_abort, forceModel_.contact.kn));
   info.rate = rate_;
+  PhaseScope timed(timing_, Phase::Stress);
   info.stress = report(computeStress(stressSum(W_, 0, rate_, true)));
   return info;
 }
 
 int Simulation::solveVelocities(const View2<double>& x, double& residual) {
+  PhaseScope timed(timing_, Phase::Solve);
   const CgResult cg = conjugateGradient(op_, precond_, rhs_, x, params_.solver.tolerance,
                                         static_cast<int>(params_.solver.max_iterations), cgWork_);
   if (!cg.converged)
@@ -213,6 +228,7 @@ int Simulation::solveVelocities(const View2<double>& x, double& residual) {
         "solver.max_iterations = {} (relative residual {:.3e})",
         strain_, steps_, params_.solver.tolerance, params_.solver.max_iterations, cg.residual));
   residual = cg.residual;
+  if (timing_) ++timing_->solves, timing_->iterations += cg.iterations;
   return cg.iterations;
 }
 
@@ -254,6 +270,7 @@ StepInfo Simulation::evaluate() {
 }
 
 void Simulation::advance(const View2<double>& W, double dt, const ContactStates& from) {
+  PhaseScope timed(timing_, Phase::Advance);
   Box after = config_.box;
   after.shear(rate_ * dt);
   advancePositions(after, x0_, W, rate_, dt, config_.x);
@@ -262,6 +279,7 @@ void Simulation::advance(const View2<double>& W, double dt, const ContactStates&
 }
 
 double Simulation::stepSize(const View2<double>& W, double& wMax) const {
+  PhaseScope timed(timing_, Phase::Advance);
   wMax = largestSpeed(W);
   // Largest non-affine displacement, contact slip (when friction acts) and strain per step
   // ≤ disp_max (MODEL.md §Time stepping).

@@ -5,13 +5,14 @@
 #include <stdexcept>
 #include <string>
 
-#include "BlockJacobi.hpp"
 #include "ConjugateGradient.hpp"
 #include "ContactRecords.hpp"
+#include "Preconditioner.hpp"
 #include "Rattlers.hpp"
 #include "Stress.hpp"
 #include "config/Params.hpp"
 #include "sim/Configuration.hpp"
+#include "sim/PhaseTimes.hpp"
 #include "sim/SimulationState.hpp"
 
 namespace shearjam {
@@ -65,6 +66,9 @@ class Simulation {
   double rate() const { return rate_; }
   long steps() const { return steps_; }
   double kn() const { return forceModel_.contact.kn; }
+  const Preconditioner& preconditioner() const { return precond_; }
+  /// Accumulate per-phase wall times into `times` (null: off, the default; fences when on).
+  void timePhases(PhaseTimes* times) { timing_ = times; }
   /// k_n "auto": the softest stiffness it may reach (one force unit at the target overlap).
   double knFloor() const { return knFloor_; }
   const ContactLaw& contactLaw() const { return forceModel_.contact; }
@@ -127,7 +131,7 @@ class Simulation {
   bool needBuild_ = true;
   PairForceModel forceModel_;
   ResistanceOperator op_;
-  BlockJacobi precond_;
+  Preconditioner precond_;
   CgWorkspace cgWork_;
   PairGeometries geom_;
   PartForces forces_;
@@ -137,6 +141,7 @@ class Simulation {
   View2<double> displacement_;  ///< N × 3 non-affine displacement since the last clear
   View2<double> parts_;         ///< stress control: velocities of columns A (unit rate) and B
   Positions x0_;
+  PhaseTimes* timing_ = nullptr;
 };
 
 }  // namespace shearjam
