@@ -67,20 +67,40 @@ struct BlockJacobi {
     return failures;
   }
 
+  /// row(i, sums): z_i = B_i^-1 r_i; adds r_i·r_i to sums[c] and r_i·z_i to sums[ncol + c].
+  struct Rows {
+    BlockMatrices inv;
+    View2<double> r, z;
+    int ncol;
+
+    KOKKOS_INLINE_FUNCTION void operator()(const int i, double* sums) const {
+      for (int c = 0; c < ncol; ++c) {
+        double rr = 0, rz = 0;
+        for (int q = 0; q < 6; ++q) {
+          double s = 0;
+          for (int t = 0; t < 6; ++t) s += inv(i, q, t) * r(6 * i + t, c);
+          z(6 * i + q, c) = s;
+          rr += r(6 * i + q, c) * r(6 * i + q, c), rz += r(6 * i + q, c) * s;
+        }
+        if (sums) sums[c] += rr, sums[ncol + c] += rz;
+      }
+    }
+  };
+  Rows rows(const View2<double>& r, const View2<double>& z) const {
+    return {inverse, r, z, static_cast<int>(r.extent(1))};
+  }
+
   /// z = M^-1 r, column by column.
   void apply(const View2<double>& r, const View2<double>& z) const {
-    const int N = static_cast<int>(inverse.extent(0));
-    const int ncol = static_cast<int>(r.extent(1));
-    auto inv = inverse;
+    const auto row = rows(r, z);
     Kokkos::parallel_for(
-        "BlockJacobi::apply", RangePolicy(0, N), KOKKOS_LAMBDA(const int i) {
-          for (int c = 0; c < ncol; ++c)
-            for (int q = 0; q < 6; ++q) {
-              double s = 0;
-              for (int t = 0; t < 6; ++t) s += inv(i, q, t) * r(6 * i + t, c);
-              z(6 * i + q, c) = s;
-            }
-        });
+        "BlockJacobi::apply", RangePolicy(0, static_cast<int>(inverse.extent(0))),
+        KOKKOS_LAMBDA(const int i) { row(i, nullptr); });
+  }
+
+  /// z = M^-1 r and sums = (r·r, r·z) per column (2 ncol values) in the same pass.
+  void applyDot(const View2<double>& r, const View2<double>& z, const HostSums& sums) const {
+    reduceColumns("BlockJacobi::applyDot", static_cast<int>(inverse.extent(0)), rows(r, z), sums);
   }
 };
 

@@ -1,10 +1,13 @@
 #pragma once
 /// \file ConjugateGradient.hpp
 /// Preconditioned conjugate gradients on several right-hand sides at once (one operator pass
-/// serves every column). Reductions through Kokkos Kernels BLAS-1 (KokkosBlas::dot), one
-/// scalar pair (α, β) per column; a column stops updating once it has converged.
-#include <KokkosBlas1_dot.hpp>
+/// serves every column), one scalar pair (α, β) per column; a column stops updating once it
+/// has converged. Each iteration is four launches and two host synchronizations: the operator
+/// apply with pᵀAp, the x/r update, the preconditioner with rᵀr and rᵀz, the direction.
+/// Operator and Preconditioner provide apply(x, y) and applyDot(x, y, sums) (ColumnSums.hpp).
+#include <stdexcept>
 
+#include "ColumnSums.hpp"
 #include "KokkosCompat.hpp"
 #include "Spaces.hpp"
 
@@ -19,6 +22,7 @@ struct CgResult {
 /// Work vectors, kept between solves so a time step allocates nothing.
 struct CgWorkspace {
   View2<double> r, z, p, Ap;
+  HostSums sums{"CG::sums", 2 * kMaxColumns};
   void resize(int n, int ncol) {
     if (static_cast<int>(r.extent(0)) == n && static_cast<int>(r.extent(1)) == ncol) return;
     r = View2<double>("CG::r", n, ncol), z = View2<double>("CG::z", n, ncol);
@@ -32,22 +36,25 @@ CgResult conjugateGradient(const Operator& A, const Preconditioner& M, const Vie
                            const View2<double>& x, double tolerance, int maxIterations,
                            CgWorkspace& work) {
   const int n = static_cast<int>(b.extent(0)), ncol = static_cast<int>(b.extent(1));
+  if (ncol > kMaxColumns)
+    throw std::invalid_argument("conjugateGradient: more right-hand sides than kMaxColumns");
   work.resize(n, ncol);
   const View2<double> r = work.r, z = work.z, p = work.p, Ap = work.Ap;
-  View1<double> dots("CG::dots", ncol);
-  auto hostDots = Kokkos::create_mirror_view(dots);
-  auto columnDots = [&](const View2<double>& u, const View2<double>& v) {
-    KokkosBlas::dot(dots, u, v);
-    Kokkos::deep_copy(hostDots, dots);
-    return hostDots;
-  };
-  using HostVector = Kokkos::View<double*, HostSpace>;
-  HostVector bnorm("CG::bnorm", ncol), rz("CG::rz", ncol);
-  Kokkos::View<bool*, HostSpace> active("CG::active", ncol);
-  auto bb = columnDots(b, b);
+  const auto columns = Kokkos::subview(work.sums, std::make_pair(0, ncol));
+  const auto both = Kokkos::subview(work.sums, std::make_pair(0, 2 * ncol));
+  const HostSums pAp(columns), rrz(both);  // rrz: r·r per column, then r·z per column
+
+  reduceColumns(
+      "CG::bnorm", n,
+      KOKKOS_LAMBDA(const int k, double* s) {
+        for (int c = 0; c < ncol; ++c) s[c] += b(k, c) * b(k, c);
+      },
+      pAp);
+  double bnorm[kMaxColumns], rz[kMaxColumns];
+  bool active[kMaxColumns];
   for (int c = 0; c < ncol; ++c) {
-    bnorm(c) = math::sqrt(bb(c));
-    if (bnorm(c) == 0) Kokkos::deep_copy(Kokkos::subview(x, Kokkos::ALL(), c), 0.0);  // x = 0
+    bnorm[c] = math::sqrt(pAp(c));
+    if (bnorm[c] == 0) Kokkos::deep_copy(Kokkos::subview(x, Kokkos::ALL(), c), 0.0);  // x = 0
   }
 
   A.apply(x, Ap);
@@ -55,23 +62,19 @@ CgResult conjugateGradient(const Operator& A, const Preconditioner& M, const Vie
       "CG::residual", RangePolicy(0, n), KOKKOS_LAMBDA(const int i) {
         for (int c = 0; c < ncol; ++c) r(i, c) = b(i, c) - Ap(i, c);
       });
-  M.apply(r, z);
+  M.applyDot(r, z, rrz);
   Kokkos::deep_copy(p, z);
-  auto rzHost = columnDots(r, z);
-  for (int c = 0; c < ncol; ++c) rz(c) = rzHost(c);
+  for (int c = 0; c < ncol; ++c) rz[c] = rrz(ncol + c);
 
-  View1<double> a("CG::alpha", ncol), bt("CG::beta", ncol);
-  auto aHost = Kokkos::create_mirror_view(a), btHost = Kokkos::create_mirror_view(bt);
   CgResult result;
   for (int it = 0;; ++it) {
-    auto rr = columnDots(r, r);
     result.residual = 0;
     bool any = false;
     for (int c = 0; c < ncol; ++c) {
-      const double rel = bnorm(c) > 0 ? math::sqrt(rr(c)) / bnorm(c) : 0;
+      const double rel = bnorm[c] > 0 ? math::sqrt(rrz(c)) / bnorm[c] : 0;
       result.residual = math::max(result.residual, rel);
-      active(c) = rel > tolerance;
-      any = any || active(c);
+      active[c] = rel > tolerance;
+      any = any || active[c];
     }
     result.iterations = it;
     if (!any) {
@@ -80,27 +83,24 @@ CgResult conjugateGradient(const Operator& A, const Preconditioner& M, const Vie
     }
     if (it >= maxIterations) return result;
 
-    A.apply(p, Ap);
-    auto pAp = columnDots(p, Ap);
-    for (int c = 0; c < ncol; ++c) aHost(c) = active(c) && pAp(c) > 0 ? rz(c) / pAp(c) : 0;
-    Kokkos::deep_copy(a, aHost);
+    A.applyDot(p, Ap, pAp);
+    ColumnScalars alpha, beta;
+    for (int c = 0; c < ncol; ++c) alpha.v[c] = active[c] && pAp(c) > 0 ? rz[c] / pAp(c) : 0;
     Kokkos::parallel_for(
         "CG::update", RangePolicy(0, n), KOKKOS_LAMBDA(const int i) {
           for (int c = 0; c < ncol; ++c) {
-            x(i, c) += a(c) * p(i, c);
-            r(i, c) -= a(c) * Ap(i, c);
+            x(i, c) += alpha.v[c] * p(i, c);
+            r(i, c) -= alpha.v[c] * Ap(i, c);
           }
         });
-    M.apply(r, z);
-    auto rzNew = columnDots(r, z);
+    M.applyDot(r, z, rrz);
     for (int c = 0; c < ncol; ++c) {
-      btHost(c) = rz(c) != 0 ? rzNew(c) / rz(c) : 0;
-      rz(c) = rzNew(c);
+      beta.v[c] = rz[c] != 0 ? rrz(ncol + c) / rz[c] : 0;
+      rz[c] = rrz(ncol + c);
     }
-    Kokkos::deep_copy(bt, btHost);
     Kokkos::parallel_for(
         "CG::direction", RangePolicy(0, n), KOKKOS_LAMBDA(const int i) {
-          for (int c = 0; c < ncol; ++c) p(i, c) = z(i, c) + bt(c) * p(i, c);
+          for (int c = 0; c < ncol; ++c) p(i, c) = z(i, c) + beta.v[c] * p(i, c);
         });
   }
 }

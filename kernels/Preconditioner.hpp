@@ -34,6 +34,13 @@ class Preconditioner {
     else
       sgs_.apply(r, z);
   }
+  /// z = M⁻¹ r and sums = (r·r per column, then r·z per column), fused.
+  void applyDot(const View2<double>& r, const View2<double>& z, const HostSums& sums) const {
+    if (kind_ == PreconditionerKind::BlockJacobi)
+      jacobi_.applyDot(r, z, sums);
+    else
+      sgs_.applyDot(r, z, sums);
+  }
 
   static PreconditionerKind parse(const std::string& name) {
     if (name == "block_jacobi") return PreconditionerKind::BlockJacobi;

@@ -3,6 +3,7 @@
 /// The 6N×6N resistance R_FU = Stokes drag (6πη a, 8πη a³ on the diagonal) + pair lubrication,
 /// applied matrix-free from per-entry coefficients; each particle writes only its own rows.
 /// Generalized vectors are 6N-long columns: (U_x, U_y, U_z, Ω_x, Ω_y, Ω_z) per particle.
+#include "ColumnSums.hpp"
 #include "GeneralizedVector.hpp"
 #include "Lubrication.hpp"
 #include "PairGeometry.hpp"
@@ -37,33 +38,53 @@ struct ResistanceOperator {
         });
   }
 
+  /// row(i, sums): particle i's rows of y = R x; adds x_i·y_i to sums[c] unless sums is null.
+  /// (A named functor, not a returned lambda: nvcc forbids extended lambdas in functions
+  /// with a deduced return type.)
+  struct Rows {
+    View1<double> a;
+    View1<int> offsets, nbr;
+    PairResistances p;
+    View2<double> x, y;
+    double eta6;
+    int ncol;
+
+    KOKKOS_INLINE_FUNCTION void operator()(const int i, double* sums) const {
+      const double ai = a(i);
+      for (int c = 0; c < ncol; ++c) {
+        const Vec3 ui = load3(x, 6 * i, c), wi = load3(x, 6 * i + 3, c);
+        Vec3 f = (eta6 * ai) * ui;                        // 6πη a U
+        Vec3 t = ((4.0 / 3) * eta6 * ai * ai * ai) * wi;  // 8πη a³ Ω
+        for (int k = offsets(i); k < offsets(i + 1); ++k) {
+          const int j = nbr(k);
+          Vec3 fk, tk;
+          p(k).apply(ui - load3(x, 6 * j, c), wi, load3(x, 6 * j + 3, c), fk, tk);
+          f += fk;
+          t += tk;
+        }
+        store3(y, 6 * i, c, f);
+        store3(y, 6 * i + 3, c, t);
+        if (sums) sums[c] += dot(ui, f) + dot(wi, t);
+      }
+    }
+  };
+  Rows rows(const View2<double>& x, const View2<double>& y) const {
+    return {
+        radius, list.offsets, list.neighbors, pairs, x, y, sixPiEta, static_cast<int>(x.extent(1))};
+  }
+
   /// y = R x, column by column.
   void apply(const View2<double>& x, const View2<double>& y) const {
-    const int N = static_cast<int>(radius.extent(0));
-    const int ncol = static_cast<int>(x.extent(1));
-    auto a = radius;
-    auto offsets = list.offsets;
-    auto nbr = list.neighbors;
-    auto p = pairs;
-    const double eta6 = sixPiEta;
+    const auto row = rows(x, y);
     Kokkos::parallel_for(
-        "ResistanceOperator::apply", RangePolicy(0, N), KOKKOS_LAMBDA(const int i) {
-          const double ai = a(i);
-          for (int c = 0; c < ncol; ++c) {
-            const Vec3 ui = load3(x, 6 * i, c), wi = load3(x, 6 * i + 3, c);
-            Vec3 f = (eta6 * ai) * ui;                        // 6πη a U
-            Vec3 t = ((4.0 / 3) * eta6 * ai * ai * ai) * wi;  // 8πη a³ Ω
-            for (int k = offsets(i); k < offsets(i + 1); ++k) {
-              const int j = nbr(k);
-              Vec3 fk, tk;
-              p(k).apply(ui - load3(x, 6 * j, c), wi, load3(x, 6 * j + 3, c), fk, tk);
-              f += fk;
-              t += tk;
-            }
-            store3(y, 6 * i, c, f);
-            store3(y, 6 * i + 3, c, t);
-          }
-        });
+        "ResistanceOperator::apply", RangePolicy(0, static_cast<int>(radius.extent(0))),
+        KOKKOS_LAMBDA(const int i) { row(i, nullptr); });
+  }
+
+  /// y = R x and, in the same pass, sums(c) = x(:,c)·y(:,c) (PCG's pᵀRp).
+  void applyDot(const View2<double>& x, const View2<double>& y, const HostSums& sums) const {
+    reduceColumns("ResistanceOperator::applyDot", static_cast<int>(radius.extent(0)), rows(x, y),
+                  sums);
   }
 
   /// Column `col` of b = R_FE:E∞ = −R_lub·V∞ (the singular terms see only the relative motion

@@ -52,20 +52,44 @@ struct SymmetricGaussSeidel {
     return h(0);
   }
 
-  /// z = M⁻¹ r: forward sweep over the colors (z = (D̃+L)⁻¹ r), then backward
-  /// (z ← z − D̃⁻¹ Lᵀ z, highest color first).
-  void apply(const View2<double>& r, const View2<double>& z) const {
+  /// back(i, z, sums): particle i's rows of z from color order; adds r·r, r·z to the sums.
+  struct ScatterRows {
+    View1<int> position;
+    View2<double> rc, zc;
+    int ncol;
+
+    KOKKOS_INLINE_FUNCTION void operator()(const int i, const View2<double>& z,
+                                           double* sums) const {
+      const int m = position(i);
+      for (int c = 0; c < ncol; ++c) {
+        double rr = 0, rz = 0;
+        for (int q = 0; q < 6; ++q) {
+          const double zq = zc(6 * m + q, c), rq = rc(6 * m + q, c);
+          z(6 * i + q, c) = zq;
+          rr += rq * rq, rz += rq * zq;
+        }
+        if (sums) sums[c] += rr, sums[ncol + c] += rz;
+      }
+    }
+  };
+
+  /// Gathers r into color order and runs both sweeps; returns back(i, z, sums), which copies
+  /// particle i's rows into z and adds r·r, r·z to sums[c], sums[ncol + c]. The sums run in
+  /// particle order: the color order depends on the positions at the last coloring, and a
+  /// restarted run must add in the same order to stay bit-identical.
+  ScatterRows sweeps(const View2<double>& r) const {
     const int n = static_cast<int>(r.extent(0)), ncol = static_cast<int>(r.extent(1));
     if (static_cast<int>(rc.extent(0)) != n || static_cast<int>(rc.extent(1)) != ncol)
       rc = View2<double>("SGS::rc", n, ncol), zc = View2<double>("SGS::zc", n, ncol);
     auto items = colors.items;
-    const View2<double> rcv = rc, zcv = zc;
+    const View2<double> rcv = rc;
     Kokkos::parallel_for(
         "SGS::gather", RangePolicy(0, n / 6), KOKKOS_LAMBDA(const int m) {
           for (int c = 0; c < ncol; ++c)
             for (int q = 0; q < 6; ++q) rcv(6 * m + q, c) = r(6 * items(m) + q, c);
         });
-    for (const bool forward : {true, false}) {
+    for (int pass = 0; pass < 2; ++pass) {
+      const bool forward = pass == 0;
       const SweepRow row{colors.color,
                          colors.position,
                          op.list.offsets,
@@ -79,11 +103,24 @@ struct SymmetricGaussSeidel {
                          forward};
       forEachColor(forward, forward ? "SGS::forward" : "SGS::backward", row);
     }
+    return ScatterRows{colors.position, rc, zc, ncol};
+  }
+
+  /// z = M⁻¹ r: forward sweep over the colors (z = (D̃+L)⁻¹ r), then backward
+  /// (z ← z − D̃⁻¹ Lᵀ z, highest color first).
+  void apply(const View2<double>& r, const View2<double>& z) const {
+    const auto back = sweeps(r);
     Kokkos::parallel_for(
-        "SGS::scatter", RangePolicy(0, n / 6), KOKKOS_LAMBDA(const int m) {
-          for (int c = 0; c < ncol; ++c)
-            for (int q = 0; q < 6; ++q) z(6 * items(m) + q, c) = zcv(6 * m + q, c);
-        });
+        "SGS::scatter", RangePolicy(0, static_cast<int>(r.extent(0)) / 6),
+        KOKKOS_LAMBDA(const int i) { back(i, z, nullptr); });
+  }
+
+  /// z = M⁻¹ r and sums = (r·r, r·z) per column (2 ncol values), the sums in the last pass.
+  void applyDot(const View2<double>& r, const View2<double>& z, const HostSums& sums) const {
+    const auto back = sweeps(r);
+    reduceColumns(
+        "SGS::scatterDot", static_cast<int>(r.extent(0)) / 6,
+        KOKKOS_LAMBDA(const int i, double* s) { back(i, z, s); }, sums);
   }
 
   /// Runs f(n) for every color-order position n, one color after the other (ascending or

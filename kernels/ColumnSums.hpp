@@ -1,0 +1,44 @@
+#pragma once
+/// \file ColumnSums.hpp
+/// A parallel_reduce over rows into `count` sums at once (the per-column dot products that PCG
+/// fuses into its kernels), written once for every backend: row(i, sums) adds its terms.
+#include "Spaces.hpp"
+
+namespace shearjam {
+
+/// The most right-hand sides one PCG solve takes (stress control uses two).
+constexpr int kMaxColumns = 4;
+
+/// Per-column scalars (α, β) passed by value into kernels: no host-to-device copy.
+struct ColumnScalars {
+  double v[kMaxColumns] = {};
+};
+
+using HostSums = Kokkos::View<double*, HostSpace>;
+
+template <class Row>
+struct ColumnSumsFunctor {
+  using value_type = double[];
+  Row row;
+  int value_count;
+
+  KOKKOS_INLINE_FUNCTION void operator()(const int i, value_type sums) const { row(i, sums); }
+  KOKKOS_INLINE_FUNCTION void init(value_type sums) const {
+    for (int k = 0; k < value_count; ++k) sums[k] = 0;
+  }
+  KOKKOS_INLINE_FUNCTION void join(value_type dst, const value_type src) const {
+    for (int k = 0; k < value_count; ++k) dst[k] += src[k];
+  }
+  KOKKOS_INLINE_FUNCTION void join(volatile value_type dst, const volatile value_type src) const {
+    for (int k = 0; k < value_count; ++k) dst[k] += src[k];  // Kokkos 3.x joins volatile
+  }
+};
+
+/// sums(k) = Σ_{i < n} the k-th term of row(i, ·), k < sums.extent(0). Blocks until done.
+template <class Row>
+void reduceColumns(const char* label, int n, const Row& row, const HostSums& sums) {
+  const ColumnSumsFunctor<Row> f{row, static_cast<int>(sums.extent(0))};
+  Kokkos::parallel_reduce(label, RangePolicy(0, n), f, sums);
+}
+
+}  // namespace shearjam
