@@ -5,8 +5,6 @@
 /// has converged. Each iteration is four launches and two host synchronizations: the operator
 /// apply with pᵀAp, the x/r update, the preconditioner with rᵀr and rᵀz, the direction.
 /// Operator and Preconditioner provide apply(x, y) and applyDot(x, y, sums) (ColumnSums.hpp).
-#include <stdexcept>
-
 #include "ColumnSums.hpp"
 #include "KokkosCompat.hpp"
 #include "Spaces.hpp"
@@ -36,8 +34,7 @@ CgResult conjugateGradient(const Operator& A, const Preconditioner& M, const Vie
                            const View2<double>& x, double tolerance, int maxIterations,
                            CgWorkspace& work) {
   const int n = static_cast<int>(b.extent(0)), ncol = static_cast<int>(b.extent(1));
-  if (ncol > kMaxColumns)
-    throw std::invalid_argument("conjugateGradient: more right-hand sides than kMaxColumns");
+  if (ncol > kMaxColumns) Kokkos::abort("conjugateGradient: more columns than kMaxColumns");
   work.resize(n, ncol);
   const View2<double> r = work.r, z = work.z, p = work.p, Ap = work.Ap;
   const auto columns = Kokkos::subview(work.sums, std::make_pair(0, ncol));

@@ -2,8 +2,6 @@
 /// \file Preconditioner.hpp
 /// The PCG preconditioner chosen at run time (solver.preconditioner), one interface:
 /// update(op) → blocks that are not positive definite, apply(r, z) → z = M⁻¹ r.
-#include <string>
-
 #include "BlockJacobi.hpp"
 #include "SolverTraits.hpp"
 #include "SymmetricGaussSeidel.hpp"
@@ -12,9 +10,9 @@ namespace shearjam {
 
 class Preconditioner {
  public:
-  /// "block_jacobi", "sgs", "dilu", or "auto" (SolverTraits: what perf/ measured best here).
-  explicit Preconditioner(const std::string& name = "auto")
-      : kind_(name == "auto" ? SolverTraits<ExecSpace>::preconditioner : parse(name)) {
+  /// The default: what perf/ measured best on this backend (SolverTraits).
+  explicit Preconditioner(PreconditionerKind kind = SolverTraits<ExecSpace>::preconditioner)
+      : kind_(kind) {
     sgs_.incomplete = kind_ == PreconditionerKind::Dilu;
   }
 
@@ -42,11 +40,6 @@ class Preconditioner {
       sgs_.applyDot(r, z, sums);
   }
 
-  static PreconditionerKind parse(const std::string& name) {
-    if (name == "block_jacobi") return PreconditionerKind::BlockJacobi;
-    if (name == "sgs") return PreconditionerKind::SymmetricGaussSeidel;
-    return PreconditionerKind::Dilu;  // Params admits only these names
-  }
   static const char* name(PreconditionerKind k) {
     switch (k) {
       case PreconditionerKind::BlockJacobi:

@@ -34,10 +34,8 @@ struct SymmetricGaussSeidel {
     if (coloredList.neighbors.data() != a.list.neighbors.data() || colors.count() < 1) {
       colors = greedyColoring(a.list, x);
       coloredList = a.list;
-      colorStarts = View1<int>("SGS::colorStarts", colors.start.size());
-      const Kokkos::View<const int*, HostSpace, Kokkos::MemoryUnmanaged> h(colors.start.data(),
-                                                                           colors.start.size());
-      Kokkos::deep_copy(colorStarts, h);
+      colorStarts = View1<int>("SGS::colorStarts", colors.start.extent(0));
+      Kokkos::deep_copy(colorStarts, colors.start);
     }
     if (static_cast<int>(inverse.extent(0)) != N) inverse = BlockMatrices("SGS::inverse", N);
     BlockMatrices diag("SGS::diagonal", N);
@@ -144,7 +142,7 @@ struct SymmetricGaussSeidel {
     } else {
       for (int k = 0; k < C; ++k) {
         const int c = ascending ? k : C - 1 - k;
-        Kokkos::parallel_for(label, RangePolicy(colors.start[c], colors.start[c + 1]), f);
+        Kokkos::parallel_for(label, RangePolicy(colors.start(c), colors.start(c + 1)), f);
       }
     }
   }

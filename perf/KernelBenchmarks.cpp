@@ -27,8 +27,9 @@ struct Reference {
   std::unique_ptr<Simulation> sim;
   PairGeometries geom;
   ResistanceOperator op;
-  Preconditioner precond[3] = {Preconditioner("block_jacobi"), Preconditioner("sgs"),
-                               Preconditioner("dilu")};
+  Preconditioner precond[3] = {Preconditioner(PreconditionerKind::BlockJacobi),
+                               Preconditioner(PreconditionerKind::SymmetricGaussSeidel),
+                               Preconditioner(PreconditionerKind::Dilu)};
   CgWorkspace work;
   View2<double> b, x;
   PartForces forces;

@@ -60,7 +60,7 @@ TEST(Coloring, NoTwoNeighborsShareAColorAndEveryParticleHasOne) {
   EXPECT_LE(colors.count(), maxDegree + 1);
   std::vector<int> seen(N, 0);
   for (int c = 0; c < colors.count(); ++c)
-    for (int n = colors.start[c]; n < colors.start[c + 1]; ++n) {
+    for (int n = colors.start(c); n < colors.start(c + 1); ++n) {
       ASSERT_EQ(color(items(n)), c);
       ++seen[items(n)];
     }
@@ -100,7 +100,9 @@ TEST(Preconditioner, MulticolorSweepsInvertTheDenseFactorization) {
   Fixture f(60, 0.33);
   const auto R = f.dense();
   const int n = f.n, N = n / 6;
-  for (const char* kind : {"sgs", "dilu"}) {
+  const PreconditionerKind kinds[2] = {PreconditionerKind::SymmetricGaussSeidel,
+                                       PreconditionerKind::Dilu};
+  for (const PreconditionerKind kind : kinds) {
     Preconditioner M(kind);
     ASSERT_EQ(M.update(f.op, f.sys.x), 0);
     EXPECT_EQ(M.fallbacks(), 0);
@@ -112,7 +114,7 @@ TEST(Preconditioner, MulticolorSweepsInvertTheDenseFactorization) {
     for (int m = 0; m < N; ++m) {
       const int i = items(m);  // color order
       Dt[i] = blockOf(R, n, i, i);
-      for (int j = 0; j < N && std::string(kind) == "dilu"; ++j) {
+      for (int j = 0; j < N && kind == PreconditionerKind::Dilu; ++j) {
         const Block Rij = blockOf(R, n, i, j);
         if (color(j) >= color(i) || !nonzero(Rij)) continue;
         const Block s = times(times(Rij, Dinv[j]), blockOf(R, n, j, i));
@@ -152,7 +154,7 @@ TEST(Preconditioner, MulticolorSweepsInvertTheDenseFactorization) {
           if (color(j) < color(i)) mult(blockOf(R, n, i, j), &v[6 * j], out);
         for (int q = 0; q < 6; ++q)
           ASSERT_NEAR(out[q], hr(6 * i + q, c), 1e-9 * (1 + std::fabs(hr(6 * i + q, c))))
-              << kind << " row " << 6 * i + q << " column " << c;
+              << Preconditioner::name(kind) << " row " << 6 * i + q << " column " << c;
       }
     }
   }
@@ -162,25 +164,21 @@ TEST(Preconditioner, MulticolorSweepsInvertTheDenseFactorization) {
 // iterations than block Jacobi on a suspension with near contacts (gaps down to 0.002 a).
 TEST(Preconditioner, DiluNeedsFewerIterationsThanBlockJacobi) {
   Fixture f(200, 0.33);
-  const View2<double> b = randomColumns(f.n, 2, 23), r("r", f.n, 2);
+  const View2<double> b = randomColumns(f.n, 2, 23);
   int iterations[3] = {};
-  const char* kinds[3] = {"block_jacobi", "sgs", "dilu"};
+  const PreconditionerKind kinds[3] = {PreconditionerKind::BlockJacobi,
+                                       PreconditionerKind::SymmetricGaussSeidel,
+                                       PreconditionerKind::Dilu};
   for (int m = 0; m < 3; ++m) {
     Preconditioner M(kinds[m]);
     ASSERT_EQ(M.update(f.op, f.sys.x), 0);
     const View2<double> x("x", f.n, 2);
     const CgResult res = conjugateGradient(f.op, M, b, x, 1e-10, 2000);
-    ASSERT_TRUE(res.converged) << kinds[m];
+    ASSERT_TRUE(res.converged) << Preconditioner::name(kinds[m]);
     iterations[m] = res.iterations;
-    f.op.apply(x, r);
-    auto hb = Kokkos::create_mirror_view_and_copy(HostSpace(), b);
-    auto hr = Kokkos::create_mirror_view_and_copy(HostSpace(), r);
-    for (int c = 0; c < 2; ++c) {
-      double num = 0, den = 0;
-      for (int k = 0; k < f.n; ++k)
-        num += std::pow(hr(k, c) - hb(k, c), 2), den += hb(k, c) * hb(k, c);
-      EXPECT_LT(std::sqrt(num / den), 1e-9) << kinds[m] << " column " << c;
-    }
+    for (int c = 0; c < 2; ++c)
+      EXPECT_LT(test::relativeResidual(f.op, x, b, c), 1e-9)
+          << Preconditioner::name(kinds[m]) << " column " << c;
   }
   std::printf("PCG iterations: block Jacobi %d, SGS %d, DILU %d\n", iterations[0], iterations[1],
               iterations[2]);

@@ -56,6 +56,19 @@ struct Fixture {
   }
 };
 
+/// |R x − b| / |b| of column c, computed independently of the solver.
+inline double relativeResidual(const ResistanceOperator& op, const View2<double>& x,
+                               const View2<double>& b, int c) {
+  View2<double> r("test::Rx", x.extent(0), x.extent(1));
+  op.apply(x, r);
+  auto hb = Kokkos::create_mirror_view_and_copy(HostSpace(), b);
+  auto hr = Kokkos::create_mirror_view_and_copy(HostSpace(), r);
+  double num = 0, den = 0;
+  for (size_t k = 0; k < hb.extent(0); ++k)
+    num += (hr(k, c) - hb(k, c)) * (hr(k, c) - hb(k, c)), den += hb(k, c) * hb(k, c);
+  return std::sqrt(num / den);
+}
+
 inline View2<double> randomColumns(int n, int ncol, unsigned seed) {
   View2<double> v("test::v", n, ncol);
   auto h = Kokkos::create_mirror_view(v);

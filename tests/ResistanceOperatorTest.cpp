@@ -79,21 +79,14 @@ TEST(ConjugateGradient, SolvesSeveralRightHandSidesToTolerance) {
   Fixture f(120, 0.33);
   BlockJacobi M;
   ASSERT_EQ(M.update(f.op), 0);
-  const View2<double> b = randomColumns(f.n, 2, 9), x("x", f.n, 2), r("r", f.n, 2);
+  const View2<double> b = randomColumns(f.n, 2, 9), x("x", f.n, 2);
   const CgResult res = conjugateGradient(f.op, M, b, x, 1e-10, 1000);
   EXPECT_TRUE(res.converged);
   EXPECT_LE(res.residual, 1e-10);
   EXPECT_GT(res.iterations, 0);
   // Independent residual check.
-  f.op.apply(x, r);
-  auto hb = Kokkos::create_mirror_view_and_copy(HostSpace(), b);
-  auto hr = Kokkos::create_mirror_view_and_copy(HostSpace(), r);
-  for (int c = 0; c < 2; ++c) {
-    double num = 0, den = 0;
-    for (int k = 0; k < f.n; ++k)
-      num += std::pow(hr(k, c) - hb(k, c), 2), den += hb(k, c) * hb(k, c);
-    EXPECT_LT(std::sqrt(num / den), 1e-9) << "column " << c;
-  }
+  for (int c = 0; c < 2; ++c)
+    EXPECT_LT(test::relativeResidual(f.op, x, b, c), 1e-9) << "column " << c;
   // A warm start from the solution converges at once.
   const CgResult again = conjugateGradient(f.op, M, b, x, 1e-8, 1000);
   EXPECT_EQ(again.iterations, 0);

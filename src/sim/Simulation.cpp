@@ -12,6 +12,14 @@ namespace shearjam {
 namespace {
 constexpr double kSixPi = 18.849555921538759;
 
+/// solver.preconditioner → kind ("auto": SolverTraits; Params admits only these names).
+PreconditionerKind preconditionerKind(const std::string& name) {
+  if (name == "block_jacobi") return PreconditionerKind::BlockJacobi;
+  if (name == "sgs") return PreconditionerKind::SymmetricGaussSeidel;
+  if (name == "dilu") return PreconditionerKind::Dilu;
+  return SolverTraits<ExecSpace>::preconditioner;
+}
+
 // Kernels in free functions (nvcc: no extended lambdas in private member functions).
 double largestRadius(const View1<double>& a) {
   double m = 0;
@@ -84,7 +92,7 @@ void advancePositions(const Box& after, const Positions& x0, const View2<double>
 }  // namespace
 
 Simulation::Simulation(const Params& p, Configuration c)
-    : params_(p), config_(std::move(c)), precond_(p.solver.preconditioner) {
+    : params_(p), config_(std::move(c)), precond_(preconditionerKind(p.solver.preconditioner)) {
   const auto& ph = params_.physics;
   const int N = static_cast<int>(config_.radius.extent(0));
   strain_ = strainAtAdaptation_ = config_.strain;
