@@ -20,11 +20,13 @@ struct SymmetricGaussSeidel {
   bool incomplete = true;  ///< DILU diagonal; false: the plain diagonal blocks
   ResistanceOperator op;   ///< the operator of the last update (Views: shallow)
   ColorClasses colors;
-  View1<int> colorStarts;        ///< colors.start on the device
-  NeighborList coloredList;      ///< the list the colors belong to (held, so it is never reused)
-  BlockMatrices inverse;         ///< D̃⁻¹ by color-order position
-  mutable View2<double> rc, zc;  ///< r and z in color order
-  int fallbacks = 0;             ///< DILU pivots of the last update replaced by D_i
+  View1<int> colorStarts;    ///< colors.start on the device
+  NeighborList coloredList;  ///< the list the colors belong to (held, so it is never reused)
+  BlockMatrices inverse;     ///< D̃⁻¹ by color-order position
+  BlockMatrices diag;        ///< D by particle (work array of update)
+  View1<int> counts{"SGS::counts", 2};  ///< [0]: D_i not SPD, [1]: D̃_i replaced by D_i
+  mutable View2<double> rc, zc;         ///< r and z in color order
+  int fallbacks = 0;                    ///< DILU pivots of the last update replaced by D_i
 
   /// Factorizes; returns the number of diagonal blocks D_i that are not positive definite.
   /// x: the positions (they order each color in space).
@@ -37,10 +39,10 @@ struct SymmetricGaussSeidel {
       colorStarts = View1<int>("SGS::colorStarts", colors.start.extent(0));
       Kokkos::deep_copy(colorStarts, colors.start);
     }
-    if (static_cast<int>(inverse.extent(0)) != N) inverse = BlockMatrices("SGS::inverse", N);
-    BlockMatrices diag("SGS::diagonal", N);
+    if (static_cast<int>(inverse.extent(0)) != N)
+      inverse = BlockMatrices("SGS::inverse", N), diag = BlockMatrices("SGS::diagonal", N);
     a.diagonalBlocks(diag);
-    View1<int> counts("SGS::counts", 2);  // [0]: D_i not SPD, [1]: D̃_i replaced by D_i
+    Kokkos::deep_copy(counts, 0);
     const FactorRow row{
         colors.items, colors.color, colors.position, op.list.offsets, op.list.neighbors,
         op.pairs,     diag,         inverse,         counts,          incomplete};

@@ -121,7 +121,7 @@ Result fromCheckpoint(const std::string& path, const Options& o) {
   const Checkpoint c = readCheckpoint(path);
   Params p = parseParams(c.input, path);
   p.solver.preconditioner = o.preconditioner;
-  if (p.integrator.method != o.method) p.integrator.method = o.method;
+  p.integrator.method = o.method;
   Simulation sim(p, configurationOf(c.sim));
   sim.restore(c.sim);
   Result r;
