@@ -74,6 +74,11 @@ struct PairResistance {
     t = YBi * cross(dU, d) + YCii * tangential(wi, d) + YCij * tangential(wj, d);
   }
 
+  /// False beyond ξ_max (every coefficient zero): kernels skip such neighbor entries.
+  KOKKOS_INLINE_FUNCTION bool active() const {
+    return XA != 0 || YA != 0 || YBi != 0 || YBj != 0 || YCii != 0 || YCij != 0;
+  }
+
   /// The (i, j) block of R: row i's response to (U_j, Ω_j), i.e. apply(−U_j, 0, Ω_j).
   KOKKOS_INLINE_FUNCTION void crossBlock(double m[6][6]) const {
     const double e[3] = {d.x, d.y, d.z};

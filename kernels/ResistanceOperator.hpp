@@ -50,21 +50,42 @@ struct ResistanceOperator {
     int ncol;
 
     KOKKOS_INLINE_FUNCTION void operator()(const int i, double* sums) const {
+      switch (ncol) {  // a compile-time column count keeps the accumulators in registers
+        case 1:
+          return row<1>(i, sums);
+        case 2:
+          return row<2>(i, sums);
+        case 3:
+          return row<3>(i, sums);
+        default:
+          return row<kMaxColumns>(i, sums);
+      }
+    }
+
+    template <int NC>
+    KOKKOS_INLINE_FUNCTION void row(const int i, double* sums) const {
       const double ai = a(i);
-      for (int c = 0; c < ncol; ++c) {
-        const Vec3 ui = load3(x, 6 * i, c), wi = load3(x, 6 * i + 3, c);
-        Vec3 f = (eta6 * ai) * ui;                        // 6πη a U
-        Vec3 t = ((4.0 / 3) * eta6 * ai * ai * ai) * wi;  // 8πη a³ Ω
-        for (int k = offsets(i); k < offsets(i + 1); ++k) {
-          const int j = nbr(k);
+      Vec3 u[NC], w[NC], f[NC], t[NC];
+      for (int c = 0; c < NC; ++c) {
+        u[c] = load3(x, 6 * i, c), w[c] = load3(x, 6 * i + 3, c);
+        f[c] = (eta6 * ai) * u[c];                        // 6πη a U
+        t[c] = ((4.0 / 3) * eta6 * ai * ai * ai) * w[c];  // 8πη a³ Ω
+      }
+      for (int k = offsets(i); k < offsets(i + 1); ++k) {  // each pair read once for all columns
+        const PairResistance& pk = p(k);
+        if (!pk.active()) continue;
+        const int j = nbr(k);
+        for (int c = 0; c < NC; ++c) {
           Vec3 fk, tk;
-          p(k).apply(ui - load3(x, 6 * j, c), wi, load3(x, 6 * j + 3, c), fk, tk);
-          f += fk;
-          t += tk;
+          pk.apply(u[c] - load3(x, 6 * j, c), w[c], load3(x, 6 * j + 3, c), fk, tk);
+          f[c] += fk;
+          t[c] += tk;
         }
-        store3(y, 6 * i, c, f);
-        store3(y, 6 * i + 3, c, t);
-        if (sums) sums[c] += dot(ui, f) + dot(wi, t);
+      }
+      for (int c = 0; c < NC; ++c) {
+        store3(y, 6 * i, c, f[c]);
+        store3(y, 6 * i + 3, c, t[c]);
+        if (sums) sums[c] += dot(u[c], f[c]) + dot(w[c], t[c]);
       }
     }
   };

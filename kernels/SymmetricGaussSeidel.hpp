@@ -164,7 +164,7 @@ struct SymmetricGaussSeidel {
         for (int s = 0; s < 6; ++s) m[q][s] = diag(i, q, s);
       for (int k = offsets(i); dilu && k < offsets(i + 1); ++k) {
         const int j = nbr(k);
-        if (color(j) >= color(i)) continue;
+        if (color(j) >= color(i) || !p(k).active()) continue;
         const int nj = position(j);
         double b[6][6], bd[6][6];
         p(k).crossBlock(b);  // R_ij; R_ji = R_ijᵀ
@@ -204,20 +204,39 @@ struct SymmetricGaussSeidel {
     bool forward;
 
     KOKKOS_INLINE_FUNCTION void operator()(const int n) const {
+      switch (ncol) {  // a compile-time column count keeps the accumulators in registers
+        case 1:
+          return row<1>(n);
+        case 2:
+          return row<2>(n);
+        case 3:
+          return row<3>(n);
+        default:
+          return row<kMaxColumns>(n);
+      }
+    }
+
+    template <int NC>
+    KOKKOS_INLINE_FUNCTION void row(const int n) const {
       const int i = items(n), ci = color(i);
-      for (int col = 0; col < ncol; ++col) {
-        Vec3 f = forward ? load3(r, 6 * n, col) : Vec3{};
-        Vec3 t = forward ? load3(r, 6 * n + 3, col) : Vec3{};
-        for (int k = offsets(i); k < offsets(i + 1); ++k) {
-          const int j = nbr(k), cj = color(j);
-          if (forward ? cj >= ci : cj <= ci) continue;
-          const int nj = position(j);
+      Vec3 f[NC], t[NC];
+      for (int col = 0; col < NC; ++col)
+        if (forward) f[col] = load3(r, 6 * n, col), t[col] = load3(r, 6 * n + 3, col);
+      for (int k = offsets(i); k < offsets(i + 1); ++k) {  // each pair read once for all columns
+        const int j = nbr(k), cj = color(j);
+        if (forward ? cj >= ci : cj <= ci) continue;
+        const PairResistance& pk = p(k);
+        if (!pk.active()) continue;
+        const int nj = position(j);
+        for (int col = 0; col < NC; ++col) {
           Vec3 fk, tk;
-          p(k).apply(-load3(z, 6 * nj, col), Vec3{}, load3(z, 6 * nj + 3, col), fk, tk);
-          f -= fk;
-          t -= tk;
+          pk.apply(-load3(z, 6 * nj, col), Vec3{}, load3(z, 6 * nj + 3, col), fk, tk);
+          f[col] -= fk;
+          t[col] -= tk;
         }
-        const double s[6] = {f.x, f.y, f.z, t.x, t.y, t.z};
+      }
+      for (int col = 0; col < NC; ++col) {
+        const double s[6] = {f[col].x, f[col].y, f[col].z, t[col].x, t[col].y, t[col].z};
         double out[6];
         for (int q = 0; q < 6; ++q) {
           double v = forward ? 0.0 : z(6 * n + q, col);

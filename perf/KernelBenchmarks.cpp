@@ -135,9 +135,13 @@ void BM_PairForces(benchmark::State& state) {
 }
 
 void BM_OperatorApply(benchmark::State& state) {
+  // y = R x on range(1) columns (stress control solves two at once).
   Reference& r = reference(static_cast<int>(state.range(0)));
+  const int n = r.op.rows(), ncol = static_cast<int>(state.range(1));
+  View2<double> x("bench::x", n, ncol), y("bench::y", n, ncol);
+  Kokkos::deep_copy(x, 1.0);
   for (auto _ : state) {
-    r.op.apply(r.b, r.x);
+    r.op.apply(x, y);
     Kokkos::fence();
   }
   counters(state, r);
@@ -216,7 +220,7 @@ BENCHMARK(BM_PairGeometry)->Arg(500)->Arg(2000)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_LubricationCoefficients)->Arg(500)->Arg(2000)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_ContactUpdate)->Arg(500)->Arg(2000)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_PairForces)->Arg(500)->Arg(2000)->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_OperatorApply)->Arg(500)->Arg(2000)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_OperatorApply)->ArgsProduct({{500, 2000}, {1, 2}})->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_PreconditionerUpdate)
     ->ArgsProduct({{500, 2000}, {0, 1, 2}})
     ->Unit(benchmark::kMicrosecond);
