@@ -17,14 +17,17 @@ class Preconditioner {
   }
 
   PreconditionerKind kind() const { return kind_; }
-  /// Colors of the last multicolor update (0 for block Jacobi).
-  int colors() const { return kind_ == PreconditionerKind::BlockJacobi ? 0 : sgs_.colors.count(); }
+  /// Classes (colors or domains) of the sweep order of the last update (0: block Jacobi).
+  int classes() const { return kind_ == PreconditionerKind::BlockJacobi ? 0 : sgs_.order.count(); }
+  /// Domain interiors that lead the sweep order (0: colors only); see SweepOrder.hpp.
+  int domains() const { return kind_ == PreconditionerKind::BlockJacobi ? 0 : sgs_.order.domains; }
+  /// Sweeps by colors (0) or by this many domains; the default is SolverTraits'.
+  void setDomains(int domains) { sgs_.domains = domains; }
   /// DILU pivots of the last update that were not positive definite and fell back to D_i.
   int fallbacks() const { return kind_ == PreconditionerKind::Dilu ? sgs_.fallbacks : 0; }
 
-  /// x: the positions (the multicolor sweeps order each color in space).
-  int update(const ResistanceOperator& op, const Positions& x) {
-    return kind_ == PreconditionerKind::BlockJacobi ? jacobi_.update(op) : sgs_.update(op, x);
+  int update(const ResistanceOperator& op) {
+    return kind_ == PreconditionerKind::BlockJacobi ? jacobi_.update(op) : sgs_.update(op);
   }
   void apply(const View2<double>& r, const View2<double>& z) const {
     if (kind_ == PreconditionerKind::BlockJacobi)

@@ -11,10 +11,14 @@ enum class PreconditionerKind { BlockJacobi, SymmetricGaussSeidel, Dilu };
 template <class Space>
 struct SolverTraits {
   static constexpr PreconditionerKind preconditioner = PreconditionerKind::Dilu;
-  /// Multicolor sweeps: one parallel region with barriers between colors (host threads), or
-  /// one launch per color (GPUs, where a team is one block and a launch is cheap).
-  static constexpr bool sweepInOneRegion =
-      Kokkos::SpaceAccessibility<Kokkos::HostSpace, typename Space::memory_space>::accessible;
+  /// Gauss–Seidel sweep order: on host threads one domain interior per thread, swept
+  /// sequentially, then the colored interface (a fully multicolor sweep at N ~ 10³ ran slower
+  /// on 2 threads than on 1); on GPUs 0, i.e. everything colored.
+  static int sweepDomains() {
+    return Kokkos::SpaceAccessibility<Kokkos::HostSpace, typename Space::memory_space>::accessible
+               ? Space().concurrency()
+               : 0;
+  }
 };
 
 }  // namespace shearjam

@@ -1,58 +1,56 @@
 #pragma once
 /// \file SymmetricGaussSeidel.hpp
-/// Multicolor symmetric block Gauss–Seidel preconditioner on the particles' 6×6 blocks,
-///   M = (D̃ + L) D̃⁻¹ (D̃ + Lᵀ),  L = the blocks R_ij with color(j) < color(i),
+/// Symmetric block Gauss–Seidel preconditioner on the particles' 6×6 blocks,
+///   M = (D̃ + L) D̃⁻¹ (D̃ + Lᵀ),  L = the blocks R_ij with j before i in the sweep order,
 /// with D̃ either the diagonal blocks D (symmetric Gauss–Seidel) or the diagonal of the
 /// zero-fill incomplete block factorization (DILU): D̃_i = D_i − Σ_{j∈L(i)} R_ij D̃_j⁻¹ R_ji.
 /// M is SPD whenever every D̃_i is, so a D̃_i that is not falls back to D_i.
-/// Each color is an independent set (Coloring.hpp), treated in parallel. The sweeps work on
-/// copies of r and z in color order (position n of ColorClasses::items, x-sorted within a
-/// color): a thread then writes contiguous rows and reads mostly rows it wrote itself. In
-/// particle order, half the partner reads were cache lines last written by the other core,
-/// which made 2 threads 2× slower than 1.
+/// The order (SweepOrder.hpp) is a coloring on GPUs, and on host threads one domain interior
+/// per thread followed by the colored interface (SolverTraits). The sweeps work on copies of r
+/// and z in that order, so a class writes contiguous rows.
 #include "BlockJacobi.hpp"
-#include "Coloring.hpp"
 #include "SolverTraits.hpp"
+#include "SweepOrder.hpp"
 
 namespace shearjam {
 
 struct SymmetricGaussSeidel {
   bool incomplete = true;  ///< DILU diagonal; false: the plain diagonal blocks
   ResistanceOperator op;   ///< the operator of the last update (Views: shallow)
-  ColorClasses colors;
-  View1<int> colorStarts;    ///< colors.start on the device
-  NeighborList coloredList;  ///< the list the colors belong to (held, so it is never reused)
-  BlockMatrices inverse;     ///< D̃⁻¹ by color-order position
+  /// Colors, or this many domains (SolverTraits: the host's threads; 0 = colors).
+  int domains = SolverTraits<ExecSpace>::sweepDomains();
+  SweepOrder order;
+  View1<int> classStarts;    ///< order.start on the device
+  NeighborList orderedList;  ///< the list the order belongs to (held, so it is never reused)
+  BlockMatrices inverse;     ///< D̃⁻¹ by position
   BlockMatrices diag;        ///< D by particle (work array of update)
   View1<int> counts{"SGS::counts", 2};  ///< [0]: D_i not SPD, [1]: D̃_i replaced by D_i
-  mutable View2<double> rc, zc;         ///< r and z in color order
+  mutable View2<double> rc, zc;         ///< r and z by position
   int fallbacks = 0;                    ///< DILU pivots of the last update replaced by D_i
 
   /// Factorizes; returns the number of diagonal blocks D_i that are not positive definite.
-  /// x: the positions (they order each color in space).
-  int update(const ResistanceOperator& a, const Positions& x) {
+  int update(const ResistanceOperator& a) {
     op = a;
     const int N = static_cast<int>(a.radius.extent(0));
-    if (coloredList.neighbors.data() != a.list.neighbors.data() || colors.count() < 1) {
-      colors = greedyColoring(a.list, x);
-      coloredList = a.list;
-      colorStarts = View1<int>("SGS::colorStarts", colors.start.extent(0));
-      Kokkos::deep_copy(colorStarts, colors.start);
+    if (orderedList.neighbors.data() != a.list.neighbors.data() || order.count() < 1) {
+      order = domains > 0 ? domainOrdering(a.list, N, domains) : greedyColoring(a.list, N);
+      orderedList = a.list;
+      classStarts = View1<int>("SGS::classStarts", order.start.extent(0));
+      Kokkos::deep_copy(classStarts, order.start);
     }
     if (static_cast<int>(inverse.extent(0)) != N)
       inverse = BlockMatrices("SGS::inverse", N), diag = BlockMatrices("SGS::diagonal", N);
     a.diagonalBlocks(diag);
     Kokkos::deep_copy(counts, 0);
-    const FactorRow row{
-        colors.items, colors.color, colors.position, op.list.offsets, op.list.neighbors,
-        op.pairs,     diag,         inverse,         counts,          incomplete};
-    forEachColor(true, "SGS::factor", row);
+    const FactorRow row{order.items, order.position, op.list.offsets, op.list.neighbors, op.pairs,
+                        diag,        inverse,        counts,          incomplete};
+    forEachClass(true, "SGS::factor", row);
     auto h = Kokkos::create_mirror_view_and_copy(HostSpace(), counts);
     fallbacks = h(1);
     return h(0);
   }
 
-  /// back(i, z, sums): particle i's rows of z from color order; adds r·r, r·z to the sums.
+  /// back(i, z, sums): particle i's rows of z from sweep order; adds r·r, r·z to the sums.
   struct ScatterRows {
     View1<int> position;
     View2<double> rc, zc;
@@ -73,15 +71,14 @@ struct SymmetricGaussSeidel {
     }
   };
 
-  /// Gathers r into color order and runs both sweeps; returns back(i, z, sums), which copies
+  /// Gathers r into sweep order and runs both sweeps; returns back(i, z, sums), which copies
   /// particle i's rows into z and adds r·r, r·z to sums[c], sums[ncol + c]. The sums run in
-  /// particle order: the color order depends on the positions at the last coloring, and a
-  /// restarted run must add in the same order to stay bit-identical.
+  /// particle order, the same whatever the sweep order.
   ScatterRows sweeps(const View2<double>& r) const {
     const int n = static_cast<int>(r.extent(0)), ncol = static_cast<int>(r.extent(1));
     if (static_cast<int>(rc.extent(0)) != n || static_cast<int>(rc.extent(1)) != ncol)
       rc = View2<double>("SGS::rc", n, ncol), zc = View2<double>("SGS::zc", n, ncol);
-    auto items = colors.items;
+    auto items = order.items;
     const View2<double> rcv = rc;
     Kokkos::parallel_for(
         "SGS::gather", RangePolicy(0, n / 6), KOKKOS_LAMBDA(const int m) {
@@ -90,24 +87,22 @@ struct SymmetricGaussSeidel {
         });
     for (int pass = 0; pass < 2; ++pass) {
       const bool forward = pass == 0;
-      const SweepRow row{colors.color,
-                         colors.position,
+      const SweepRow row{order.position,
                          op.list.offsets,
                          op.list.neighbors,
                          op.pairs,
                          inverse,
-                         colors.items,
+                         order.items,
                          rc,
                          zc,
                          ncol,
                          forward};
-      forEachColor(forward, forward ? "SGS::forward" : "SGS::backward", row);
+      forEachClass(forward, forward ? "SGS::forward" : "SGS::backward", row);
     }
-    return ScatterRows{colors.position, rc, zc, ncol};
+    return ScatterRows{order.position, rc, zc, ncol};
   }
 
-  /// z = M⁻¹ r: forward sweep over the colors (z = (D̃+L)⁻¹ r), then backward
-  /// (z ← z − D̃⁻¹ Lᵀ z, highest color first).
+  /// z = M⁻¹ r: forward sweep (z = (D̃+L)⁻¹ r), then backward (z ← z − D̃⁻¹ Lᵀ z).
   void apply(const View2<double>& r, const View2<double>& z) const {
     const auto back = sweeps(r);
     Kokkos::parallel_for(
@@ -123,35 +118,37 @@ struct SymmetricGaussSeidel {
         KOKKOS_LAMBDA(const int i, double* s) { back(i, z, s); }, sums);
   }
 
-  /// Runs f(n) for every color-order position n, one color after the other (ascending or
-  /// descending), in parallel within a color.
+  /// Runs f(n) for every position n in sweep order (descending: the reverse). The domain
+  /// interiors: one launch, a domain per thread, sequential inside. Colors: one launch per
+  /// color, parallel inside.
   template <class F>
-  void forEachColor(bool ascending, const char* label, const F& f) const {
-    const int C = colors.count();
-    if (SolverTraits<ExecSpace>::sweepInOneRegion) {
-      // One parallel region, a team barrier between colors (host threads: a launch costs
-      // about as much as a color's work at N ~ 10³).
-      using Team = Kokkos::TeamPolicy<ExecSpace>;
-      const View1<int> start = colorStarts;
-      Kokkos::parallel_for(
-          label, Team(1, ExecSpace().concurrency()), KOKKOS_LAMBDA(const Team::member_type& team) {
-            for (int k = 0; k < C; ++k) {
-              const int c = ascending ? k : C - 1 - k;
-              Kokkos::parallel_for(Kokkos::TeamThreadRange(team, start(c), start(c + 1)), f);
-              team.team_barrier();
-            }
-          });
-    } else {
-      for (int k = 0; k < C; ++k) {
-        const int c = ascending ? k : C - 1 - k;
-        Kokkos::parallel_for(label, RangePolicy(colors.start(c), colors.start(c + 1)), f);
-      }
+  void forEachClass(bool ascending, const char* label, const F& f) const {
+    const int C = order.count(), D = order.domains;
+    if (ascending) forEachInterior(true, label, f);
+    for (int k = 0; k < C - D; ++k) {
+      const int c = ascending ? D + k : C - 1 - k;
+      Kokkos::parallel_for(label, RangePolicy(order.start(c), order.start(c + 1)), f);
     }
+    if (!ascending) forEachInterior(false, label, f);
   }
 
-  /// D̃ at position n (particle i = items(n)): D_i − Σ_{color(j) < color(i)} R_ij D̃_j⁻¹ R_ijᵀ.
+  /// The domain interiors of forEachClass (a member: nvcc takes no device lambda in a lambda).
+  template <class F>
+  void forEachInterior(bool ascending, const char* label, const F& f) const {
+    if (order.domains == 0) return;
+    const View1<int> start = classStarts;
+    Kokkos::parallel_for(
+        label, RangePolicy(0, order.domains), KOKKOS_LAMBDA(const int d) {
+          if (ascending)
+            for (int n = start(d); n < start(d + 1); ++n) f(n);
+          else
+            for (int n = start(d + 1) - 1; n >= start(d); --n) f(n);
+        });
+  }
+
+  /// D̃ at position n (particle i = items(n)): D_i − Σ_{j before i} R_ij D̃_j⁻¹ R_ijᵀ.
   struct FactorRow {
-    View1<int> items, color, position, offsets, nbr;
+    View1<int> items, position, offsets, nbr;
     PairResistances p;
     BlockMatrices diag, inv;
     View1<int> counts;
@@ -164,8 +161,8 @@ struct SymmetricGaussSeidel {
         for (int s = 0; s < 6; ++s) m[q][s] = diag(i, q, s);
       for (int k = offsets(i); dilu && k < offsets(i + 1); ++k) {
         const int j = nbr(k);
-        if (color(j) >= color(i) || !p(k).active()) continue;
         const int nj = position(j);
+        if (nj >= n || !p(k).active()) continue;
         double b[6][6], bd[6][6];
         p(k).crossBlock(b);  // R_ij; R_ji = R_ijᵀ
         for (int q = 0; q < 6; ++q)
@@ -192,10 +189,10 @@ struct SymmetricGaussSeidel {
     }
   };
 
-  /// Forward (colors ascending): z_n = D̃⁻¹ (r_n − Σ_{color(j) < c} R_ij z_j).
-  /// Backward (descending): z_n ← z_n − D̃⁻¹ Σ_{color(j) > c} R_ij z_j. Rows by position.
+  /// Forward (ascending order): z_n = D̃⁻¹ (r_n − Σ_{j before i} R_ij z_j).
+  /// Backward (descending): z_n ← z_n − D̃⁻¹ Σ_{j after i} R_ij z_j. Rows by position.
   struct SweepRow {
-    View1<int> color, position, offsets, nbr;
+    View1<int> position, offsets, nbr;
     PairResistances p;
     BlockMatrices inv;
     View1<int> items;
@@ -218,16 +215,15 @@ struct SymmetricGaussSeidel {
 
     template <int NC>
     KOKKOS_INLINE_FUNCTION void row(const int n) const {
-      const int i = items(n), ci = color(i);
+      const int i = items(n);
       Vec3 f[NC], t[NC];
       for (int col = 0; col < NC; ++col)
         if (forward) f[col] = load3(r, 6 * n, col), t[col] = load3(r, 6 * n + 3, col);
       for (int k = offsets(i); k < offsets(i + 1); ++k) {  // each pair read once for all columns
-        const int j = nbr(k), cj = color(j);
-        if (forward ? cj >= ci : cj <= ci) continue;
+        const int nj = position(nbr(k));
+        if (forward ? nj >= n : nj <= n) continue;
         const PairResistance& pk = p(k);
         if (!pk.active()) continue;
-        const int nj = position(j);
         for (int col = 0; col < NC; ++col) {
           Vec3 fk, tk;
           pk.apply(-load3(z, 6 * nj, col), Vec3{}, load3(z, 6 * nj + 3, col), fk, tk);

@@ -44,7 +44,7 @@ struct Reference {
     op.list = sim->neighborList();
     computePairGeometry(c.box, c.x, c.radius, op.list, geom);
     op.update(geom, params.physics.lub_cutoff, params.physics.lub_regularization);
-    for (auto& m : precond) m.update(op, c.x);
+    for (auto& m : precond) m.update(op);
     b = View2<double>("bench::b", 6 * N, 1);
     x = View2<double>("bench::x", 6 * N, 1);
     op.affineForcing(geom, 1.0, b, 0);
@@ -152,7 +152,7 @@ void BM_PreconditionerUpdate(benchmark::State& state) {
   Reference& r = reference(static_cast<int>(state.range(0)));
   Preconditioner& m = r.precond[state.range(1)];
   for (auto _ : state) {
-    m.update(r.op, r.sim->configuration().x);
+    m.update(r.op);
     Kokkos::fence();
   }
   counters(state, r);
@@ -171,7 +171,7 @@ void BM_PreconditionerApply(benchmark::State& state) {
     Kokkos::fence();
   }
   counters(state, r);
-  state.counters["colors"] = m.colors();
+  state.counters["classes"] = m.classes();
   state.SetLabel(Preconditioner::name(m.kind()));
 }
 

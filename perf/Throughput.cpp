@@ -2,7 +2,8 @@
 // checkpoint), then a timed window; prints a table row per case and writes JSON.
 //   build/perf/shearjam_throughput [--N 500,2000] [--warmup 1.0] [--measure 0.2]
 //       [--from RUN/checkpoint.h5,...] [--mu-r 0] [--method midpoint|euler]
-//       [--preconditioner auto|block_jacobi|sgs|dilu] [--json FILE]
+//       [--preconditioner auto|block_jacobi|sgs|dilu] [--sweep-order auto|colors|domains]
+//       [--json FILE]
 // --from times from a checkpoint of perf/reference.toml (strain >= 1: the steady state the issue
 // asks for) instead of a fresh packing warmed up by --warmup. Threads: OMP_NUM_THREADS.
 #include <fmt/format.h>
@@ -29,7 +30,7 @@ struct Options {
   std::vector<int> sizes{500};
   std::vector<std::string> from;
   double warmup = 1.0, measure = 0.2, muR = 0;
-  std::string method = "midpoint", preconditioner = "auto", json;
+  std::string method = "midpoint", preconditioner = "auto", sweepOrder = "auto", json;
 };
 
 std::vector<std::string> split(const std::string& list) {
@@ -58,6 +59,8 @@ Options parse(int argc, char** argv) {
       o.method = value;
     } else if (key == "--preconditioner") {
       o.preconditioner = value;
+    } else if (key == "--sweep-order") {
+      o.sweepOrder = value;
     } else if (key == "--json") {
       o.json = value;
     } else {
@@ -77,8 +80,8 @@ double peakResidentBytes() {
 }
 
 struct Result {
-  int N = 0, colors = 0;
-  std::string preconditioner;
+  int N = 0, classes = 0;
+  std::string preconditioner, sweepOrder;
   long steps = 0;
   double seconds = 0, strain = 0, startStrain = 0, warmupSeconds = 0, bytes = 0;
   PhaseTimes phases;
@@ -100,7 +103,8 @@ void timeWindow(Simulation& sim, const Options& o, Result& r) {
   r.strain = sim.strain() - start;
   r.startStrain = start;
   r.phases = phases;
-  r.colors = sim.preconditioner().colors();
+  r.classes = sim.preconditioner().classes();
+  r.sweepOrder = fmt::format("classes ({} domains)", sim.preconditioner().domains());
   r.preconditioner = Preconditioner::name(sim.preconditioner().kind());
   r.bytes = peakResidentBytes();
 }
@@ -108,6 +112,7 @@ void timeWindow(Simulation& sim, const Options& o, Result& r) {
 Result fresh(int N, const Options& o) {
   Params p = referenceParams(N, o.muR, o.method);
   p.solver.preconditioner = o.preconditioner;
+  p.solver.sweep_order = o.sweepOrder;
   Simulation sim(p, generatePacking(p.system));
   const auto t0 = std::chrono::steady_clock::now();
   while (sim.strain() < o.warmup) sim.step();
@@ -121,6 +126,7 @@ Result fromCheckpoint(const std::string& path, const Options& o) {
   const Checkpoint c = readCheckpoint(path);
   Params p = parseParams(c.input, path);
   p.solver.preconditioner = o.preconditioner;
+  p.solver.sweep_order = o.sweepOrder;
   p.integrator.method = o.method;
   Simulation sim(p, configurationOf(c.sim));
   sim.restore(c.sim);
@@ -170,20 +176,22 @@ int main(int argc, char** argv) {
       shares +=
           fmt::format("{}\"{}\": {:.4g}", p ? ", " : "", phaseName(static_cast<Phase>(p)), share);
     }
-    std::cout << fmt::format(" other {:.1f}%; {}, {} colors\n",
-                             100 * (1 - r.phases.total() / r.seconds), r.preconditioner, r.colors)
+    std::cout << fmt::format(" other {:.1f}%; {}, {} {}\n",
+                             100 * (1 - r.phases.total() / r.seconds), r.preconditioner, r.classes,
+                             r.sweepOrder)
               << std::flush;
     json += fmt::format(
         "  {{\"N\": {}, \"threads\": {}, \"backend\": \"{}\", \"method\": \"{}\", \"mu_r\": {}, "
-        "\"preconditioner\": \"{}\", \"colors\": {}, \"start_strain\": {:.6g}, "
+        "\"preconditioner\": \"{}\", \"sweep_order\": \"{}\", \"classes\": {}, "
+        "\"start_strain\": {:.6g}, "
         "\"seconds_per_strain\": {:.6g}, \"steps_per_strain\": {:.6g}, "
         "\"particle_steps_per_second\": {:.6g}, \"cg_iterations_per_step\": {:.6g}, "
         "\"cg_iterations_per_solve\": {:.6g}, \"cg_iterations_per_second\": {:.6g}, "
         "\"peak_resident_bytes_per_particle\": {:.6g}, \"measured_strain\": {:.6g}, "
         "\"time_shares\": {{{}}}}}{}\n",
-        r.N, threads, backendName(), o.method, o.muR, r.preconditioner, r.colors, r.startStrain,
-        perStrain, stepsPerStrain, particleSteps, cgPerStep, cgPerSolve, cgPerSecond, r.bytes / r.N,
-        r.strain, shares, k + 1 < results.size() ? "," : "");
+        r.N, threads, backendName(), o.method, o.muR, r.preconditioner, r.sweepOrder, r.classes,
+        r.startStrain, perStrain, stepsPerStrain, particleSteps, cgPerStep, cgPerSolve, cgPerSecond,
+        r.bytes / r.N, r.strain, shares, k + 1 < results.size() ? "," : "");
   }
   json += "]\n";
   if (!o.json.empty()) std::ofstream(o.json) << json;

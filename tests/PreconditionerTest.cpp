@@ -44,27 +44,64 @@ bool nonzero(const Block& b) {
 }
 }  // namespace
 
-TEST(Coloring, NoTwoNeighborsShareAColorAndEveryParticleHasOne) {
-  Fixture f(150, 0.33);
-  const int N = f.n / 6;
-  const ColorClasses colors = greedyColoring(f.op.list, f.sys.x);
-  auto color = Kokkos::create_mirror_view_and_copy(HostSpace(), colors.color);
-  auto items = Kokkos::create_mirror_view_and_copy(HostSpace(), colors.items);
-  auto offsets = Kokkos::create_mirror_view_and_copy(HostSpace(), f.op.list.offsets);
-  auto nbr = Kokkos::create_mirror_view_and_copy(HostSpace(), f.op.list.neighbors);
-  int maxDegree = 0;
-  for (int i = 0; i < N; ++i) {
-    maxDegree = std::max(maxDegree, offsets(i + 1) - offsets(i));
-    for (int k = offsets(i); k < offsets(i + 1); ++k) ASSERT_NE(color(i), color(nbr(k)));
-  }
-  EXPECT_LE(colors.count(), maxDegree + 1);
-  std::vector<int> seen(N, 0);
-  for (int c = 0; c < colors.count(); ++c)
-    for (int n = colors.start(c); n < colors.start(c + 1); ++n) {
-      ASSERT_EQ(color(items(n)), c);
+namespace {
+/// Checks that `order` is a permutation with consistent positions, and that no two particles
+/// of one color class are neighbors. Returns the number of colored classes.
+int checkOrder(const SweepOrder& order, const NeighborList& list, int N) {
+  auto items = Kokkos::create_mirror_view_and_copy(HostSpace(), order.items);
+  auto position = Kokkos::create_mirror_view_and_copy(HostSpace(), order.position);
+  auto offsets = Kokkos::create_mirror_view_and_copy(HostSpace(), list.offsets);
+  auto nbr = Kokkos::create_mirror_view_and_copy(HostSpace(), list.neighbors);
+  EXPECT_EQ(order.start(0), 0);
+  EXPECT_EQ(order.start(order.count()), N);
+  std::vector<int> seen(N, 0), classOf(N, -1);
+  for (int c = 0; c < order.count(); ++c)
+    for (int n = order.start(c); n < order.start(c + 1); ++n) {
+      EXPECT_EQ(position(items(n)), n);
       ++seen[items(n)];
+      classOf[items(n)] = c;
     }
   for (int i = 0; i < N; ++i) EXPECT_EQ(seen[i], 1) << "particle " << i;
+  for (int i = 0; i < N; ++i)
+    for (int k = offsets(i); k < offsets(i + 1); ++k) {
+      const int ci = classOf[i], cj = classOf[nbr(k)];
+      if (ci >= order.domains) {
+        EXPECT_NE(ci, cj) << "neighbors " << i << ", " << nbr(k);
+      }
+      // Two different interiors never touch.
+      if (ci < order.domains && cj < order.domains) {
+        EXPECT_EQ(ci, cj);
+      }
+    }
+  return order.count() - order.domains;
+}
+}  // namespace
+
+TEST(SweepOrder, ColoringPutsNoTwoNeighborsInOneColor) {
+  Fixture f(150, 0.33);
+  const int N = f.n / 6;
+  const SweepOrder colors = greedyColoring(f.op.list, N);
+  EXPECT_EQ(colors.domains, 0);
+  auto offsets = Kokkos::create_mirror_view_and_copy(HostSpace(), f.op.list.offsets);
+  int maxDegree = 0;
+  for (int i = 0; i < N; ++i) maxDegree = std::max(maxDegree, offsets(i + 1) - offsets(i));
+  const int colored = checkOrder(colors, f.op.list, N);
+  EXPECT_GE(colored, 2);
+  EXPECT_LE(colored, maxDegree + 1);
+}
+
+TEST(SweepOrder, DomainInteriorsPrecedeAColoredInterface) {
+  Fixture f(150, 0.33);
+  const int N = f.n / 6;
+  const SweepOrder one = domainOrdering(f.op.list, N, 1);
+  EXPECT_EQ(one.domains, 1);
+  EXPECT_EQ(checkOrder(one, f.op.list, N), 0);  // one domain: no interface
+  const SweepOrder three = domainOrdering(f.op.list, N, 3);
+  EXPECT_EQ(three.domains, 3);
+  EXPECT_GE(checkOrder(three, f.op.list, N), 1);
+  const int interior = three.start(3);
+  std::printf("3 domains of %d particles: %d interior\n", N, interior);
+  EXPECT_GT(interior, 0);
 }
 
 TEST(Lubrication, CrossBlockIsTheResponseToThePartnerAndTheTransposeOfItsMirror) {
@@ -96,27 +133,40 @@ TEST(Lubrication, CrossBlockIsTheResponseToThePartnerAndTheTransposeOfItsMirror)
 
 // M z = r with M = (D̃+L) D̃⁻¹ (D̃+Lᵀ) rebuilt densely on the host from the brute-force R:
 // D̃ by the block recurrence in color order (DILU) or D̃ = D (SGS).
-TEST(Preconditioner, MulticolorSweepsInvertTheDenseFactorization) {
+TEST(Preconditioner, SweepsInvertTheDenseFactorizationInEveryOrder) {
   Fixture f(60, 0.33);
   const auto R = f.dense();
   const int n = f.n, N = n / 6;
-  const PreconditionerKind kinds[2] = {PreconditionerKind::SymmetricGaussSeidel,
-                                       PreconditionerKind::Dilu};
-  for (const PreconditionerKind kind : kinds) {
+  struct Case {
+    PreconditionerKind kind;
+    int domains;  // 0: colors
+  };
+  const Case cases[5] = {{PreconditionerKind::SymmetricGaussSeidel, 0},
+                         {PreconditionerKind::Dilu, 0},
+                         {PreconditionerKind::SymmetricGaussSeidel, 3},
+                         {PreconditionerKind::Dilu, 1},
+                         {PreconditionerKind::Dilu, 3}};
+  for (const Case& cs : cases) {
+    const PreconditionerKind kind = cs.kind;
     Preconditioner M(kind);
-    ASSERT_EQ(M.update(f.op, f.sys.x), 0);
+    M.setDomains(cs.domains);
+    ASSERT_EQ(M.update(f.op), 0);
     EXPECT_EQ(M.fallbacks(), 0);
-    const ColorClasses colors = greedyColoring(f.op.list, f.sys.x);
-    ASSERT_EQ(M.colors(), colors.count());
-    auto color = Kokkos::create_mirror_view_and_copy(HostSpace(), colors.color);
-    auto items = Kokkos::create_mirror_view_and_copy(HostSpace(), colors.items);
+    const SweepOrder order =
+        cs.domains > 0 ? domainOrdering(f.op.list, N, cs.domains) : greedyColoring(f.op.list, N);
+    ASSERT_EQ(M.classes(), order.count());
+    ASSERT_EQ(M.domains(), cs.domains);
+    auto position = Kokkos::create_mirror_view_and_copy(HostSpace(), order.position);
+    auto items = Kokkos::create_mirror_view_and_copy(HostSpace(), order.items);
+    // L: the blocks R_ij with j before i in the sweep order; U = Lᵀ.
+    auto before = [&](int j, int i) { return position(j) < position(i); };
     std::vector<Block> Dt(N), Dinv(N);
     for (int m = 0; m < N; ++m) {
-      const int i = items(m);  // color order
+      const int i = items(m);  // sweep order
       Dt[i] = blockOf(R, n, i, i);
       for (int j = 0; j < N && kind == PreconditionerKind::Dilu; ++j) {
         const Block Rij = blockOf(R, n, i, j);
-        if (color(j) >= color(i) || !nonzero(Rij)) continue;
+        if (!before(j, i) || !nonzero(Rij)) continue;
         const Block s = times(times(Rij, Dinv[j]), blockOf(R, n, j, i));
         for (int q = 0; q < 6; ++q)
           for (int u = 0; u < 6; ++u) Dt[i][q][u] -= s[q][u];
@@ -128,7 +178,7 @@ TEST(Preconditioner, MulticolorSweepsInvertTheDenseFactorization) {
     auto hr = Kokkos::create_mirror_view_and_copy(HostSpace(), r);
     auto hz = Kokkos::create_mirror_view_and_copy(HostSpace(), z);
     for (int c = 0; c < 2; ++c) {
-      // w = (D̃ + U) z, v = D̃⁻¹ w, Mz = (D̃ + L) v; U and L by color.
+      // w = (D̃ + U) z, v = D̃⁻¹ w, Mz = (D̃ + L) v.
       std::vector<double> w(n, 0), v(n, 0);
       auto mult = [&](const Block& b, const double* x, double* y) {
         for (int q = 0; q < 6; ++q)
@@ -139,7 +189,7 @@ TEST(Preconditioner, MulticolorSweepsInvertTheDenseFactorization) {
         for (int q = 0; q < 6; ++q) zi[q] = hz(6 * i + q, c);
         mult(Dt[i], zi, out);
         for (int j = 0; j < N; ++j) {
-          if (color(j) <= color(i)) continue;
+          if (!before(i, j)) continue;
           double zj[6];
           for (int q = 0; q < 6; ++q) zj[q] = hz(6 * j + q, c);
           mult(blockOf(R, n, i, j), zj, out);
@@ -151,10 +201,11 @@ TEST(Preconditioner, MulticolorSweepsInvertTheDenseFactorization) {
         double out[6] = {};
         mult(Dt[i], &v[6 * i], out);
         for (int j = 0; j < N; ++j)
-          if (color(j) < color(i)) mult(blockOf(R, n, i, j), &v[6 * j], out);
+          if (before(j, i)) mult(blockOf(R, n, i, j), &v[6 * j], out);
         for (int q = 0; q < 6; ++q)
           ASSERT_NEAR(out[q], hr(6 * i + q, c), 1e-9 * (1 + std::fabs(hr(6 * i + q, c))))
-              << Preconditioner::name(kind) << " row " << 6 * i + q << " column " << c;
+              << Preconditioner::name(kind) << " domains " << cs.domains << " row " << 6 * i + q
+              << " column " << c;
       }
     }
   }
@@ -171,7 +222,7 @@ TEST(Preconditioner, DiluNeedsFewerIterationsThanBlockJacobi) {
                                        PreconditionerKind::Dilu};
   for (int m = 0; m < 3; ++m) {
     Preconditioner M(kinds[m]);
-    ASSERT_EQ(M.update(f.op, f.sys.x), 0);
+    ASSERT_EQ(M.update(f.op), 0);
     const View2<double> x("x", f.n, 2);
     const CgResult res = conjugateGradient(f.op, M, b, x, 1e-10, 2000);
     ASSERT_TRUE(res.converged) << Preconditioner::name(kinds[m]);

@@ -200,7 +200,8 @@ TEST(Trajectory, ParaViewOpensTheXdmf) {
       "flock /tmp/shearjam-xvfb.lock xvfb-run -a /usr/bin/pvbatch {}/analysis/render_xdmf.py {} {}",
       SHEARJAM_SOURCE_DIR, (dir / "trajectory.xdmf").string(), png.string());
   test::Outcome o = test::sh(command);
-  if (o.output.find("frames ") == std::string::npos) o = test::sh(command);  // X failed to start
+  // Xvfb sometimes fails to start, or drops pvbatch's connection, on a loaded machine: once more.
+  if (o.output.find("frames ") == std::string::npos || !fs::exists(png)) o = test::sh(command);
   EXPECT_NE(o.output.find(fmt::format("frames 2 particles {} contacts {}", p.system.N, contacts)),
             std::string::npos)
       << o.output;

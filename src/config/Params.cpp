@@ -170,6 +170,9 @@ const std::vector<KeySpec>& keySpecs() {
       wordKey(&P::solver, &P::Solver::preconditioner, "solver", "preconditioner",
               {"auto", "block_jacobi", "sgs", "dilu"},
               "PCG preconditioner (auto: the one perf/NOTES.md measured best on this backend)"),
+      wordKey(&P::solver, &P::Solver::sweep_order, "solver", "sweep_order",
+              {"auto", "colors", "domains"},
+              "sgs/dilu order (auto: domains, one per thread, on host backends; colors on GPUs)"),
 
       numberKey(&P::neighbor, &P::Neighbor::skin, "neighbor", "skin", {0, 10, true, false},
                 "Verlet skin [a]"),

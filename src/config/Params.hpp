@@ -91,6 +91,8 @@ struct Params {
     std::int64_t max_iterations = 2000;  ///< PCG iteration cap (error beyond it)
     /// "auto" (per backend, kernels/SolverTraits.hpp), "block_jacobi", "sgs" or "dilu"
     std::string preconditioner = "auto";
+    /// Gauss–Seidel/DILU sweep order: "auto" (per backend), "colors" or "domains" (one per thread)
+    std::string sweep_order = "auto";
   } solver;
 
   struct Neighbor {

@@ -129,6 +129,8 @@ Simulation::Simulation(const Params& p, Configuration c)
   forceModel_.contact.criticalLoad = ph.critical_load * forceUnit;
   op_.radius = config_.radius;
   op_.sixPiEta = 1.0;
+  if (params_.solver.sweep_order == "colors") precond_.setDomains(0);
+  if (params_.solver.sweep_order == "domains") precond_.setDomains(ExecSpace().concurrency());
   forces_ = PartForces("Simulation::forces", N);
   W_ = View2<double>("Simulation::W", 6 * N, 1);
   rhs_ = View2<double>("Simulation::rhs", 6 * N, stressControl_ ? 2 : 1);
@@ -184,7 +186,7 @@ StepInfo Simulation::solve() {
   int bad = 0;
   {
     PhaseScope timed(timing_, Phase::Preconditioner);
-    bad = precond_.update(op_, config_.x);
+    bad = precond_.update(op_);
   }
   if (bad > 0)
     throw SimulationError(

@@ -1,0 +1,137 @@
+#pragma once
+/// \file SweepOrder.hpp
+/// The order in which a Gauss–Seidel sweep or an incomplete factorization visits the particles
+/// (j precedes i iff position(j) < position(i)), as classes of positions:
+///  - first `domains` classes: the interiors of contiguous pieces of a breadth-first order of
+///    the neighbor graph (particles none of whose neighbors lies in another piece). No two
+///    interiors touch, so they are swept in parallel, each one sequentially (host threads:
+///    no barrier and no cache line passed between cores inside a sweep);
+///  - then colors (greedy distance-1 coloring) of the rest, the interface: a color's particles
+///    share no neighbor entry and are treated in parallel, the colors one after the other.
+/// With domains = 0 everything is colored (GPUs); with one domain everything is sequential.
+/// Every coupling is kept: this is one ordering of the whole matrix. Computed on the host from
+/// the neighbor list alone (a restarted run, which restores the list, gets the same order).
+#include <algorithm>
+
+#include "NeighborList.hpp"
+
+namespace shearjam {
+
+using HostInts = Kokkos::View<int*, HostSpace>;
+
+struct SweepOrder {
+  int domains = 0;      ///< leading classes that are sequential domain interiors
+  HostInts start;       ///< host: class c holds positions [start(c), start(c+1))
+  View1<int> items;     ///< the particle at each position
+  View1<int> position;  ///< where each particle stands in items
+
+  int count() const { return start.extent(0) > 0 ? static_cast<int>(start.extent(0)) - 1 : 0; }
+};
+
+namespace detail {
+
+/// Greedy colors of the particles with in(i) != 0 (in index order, each the smallest color
+/// none of its already colored neighbors in the set holds); returns the number of colors.
+template <class Offsets, class Neighbors>
+int greedyColors(const Offsets& offsets, const Neighbors& nbr, const HostInts& in,
+                 const HostInts& color) {
+  const int N = static_cast<int>(in.extent(0));
+  int maxDegree = 0;
+  for (int i = 0; i < N; ++i) maxDegree = std::max(maxDegree, offsets(i + 1) - offsets(i));
+  HostInts seenBy("SweepOrder::seenBy", maxDegree + 1);
+  Kokkos::deep_copy(color, -1);
+  Kokkos::deep_copy(seenBy, -1);
+  int colors = 0;
+  for (int i = 0; i < N; ++i) {
+    if (!in(i)) continue;
+    for (int k = offsets(i); k < offsets(i + 1); ++k) {
+      const int c = color(nbr(k));
+      if (c >= 0 && c <= maxDegree) seenBy(c) = i;
+    }
+    int c = 0;
+    while (seenBy(c) == i) ++c;  // at most degree + 1 colors
+    color(i) = c;
+    colors = std::max(colors, c + 1);
+  }
+  return colors;
+}
+
+/// Appends the particles of color 0, 1, ... (ascending index) to items from `fill` on, one
+/// class each.
+inline void appendColors(const HostInts& color, int colors, const HostInts& items, int& fill,
+                         std::vector<int>& starts) {
+  const int N = static_cast<int>(color.extent(0));
+  for (int c = 0; c < colors; ++c) {
+    for (int i = 0; i < N; ++i)
+      if (color(i) == c) items(fill++) = i;
+    starts.push_back(fill);
+  }
+}
+
+inline SweepOrder finishOrder(int domains, const HostInts& items, const std::vector<int>& starts) {
+  const int N = static_cast<int>(items.extent(0));
+  SweepOrder out;
+  out.domains = domains;
+  out.start = HostInts("SweepOrder::start", starts.size());
+  for (size_t c = 0; c < starts.size(); ++c) out.start(c) = starts[c];
+  HostInts position("SweepOrder::position", N);
+  for (int n = 0; n < N; ++n) position(items(n)) = n;
+  out.items = View1<int>("SweepOrder::items", N);
+  out.position = View1<int>("SweepOrder::position", N);
+  Kokkos::deep_copy(out.items, items);
+  Kokkos::deep_copy(out.position, position);
+  return out;
+}
+
+}  // namespace detail
+
+/// Every particle colored (no domains).
+inline SweepOrder greedyColoring(const NeighborList& list, int N) {
+  const auto offsets = Kokkos::create_mirror_view_and_copy(HostSpace(), list.offsets);
+  const auto nbr = Kokkos::create_mirror_view_and_copy(HostSpace(), list.neighbors);
+  HostInts all("SweepOrder::all", N), color("SweepOrder::color", N), items("SweepOrder::items", N);
+  Kokkos::deep_copy(all, 1);
+  const int colors = detail::greedyColors(offsets, nbr, all, color);
+  std::vector<int> starts{0};
+  int fill = 0;
+  detail::appendColors(color, colors, items, fill, starts);
+  return detail::finishOrder(0, items, starts);
+}
+
+/// `domains` interiors (breadth-first order from particle 0, then from the lowest unvisited
+/// index for each further component, cut into equal pieces: a breadth-first front is compact,
+/// so the pieces are), then the colored interface.
+inline SweepOrder domainOrdering(const NeighborList& list, int N, int domains) {
+  const auto offsets = Kokkos::create_mirror_view_and_copy(HostSpace(), list.offsets);
+  const auto nbr = Kokkos::create_mirror_view_and_copy(HostSpace(), list.neighbors);
+  HostInts bfs("SweepOrder::bfs", N), seen("SweepOrder::seen", N);
+  int head = 0, tail = 0;
+  for (int seed = 0; seed < N; ++seed) {
+    if (seen(seed)) continue;
+    seen(seed) = 1, bfs(tail++) = seed;
+    while (head < tail) {
+      const int i = bfs(head++);
+      for (int k = offsets(i); k < offsets(i + 1); ++k)
+        if (!seen(nbr(k))) seen(nbr(k)) = 1, bfs(tail++) = nbr(k);
+    }
+  }
+  const int D = std::max(1, std::min(domains, N));
+  HostInts domain("SweepOrder::domain", N), interface("SweepOrder::interface", N);
+  for (int n = 0; n < N; ++n) domain(bfs(n)) = static_cast<int>(static_cast<long>(n) * D / N);
+  for (int i = 0; i < N; ++i)
+    for (int k = offsets(i); k < offsets(i + 1); ++k)
+      if (domain(nbr(k)) != domain(i)) interface(i) = 1;
+  HostInts items("SweepOrder::items", N), color("SweepOrder::color", N);
+  std::vector<int> starts{0};
+  int fill = 0;
+  for (int d = 0; d < D; ++d) {
+    for (int n = 0; n < N; ++n)
+      if (domain(bfs(n)) == d && !interface(bfs(n))) items(fill++) = bfs(n);
+    starts.push_back(fill);
+  }
+  const int colors = detail::greedyColors(offsets, nbr, interface, color);
+  detail::appendColors(color, colors, items, fill, starts);
+  return detail::finishOrder(D, items, starts);
+}
+
+}  // namespace shearjam
