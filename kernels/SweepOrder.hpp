@@ -56,24 +56,24 @@ int greedyColors(const Offsets& offsets, const Neighbors& nbr, const HostInts& i
   return colors;
 }
 
-/// Appends the particles of color 0, 1, ... (ascending index) to items from `fill` on, one
-/// class each.
-inline void appendColors(const HostInts& color, int colors, const HostInts& items, int& fill,
-                         std::vector<int>& starts) {
+/// Appends the particles of color 0, 1, ... (ascending index) to items at positions from
+/// `fill` on, one class each, class c's end recorded in start(first + c + 1).
+inline void appendColors(const HostInts& color, int colors, const HostInts& items, int fill,
+                         const HostInts& start, int first) {
   const int N = static_cast<int>(color.extent(0));
   for (int c = 0; c < colors; ++c) {
     for (int i = 0; i < N; ++i)
       if (color(i) == c) items(fill++) = i;
-    starts.push_back(fill);
+    start(first + c + 1) = fill;
   }
 }
 
-inline SweepOrder finishOrder(int domains, const HostInts& items, const std::vector<int>& starts) {
+/// The device views of an order whose items and class starts are filled in.
+inline SweepOrder finishOrder(int domains, const HostInts& items, const HostInts& start) {
   const int N = static_cast<int>(items.extent(0));
   SweepOrder out;
   out.domains = domains;
-  out.start = HostInts("SweepOrder::start", starts.size());
-  for (size_t c = 0; c < starts.size(); ++c) out.start(c) = starts[c];
+  out.start = start;
   HostInts position("SweepOrder::position", N);
   for (int n = 0; n < N; ++n) position(items(n)) = n;
   out.items = View1<int>("SweepOrder::items", N);
@@ -92,10 +92,9 @@ inline SweepOrder greedyColoring(const NeighborList& list, int N) {
   HostInts all("SweepOrder::all", N), color("SweepOrder::color", N), items("SweepOrder::items", N);
   Kokkos::deep_copy(all, 1);
   const int colors = detail::greedyColors(offsets, nbr, all, color);
-  std::vector<int> starts{0};
-  int fill = 0;
-  detail::appendColors(color, colors, items, fill, starts);
-  return detail::finishOrder(0, items, starts);
+  HostInts start("SweepOrder::start", colors + 1);
+  detail::appendColors(color, colors, items, 0, start, 0);
+  return detail::finishOrder(0, items, start);
 }
 
 /// `domains` interiors (breadth-first order from particle 0, then from the lowest unvisited
@@ -122,16 +121,16 @@ inline SweepOrder domainOrdering(const NeighborList& list, int N, int domains) {
     for (int k = offsets(i); k < offsets(i + 1); ++k)
       if (domain(nbr(k)) != domain(i)) interface(i) = 1;
   HostInts items("SweepOrder::items", N), color("SweepOrder::color", N);
-  std::vector<int> starts{0};
+  const int colors = detail::greedyColors(offsets, nbr, interface, color);
+  HostInts start("SweepOrder::start", D + colors + 1);
   int fill = 0;
   for (int d = 0; d < D; ++d) {
     for (int n = 0; n < N; ++n)
       if (domain(bfs(n)) == d && !interface(bfs(n))) items(fill++) = bfs(n);
-    starts.push_back(fill);
+    start(d + 1) = fill;
   }
-  const int colors = detail::greedyColors(offsets, nbr, interface, color);
-  detail::appendColors(color, colors, items, fill, starts);
-  return detail::finishOrder(D, items, starts);
+  detail::appendColors(color, colors, items, fill, start, D);
+  return detail::finishOrder(D, items, start);
 }
 
 }  // namespace shearjam
