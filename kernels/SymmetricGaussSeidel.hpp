@@ -22,6 +22,7 @@ struct SymmetricGaussSeidel {
   SweepOrder order;
   View1<int> classStarts;    ///< order.start on the device
   NeighborList orderedList;  ///< the list the order belongs to (held, so it is never reused)
+  int orderedDomains = -1;   ///< the `domains` the order was built for
   BlockMatrices inverse;     ///< D̃⁻¹ by position
   BlockMatrices diag;        ///< D by particle (work array of update)
   View1<int> counts{"SGS::counts", 2};  ///< [0]: D_i not SPD, [1]: D̃_i replaced by D_i
@@ -32,9 +33,10 @@ struct SymmetricGaussSeidel {
   int update(const ResistanceOperator& a) {
     op = a;
     const int N = static_cast<int>(a.radius.extent(0));
-    if (orderedList.neighbors.data() != a.list.neighbors.data() || order.count() < 1) {
+    if (orderedList.neighbors.data() != a.list.neighbors.data() || orderedDomains != domains) {
       order = domains > 0 ? domainOrdering(a.list, N, domains) : greedyColoring(a.list, N);
       orderedList = a.list;
+      orderedDomains = domains;
       classStarts = View1<int>("SGS::classStarts", order.start.extent(0));
       Kokkos::deep_copy(classStarts, order.start);
     }
