@@ -23,8 +23,12 @@ struct SymmetricGaussSeidel {
   View1<int> classStarts;    ///< order.start on the device
   NeighborList orderedList;  ///< the list the order belongs to (held, so it is never reused)
   int orderedDomains = -1;   ///< the `domains` the order was built for
-  BlockMatrices inverse;     ///< D̃⁻¹ by position
-  BlockMatrices diag;        ///< D by particle (work array of update)
+  /// The neighbor list by position (row n = particle items(n); partner = the neighbor's
+  /// position, entry = its index in the list): the sweeps then stream through memory.
+  View1<int> rowStart, partner, entry;
+  PairResistances pairs;                ///< op.pairs by position, gathered at each update
+  BlockMatrices inverse;                ///< D̃⁻¹ by position
+  BlockMatrices diag;                   ///< D by particle (work array of update)
   View1<int> counts{"SGS::counts", 2};  ///< [0]: D_i not SPD, [1]: D̃_i replaced by D_i
   mutable View2<double> rc, zc;         ///< r and z by position
   int fallbacks = 0;                    ///< DILU pivots of the last update replaced by D_i
@@ -39,13 +43,19 @@ struct SymmetricGaussSeidel {
       orderedDomains = domains;
       classStarts = View1<int>("SGS::classStarts", order.start.extent(0));
       Kokkos::deep_copy(classStarts, order.start);
+      listByPosition(N);
     }
+    auto byPosition = pairs;
+    auto from = entry;
+    auto all = a.pairs;
+    Kokkos::parallel_for(
+        "SGS::gatherPairs", RangePolicy(0, static_cast<int>(entry.extent(0))),
+        KOKKOS_LAMBDA(const int e) { byPosition(e) = all(from(e)); });
     if (static_cast<int>(inverse.extent(0)) != N)
       inverse = BlockMatrices("SGS::inverse", N), diag = BlockMatrices("SGS::diagonal", N);
     a.diagonalBlocks(diag);
     Kokkos::deep_copy(counts, 0);
-    const FactorRow row{order.items, order.position, op.list.offsets, op.list.neighbors, op.pairs,
-                        diag,        inverse,        counts,          incomplete};
+    const FactorRow row{order.items, rowStart, partner, pairs, diag, inverse, counts, incomplete};
     forEachClass(true, "SGS::factor", row);
     auto h = Kokkos::create_mirror_view_and_copy(HostSpace(), counts);
     fallbacks = h(1);
@@ -89,16 +99,7 @@ struct SymmetricGaussSeidel {
         });
     for (int pass = 0; pass < 2; ++pass) {
       const bool forward = pass == 0;
-      const SweepRow row{order.position,
-                         op.list.offsets,
-                         op.list.neighbors,
-                         op.pairs,
-                         inverse,
-                         order.items,
-                         rc,
-                         zc,
-                         ncol,
-                         forward};
+      const SweepRow row{rowStart, partner, pairs, inverse, rc, zc, ncol, forward};
       forEachClass(forward, forward ? "SGS::forward" : "SGS::backward", row);
     }
     return ScatterRows{order.position, rc, zc, ncol};
@@ -118,6 +119,29 @@ struct SymmetricGaussSeidel {
     reduceColumns(
         "SGS::scatterDot", static_cast<int>(r.extent(0)) / 6,
         KOKKOS_LAMBDA(const int i, double* s) { back(i, z, s); }, sums);
+  }
+
+  /// rowStart, partner and entry from the list and the order (host; once per order).
+  void listByPosition(int N) {
+    const auto offsets = Kokkos::create_mirror_view_and_copy(HostSpace(), orderedList.offsets);
+    const auto nbr = Kokkos::create_mirror_view_and_copy(HostSpace(), orderedList.neighbors);
+    const auto items = Kokkos::create_mirror_view_and_copy(HostSpace(), order.items);
+    const auto position = Kokkos::create_mirror_view_and_copy(HostSpace(), order.position);
+    const int entries = orderedList.pairs;
+    HostInts start("SGS::rowStart", N + 1), part("SGS::partner", entries),
+        ent("SGS::entry", entries);
+    for (int n = 0, e = 0; n < N; ++n) {
+      const int i = items(n);
+      for (int k = offsets(i); k < offsets(i + 1); ++k, ++e) part(e) = position(nbr(k)), ent(e) = k;
+      start(n + 1) = start(n) + offsets(i + 1) - offsets(i);
+    }
+    rowStart = View1<int>("SGS::rowStart", N + 1);
+    partner = View1<int>("SGS::partner", entries);
+    entry = View1<int>("SGS::entry", entries);
+    pairs = PairResistances("SGS::pairs", entries);
+    Kokkos::deep_copy(rowStart, start);
+    Kokkos::deep_copy(partner, part);
+    Kokkos::deep_copy(entry, ent);
   }
 
   /// Runs f(n) for every position n in sweep order (descending: the reverse). The domain
@@ -150,8 +174,8 @@ struct SymmetricGaussSeidel {
 
   /// D̃ at position n (particle i = items(n)): D_i − Σ_{j before i} R_ij D̃_j⁻¹ R_ijᵀ.
   struct FactorRow {
-    View1<int> items, position, offsets, nbr;
-    PairResistances p;
+    View1<int> items, rowStart, partner;
+    PairResistances p;  ///< by position
     BlockMatrices diag, inv;
     View1<int> counts;
     bool dilu;
@@ -161,12 +185,11 @@ struct SymmetricGaussSeidel {
       double m[6][6];
       for (int q = 0; q < 6; ++q)
         for (int s = 0; s < 6; ++s) m[q][s] = diag(i, q, s);
-      for (int k = offsets(i); dilu && k < offsets(i + 1); ++k) {
-        const int j = nbr(k);
-        const int nj = position(j);
-        if (nj >= n || !p(k).active()) continue;
+      for (int e = rowStart(n); dilu && e < rowStart(n + 1); ++e) {
+        const int nj = partner(e);
+        if (nj >= n || !p(e).active()) continue;
         double b[6][6], bd[6][6];
-        p(k).crossBlock(b);  // R_ij; R_ji = R_ijᵀ
+        p(e).crossBlock(b);  // R_ij; R_ji = R_ijᵀ
         for (int q = 0; q < 6; ++q)
           for (int s = 0; s < 6; ++s) {
             double t = 0;
@@ -194,10 +217,9 @@ struct SymmetricGaussSeidel {
   /// Forward (ascending order): z_n = D̃⁻¹ (r_n − Σ_{j before i} R_ij z_j).
   /// Backward (descending): z_n ← z_n − D̃⁻¹ Σ_{j after i} R_ij z_j. Rows by position.
   struct SweepRow {
-    View1<int> position, offsets, nbr;
-    PairResistances p;
+    View1<int> rowStart, partner;
+    PairResistances p;  ///< by position
     BlockMatrices inv;
-    View1<int> items;
     View2<double> r, z;
     int ncol;
     bool forward;
@@ -217,14 +239,13 @@ struct SymmetricGaussSeidel {
 
     template <int NC>
     KOKKOS_INLINE_FUNCTION void row(const int n) const {
-      const int i = items(n);
       Vec3 f[NC], t[NC];
       for (int col = 0; col < NC; ++col)
         if (forward) f[col] = load3(r, 6 * n, col), t[col] = load3(r, 6 * n + 3, col);
-      for (int k = offsets(i); k < offsets(i + 1); ++k) {  // each pair read once for all columns
-        const int nj = position(nbr(k));
+      for (int e = rowStart(n); e < rowStart(n + 1); ++e) {  // each pair read once for all columns
+        const int nj = partner(e);
         if (forward ? nj >= n : nj <= n) continue;
-        const PairResistance& pk = p(k);
+        const PairResistance& pk = p(e);
         if (!pk.active()) continue;
         for (int col = 0; col < NC; ++col) {
           Vec3 fk, tk;
