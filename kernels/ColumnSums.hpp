@@ -41,4 +41,15 @@ void reduceColumns(const char* label, int n, const Row& row, const HostSums& sum
   Kokkos::parallel_reduce(label, RangePolicy(0, n), f, sums);
 }
 
+/// sums(c) = |v(:, c)|² for every column c < sums.extent(0).
+inline void squaredNorms(const char* label, const View2<double>& v, const HostSums& sums) {
+  const int ncol = static_cast<int>(sums.extent(0));
+  reduceColumns(
+      label, static_cast<int>(v.extent(0)),
+      KOKKOS_LAMBDA(const int k, double* s) {
+        for (int c = 0; c < ncol; ++c) s[c] += v(k, c) * v(k, c);
+      },
+      sums);
+}
+
 }  // namespace shearjam

@@ -20,11 +20,20 @@ struct CgResult {
 /// Work vectors, kept between solves so a time step allocates nothing.
 struct CgWorkspace {
   View2<double> r, z, p, Ap;
+  View2<double> t, v, rh;  ///< the split (Eisenstat) PCG's further vectors (EisenstatCg.hpp)
   HostSums sums{"CG::sums", 2 * kMaxColumns};
-  void resize(int n, int ncol) {
-    if (static_cast<int>(r.extent(0)) == n && static_cast<int>(r.extent(1)) == ncol) return;
-    r = View2<double>("CG::r", n, ncol), z = View2<double>("CG::z", n, ncol);
-    p = View2<double>("CG::p", n, ncol), Ap = View2<double>("CG::Ap", n, ncol);
+  void resize(int n, int ncol, bool split = false) {
+    const auto fits = [&](const View2<double>& a) {
+      return static_cast<int>(a.extent(0)) == n && static_cast<int>(a.extent(1)) == ncol;
+    };
+    if (!fits(r)) {
+      r = View2<double>("CG::r", n, ncol), z = View2<double>("CG::z", n, ncol);
+      p = View2<double>("CG::p", n, ncol), Ap = View2<double>("CG::Ap", n, ncol);
+    }
+    if (split && !fits(t)) {
+      t = View2<double>("CG::t", n, ncol), v = View2<double>("CG::v", n, ncol);
+      rh = View2<double>("CG::rh", n, ncol);
+    }
   }
 };
 
@@ -41,12 +50,7 @@ CgResult conjugateGradient(const Operator& A, const Preconditioner& M, const Vie
   const auto both = Kokkos::subview(work.sums, std::make_pair(0, 2 * ncol));
   const HostSums pAp(columns), rrz(both);  // rrz: r·r per column, then r·z per column
 
-  reduceColumns(
-      "CG::bnorm", n,
-      KOKKOS_LAMBDA(const int k, double* s) {
-        for (int c = 0; c < ncol; ++c) s[c] += b(k, c) * b(k, c);
-      },
-      pAp);
+  squaredNorms("CG::bnorm", b, pAp);
   double bnorm[kMaxColumns], rz[kMaxColumns];
   bool active[kMaxColumns];
   for (int c = 0; c < ncol; ++c) {

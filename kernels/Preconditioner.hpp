@@ -1,8 +1,12 @@
 #pragma once
 /// \file Preconditioner.hpp
 /// The PCG preconditioner chosen at run time (solver.preconditioner), one interface:
-/// update(op) → blocks that are not positive definite, apply(r, z) → z = M⁻¹ r.
+/// update(op) → blocks that are not positive definite, apply(r, z) → z = M⁻¹ r, and
+/// solve(op, b, x, …): PCG with M, split by Eisenstat's trick where M is a Gauss–Seidel/DILU
+/// one and split() is on (the default: SolverTraits).
 #include "BlockJacobi.hpp"
+#include "ConjugateGradient.hpp"
+#include "EisenstatCg.hpp"
 #include "SolverTraits.hpp"
 #include "SymmetricGaussSeidel.hpp"
 
@@ -14,6 +18,7 @@ class Preconditioner {
   explicit Preconditioner(PreconditionerKind kind = SolverTraits<ExecSpace>::preconditioner)
       : kind_(kind) {
     sgs_.incomplete = kind_ == PreconditionerKind::Dilu;
+    sgs_.split = SolverTraits<ExecSpace>::split;
   }
 
   PreconditionerKind kind() const { return kind_; }
@@ -25,6 +30,17 @@ class Preconditioner {
   void setDomains(int domains) { sgs_.domains = domains; }
   /// DILU pivots of the last update that were not positive definite and fell back to D_i.
   int fallbacks() const { return kind_ == PreconditionerKind::Dilu ? sgs_.fallbacks : 0; }
+
+  /// Gauss–Seidel/DILU: PCG by Eisenstat's trick (true) or plainly (false); update() next.
+  void setSplit(bool on) { sgs_.split = on; }
+  bool split() const { return kind_ != PreconditionerKind::BlockJacobi && sgs_.split; }
+
+  /// A x = b by PCG with this preconditioner, updated from A (x: the initial guess).
+  CgResult solve(const ResistanceOperator& A, const View2<double>& b, const View2<double>& x,
+                 double tolerance, int maxIterations, CgWorkspace& work) const {
+    if (split()) return eisenstatConjugateGradient(A, sgs_, b, x, tolerance, maxIterations, work);
+    return conjugateGradient(A, *this, b, x, tolerance, maxIterations, work);
+  }
 
   int update(const ResistanceOperator& op) {
     return kind_ == PreconditionerKind::BlockJacobi ? jacobi_.update(op) : sgs_.update(op);

@@ -11,6 +11,8 @@ enum class PreconditionerKind { BlockJacobi, SymmetricGaussSeidel, Dilu };
 template <class Space>
 struct SolverTraits {
   static constexpr PreconditionerKind preconditioner = PreconditionerKind::Dilu;
+  /// Gauss–Seidel/DILU PCG by Eisenstat's trick (EisenstatCg.hpp): no operator pass.
+  static constexpr bool split = true;
   /// Gauss–Seidel sweep order: on host threads one domain interior per thread, swept
   /// sequentially, then the colored interface (a fully multicolor sweep at N ~ 10³ ran slower
   /// on 2 threads than on 1); on GPUs 0, i.e. everything colored.

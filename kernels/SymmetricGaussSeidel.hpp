@@ -29,6 +29,9 @@ struct SymmetricGaussSeidel {
   PairResistances pairs;                ///< op.pairs by position, gathered at each update
   BlockMatrices inverse;                ///< D̃⁻¹ by position
   BlockMatrices diag;                   ///< D by particle (work array of update)
+  /// Also keep D̃ and D − 2D̃ by position, for the split (Eisenstat) PCG (EisenstatCg.hpp).
+  bool split = false;
+  BlockMatrices pivot, shift;
   View1<int> counts{"SGS::counts", 2};  ///< [0]: D_i not SPD, [1]: D̃_i replaced by D_i
   mutable View2<double> rc, zc;         ///< r and z by position
   int fallbacks = 0;                    ///< DILU pivots of the last update replaced by D_i
@@ -53,9 +56,13 @@ struct SymmetricGaussSeidel {
         KOKKOS_LAMBDA(const int e) { byPosition(e) = all(from(e)); });
     if (static_cast<int>(inverse.extent(0)) != N)
       inverse = BlockMatrices("SGS::inverse", N), diag = BlockMatrices("SGS::diagonal", N);
+    if (split && static_cast<int>(pivot.extent(0)) != N)
+      pivot = BlockMatrices("SGS::pivot", N), shift = BlockMatrices("SGS::shift", N);
+    if (!split) pivot = shift = BlockMatrices();
     a.diagonalBlocks(diag);
     Kokkos::deep_copy(counts, 0);
-    const FactorRow row{order.items, rowStart, partner, pairs, diag, inverse, counts, incomplete};
+    const FactorRow row{order.items, rowStart, partner, pairs,      diag,
+                        inverse,     counts,   incomplete, pivot, shift};
     forEachClass(true, "SGS::factor", row);
     auto h = Kokkos::create_mirror_view_and_copy(HostSpace(), counts);
     fallbacks = h(1);
@@ -97,11 +104,10 @@ struct SymmetricGaussSeidel {
           for (int c = 0; c < ncol; ++c)
             for (int q = 0; q < 6; ++q) rcv(6 * m + q, c) = r(6 * items(m) + q, c);
         });
-    for (int pass = 0; pass < 2; ++pass) {
-      const bool forward = pass == 0;
-      const SweepRow row{rowStart, partner, pairs, inverse, rc, zc, ncol, forward};
-      forEachClass(forward, forward ? "SGS::forward" : "SGS::backward", row);
-    }
+    forEachClass(true, "SGS::forward", sweepRow(rc, zc, true));  // zc = (D̃+L)⁻¹ rc
+    SweepRow backward = sweepRow(View2<double>(), zc, false);
+    backward.keep = true;  // zc ← zc − D̃⁻¹ Lᵀ zc, i.e. (D̃+Lᵀ)⁻¹ D̃ zc
+    forEachClass(false, "SGS::backward", backward);
     return ScatterRows{order.position, rc, zc, ncol};
   }
 
@@ -179,6 +185,7 @@ struct SymmetricGaussSeidel {
     BlockMatrices diag, inv;
     View1<int> counts;
     bool dilu;
+    BlockMatrices pivot, shift;  ///< when allocated: D̃ and D − 2D̃ by position (Eisenstat)
 
     KOKKOS_INLINE_FUNCTION void operator()(const int n) const {
       const int i = items(n);
@@ -203,26 +210,39 @@ struct SymmetricGaussSeidel {
             m[q][s] -= t;
           }
       }
+      double d[6][6];  // D̃ itself
+      for (int q = 0; q < 6; ++q)
+        for (int s = 0; s < 6; ++s) d[q][s] = m[q][s];
       if (!invertSpd6(m)) {
         for (int q = 0; q < 6; ++q)
-          for (int s = 0; s < 6; ++s) m[q][s] = diag(i, q, s);
+          for (int s = 0; s < 6; ++s) m[q][s] = d[q][s] = diag(i, q, s);
         Kokkos::atomic_increment(&counts(dilu ? 1 : 0));
         if (dilu && !invertSpd6(m)) Kokkos::atomic_increment(&counts(0));
       }
       for (int q = 0; q < 6; ++q)
         for (int s = 0; s < 6; ++s) inv(n, q, s) = m[q][s];
+      for (int q = 0; q < 6 && pivot.data(); ++q)
+        for (int s = 0; s < 6; ++s)
+          pivot(n, q, s) = d[q][s], shift(n, q, s) = diag(i, q, s) - 2 * d[q][s];
     }
   };
 
-  /// Forward (ascending order): z_n = D̃⁻¹ (r_n − Σ_{j before i} R_ij z_j).
-  /// Backward (descending): z_n ← z_n − D̃⁻¹ Σ_{j after i} R_ij z_j. Rows by position.
+  /// One Gauss–Seidel row at position n (rows by position); every sweep is this kernel:
+  ///   out_n = [keep] out_n + D̃⁻¹ (s_n − Σ_{j before n (lower) / after n} R_nj out_j),
+  ///   s_n = src_n [+ shift_n t_n]  (no src: 0; no shift: no term).
+  /// With z given, src_n ← γ z_n + β src_n first (the CG direction update, fused).
   struct SweepRow {
     View1<int> rowStart, partner;
     PairResistances p;  ///< by position
     BlockMatrices inv;
-    View2<double> r, z;
+    View2<double> src, out;
     int ncol;
-    bool forward;
+    bool lower;         ///< forward sweep: the partners before n
+    bool keep = false;  ///< add to out_n instead of replacing it
+    BlockMatrices shift;
+    View2<double> t;
+    View2<double> z;
+    ColumnScalars gamma, beta;
 
     KOKKOS_INLINE_FUNCTION void operator()(const int n) const {
       switch (ncol) {  // a compile-time column count keeps the accumulators in registers
@@ -239,33 +259,45 @@ struct SymmetricGaussSeidel {
 
     template <int NC>
     KOKKOS_INLINE_FUNCTION void row(const int n) const {
-      Vec3 f[NC], t[NC];
-      for (int col = 0; col < NC; ++col)
-        if (forward) f[col] = load3(r, 6 * n, col), t[col] = load3(r, 6 * n + 3, col);
+      double s[NC][6] = {};
+      for (int col = 0; col < NC && src.data(); ++col)
+        for (int q = 0; q < 6; ++q) {
+          double v = src(6 * n + q, col);
+          if (z.data()) src(6 * n + q, col) = v = gamma.v[col] * z(6 * n + q, col) + beta.v[col] * v;
+          s[col][q] = v;
+        }
+      for (int col = 0; col < NC && shift.data(); ++col)
+        for (int q = 0; q < 6; ++q)
+          for (int u = 0; u < 6; ++u) s[col][q] += shift(n, q, u) * t(6 * n + u, col);
       for (int e = rowStart(n); e < rowStart(n + 1); ++e) {  // each pair read once for all columns
         const int nj = partner(e);
-        if (forward ? nj >= n : nj <= n) continue;
+        if (lower ? nj >= n : nj <= n) continue;
         const PairResistance& pk = p(e);
         if (!pk.active()) continue;
         for (int col = 0; col < NC; ++col) {
-          Vec3 fk, tk;
-          pk.apply(-load3(z, 6 * nj, col), Vec3{}, load3(z, 6 * nj + 3, col), fk, tk);
-          f[col] -= fk;
-          t[col] -= tk;
+          Vec3 fk, tk;  // R_nj out_j = apply(−U_j, 0, Ω_j) (PairResistance::crossBlock)
+          pk.apply(-load3(out, 6 * nj, col), Vec3{}, load3(out, 6 * nj + 3, col), fk, tk);
+          const double v[6] = {fk.x, fk.y, fk.z, tk.x, tk.y, tk.z};
+          for (int q = 0; q < 6; ++q) s[col][q] -= v[q];
         }
       }
       for (int col = 0; col < NC; ++col) {
-        const double s[6] = {f[col].x, f[col].y, f[col].z, t[col].x, t[col].y, t[col].z};
-        double out[6];
+        double o[6];
         for (int q = 0; q < 6; ++q) {
-          double v = forward ? 0.0 : z(6 * n + q, col);
-          for (int u = 0; u < 6; ++u) v += inv(n, q, u) * s[u];
-          out[q] = v;
+          double v = keep ? out(6 * n + q, col) : 0.0;
+          for (int u = 0; u < 6; ++u) v += inv(n, q, u) * s[col][u];
+          o[q] = v;
         }
-        for (int q = 0; q < 6; ++q) z(6 * n + q, col) = out[q];
+        for (int q = 0; q < 6; ++q) out(6 * n + q, col) = o[q];
       }
     }
   };
+
+  /// out = D̃⁻¹ (src − Σ_{partners before (lower) / after} R out), vectors by position.
+  SweepRow sweepRow(const View2<double>& src, const View2<double>& out, bool lower) const {
+    return {rowStart, partner, pairs, inverse, src, out, static_cast<int>(out.extent(1)),
+            lower,    false,   {},    {},      {},  {},  {}};
+  }
 };
 
 }  // namespace shearjam

@@ -176,19 +176,23 @@ void BM_PreconditionerApply(benchmark::State& state) {
 }
 
 void BM_PcgSolve(benchmark::State& state) {
-  // One solve of R x = b (unit-rate forcing) from x = 0 to the run's tolerance.
+  // One solve of R x = b (unit-rate forcing) from x = 0 to the run's tolerance; range(2) = 1:
+  // by Eisenstat's trick (Gauss–Seidel/DILU only), 0: textbook PCG.
   Reference& r = reference(static_cast<int>(state.range(0)));
   const Preconditioner& m = r.precond[state.range(1)];
+  const bool split = state.range(2) == 1;
+  const double tol = r.params.solver.tolerance;
+  const int cap = static_cast<int>(r.params.solver.max_iterations);
   int iterations = 0;
   for (auto _ : state) {
     Kokkos::deep_copy(r.x, 0.0);
-    const CgResult cg = conjugateGradient(r.op, m, r.b, r.x, r.params.solver.tolerance,
-                                          static_cast<int>(r.params.solver.max_iterations), r.work);
+    const CgResult cg = split ? m.solve(r.op, r.b, r.x, tol, cap, r.work)
+                              : conjugateGradient(r.op, m, r.b, r.x, tol, cap, r.work);
     iterations = cg.iterations;
   }
   counters(state, r);
   state.counters["cg_iterations"] = iterations;
-  state.SetLabel(Preconditioner::name(m.kind()));
+  state.SetLabel(std::string(Preconditioner::name(m.kind())) + (split ? " Eisenstat" : ""));
 }
 
 void BM_Stress(benchmark::State& state) {
@@ -227,7 +231,10 @@ BENCHMARK(BM_PreconditionerUpdate)
 BENCHMARK(BM_PreconditionerApply)
     ->ArgsProduct({{500, 2000}, {0, 1, 2}})
     ->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_PcgSolve)->ArgsProduct({{500, 2000}, {0, 1, 2}})->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_PcgSolve)
+    ->ArgsProduct({{500, 2000}, {0, 1, 2}, {0}})
+    ->ArgsProduct({{500, 2000}, {1, 2}, {1}})
+    ->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Stress)->Arg(500)->Arg(2000)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_Step)->Arg(500)->Arg(2000)->Unit(benchmark::kMillisecond);
 

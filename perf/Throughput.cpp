@@ -3,7 +3,7 @@
 //   build/perf/shearjam_throughput [--N 500,2000] [--warmup 1.0] [--measure 0.2]
 //       [--from RUN/checkpoint.h5,...] [--mu-r 0] [--method midpoint|euler]
 //       [--preconditioner auto|block_jacobi|sgs|dilu] [--sweep-order auto|colors|domains]
-//       [--json FILE]
+//       [--pcg auto|eisenstat|plain] [--json FILE]
 // --from times from a checkpoint of perf/reference.toml (strain >= 1: the steady state the issue
 // asks for) instead of a fresh packing warmed up by --warmup. Threads: OMP_NUM_THREADS.
 #include <fmt/format.h>
@@ -30,7 +30,7 @@ struct Options {
   std::vector<int> sizes{500};
   std::vector<std::string> from;
   double warmup = 1.0, measure = 0.2, muR = 0;
-  std::string method = "midpoint", preconditioner = "auto", sweepOrder = "auto", json;
+  std::string method = "midpoint", preconditioner = "auto", sweepOrder = "auto", pcg = "auto", json;
 };
 
 std::vector<std::string> split(const std::string& list) {
@@ -61,6 +61,8 @@ Options parse(int argc, char** argv) {
       o.preconditioner = value;
     } else if (key == "--sweep-order") {
       o.sweepOrder = value;
+    } else if (key == "--pcg") {
+      o.pcg = value;
     } else if (key == "--json") {
       o.json = value;
     } else {
@@ -82,6 +84,7 @@ double peakResidentBytes() {
 struct Result {
   int N = 0, classes = 0;
   std::string preconditioner, sweepOrder;
+  bool split = false;
   long steps = 0;
   double seconds = 0, strain = 0, startStrain = 0, warmupSeconds = 0, bytes = 0;
   PhaseTimes phases;
@@ -106,6 +109,7 @@ void timeWindow(Simulation& sim, const Options& o, Result& r) {
   r.classes = sim.preconditioner().classes();
   r.sweepOrder = fmt::format("classes ({} domains)", sim.preconditioner().domains());
   r.preconditioner = Preconditioner::name(sim.preconditioner().kind());
+  r.split = sim.preconditioner().split();
   r.bytes = peakResidentBytes();
 }
 
@@ -113,6 +117,7 @@ Result fresh(int N, const Options& o) {
   Params p = referenceParams(N, o.muR, o.method);
   p.solver.preconditioner = o.preconditioner;
   p.solver.sweep_order = o.sweepOrder;
+  p.solver.pcg = o.pcg;
   Simulation sim(p, generatePacking(p.system));
   const auto t0 = std::chrono::steady_clock::now();
   while (sim.strain() < o.warmup) sim.step();
@@ -127,6 +132,7 @@ Result fromCheckpoint(const std::string& path, const Options& o) {
   Params p = parseParams(c.input, path);
   p.solver.preconditioner = o.preconditioner;
   p.solver.sweep_order = o.sweepOrder;
+  p.solver.pcg = o.pcg;
   p.integrator.method = o.method;
   Simulation sim(p, configurationOf(c.sim));
   sim.restore(c.sim);
@@ -176,21 +182,21 @@ int main(int argc, char** argv) {
       shares +=
           fmt::format("{}\"{}\": {:.4g}", p ? ", " : "", phaseName(static_cast<Phase>(p)), share);
     }
-    std::cout << fmt::format(" other {:.1f}%; {}, {} {}\n",
-                             100 * (1 - r.phases.total() / r.seconds), r.preconditioner, r.classes,
-                             r.sweepOrder)
+    std::cout << fmt::format(" other {:.1f}%; {}{}, {} {}\n",
+                             100 * (1 - r.phases.total() / r.seconds), r.preconditioner,
+                             r.split ? " (Eisenstat)" : "", r.classes, r.sweepOrder)
               << std::flush;
     json += fmt::format(
         "  {{\"N\": {}, \"threads\": {}, \"backend\": \"{}\", \"method\": \"{}\", \"mu_r\": {}, "
-        "\"preconditioner\": \"{}\", \"sweep_order\": \"{}\", \"classes\": {}, "
+        "\"preconditioner\": \"{}\", \"eisenstat\": {}, \"sweep_order\": \"{}\", \"classes\": {}, "
         "\"start_strain\": {:.6g}, "
         "\"seconds_per_strain\": {:.6g}, \"steps_per_strain\": {:.6g}, "
         "\"particle_steps_per_second\": {:.6g}, \"cg_iterations_per_step\": {:.6g}, "
         "\"cg_iterations_per_solve\": {:.6g}, \"cg_iterations_per_second\": {:.6g}, "
         "\"peak_resident_bytes_per_particle\": {:.6g}, \"measured_strain\": {:.6g}, "
         "\"time_shares\": {{{}}}}}{}\n",
-        r.N, threads, backendName(), o.method, o.muR, r.preconditioner, r.sweepOrder, r.classes,
-        r.startStrain, perStrain, stepsPerStrain, particleSteps, cgPerStep, cgPerSolve, cgPerSecond,
+        r.N, threads, backendName(), o.method, o.muR, r.preconditioner, r.split, r.sweepOrder,
+        r.classes, r.startStrain, perStrain, stepsPerStrain, particleSteps, cgPerStep, cgPerSolve, cgPerSecond,
         r.bytes / r.N, r.strain, shares, k + 1 < results.size() ? "," : "");
   }
   json += "]\n";

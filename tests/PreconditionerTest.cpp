@@ -235,3 +235,53 @@ TEST(Preconditioner, DiluNeedsFewerIterationsThanBlockJacobi) {
               iterations[2]);
   EXPECT_LT(iterations[2], iterations[0]);
 }
+
+// Eisenstat's trick is PCG with the same M on the split system: it must reach the true
+// residual (checked independently of the solver) in the iterations of textbook PCG (the same
+// iterates in exact arithmetic; the stop tests differ, by a few iterations at most), in every
+// sweep order, leave a zero right-hand side's column at zero, and stop at once when warm-started
+// from a converged solution.
+TEST(Preconditioner, EisenstatSplitMatchesPlainPcg) {
+  Fixture f(200, 0.33);
+  const View2<double> b = randomColumns(f.n, 3, 29);
+  Kokkos::deep_copy(Kokkos::subview(b, Kokkos::ALL(), 2), 0.0);
+  struct Case {
+    PreconditionerKind kind;
+    int domains;
+  };
+  const Case cases[4] = {{PreconditionerKind::SymmetricGaussSeidel, 0},
+                         {PreconditionerKind::Dilu, 0},
+                         {PreconditionerKind::Dilu, 1},
+                         {PreconditionerKind::Dilu, 3}};
+  const double tolerance = 1e-10;
+  for (const Case& cs : cases) {
+    const std::string label =
+        std::string(Preconditioner::name(cs.kind)) + " domains " + std::to_string(cs.domains);
+    Preconditioner M(cs.kind);
+    M.setDomains(cs.domains);
+    M.setSplit(true);
+    ASSERT_TRUE(M.split());
+    ASSERT_EQ(M.update(f.op), 0);
+    const View2<double> plainX("plain", f.n, 3), x("x", f.n, 3);
+    const CgResult plain = conjugateGradient(f.op, M, b, plainX, tolerance, 2000);
+    CgWorkspace work;
+    const CgResult split = M.solve(f.op, b, x, tolerance, 2000, work);
+    ASSERT_TRUE(plain.converged) << label;
+    ASSERT_TRUE(split.converged) << label;
+    EXPECT_NEAR(split.iterations, plain.iterations, 3) << label;
+    double worst = 0;
+    for (int c = 0; c < 2; ++c) {
+      const double rel = test::relativeResidual(f.op, x, b, c);
+      EXPECT_LT(rel, tolerance) << label << " column " << c;
+      worst = std::max(worst, rel);
+    }
+    EXPECT_NEAR(split.residual, worst, 1e-6 * worst) << label;  // the reported one is the true one
+    auto hx = Kokkos::create_mirror_view_and_copy(HostSpace(), x);
+    for (int k = 0; k < f.n; ++k) ASSERT_EQ(hx(k, 2), 0.0) << label << " row " << k;
+    const CgResult again = M.solve(f.op, b, x, tolerance, 2000, work);
+    EXPECT_TRUE(again.converged) << label;
+    EXPECT_EQ(again.iterations, 0) << label;
+    std::printf("%s: plain PCG %d iterations, Eisenstat %d\n", label.c_str(), plain.iterations,
+                split.iterations);
+  }
+}

@@ -173,6 +173,9 @@ const std::vector<KeySpec>& keySpecs() {
       wordKey(&P::solver, &P::Solver::sweep_order, "solver", "sweep_order",
               {"auto", "colors", "domains"},
               "sgs/dilu order (auto: domains, one per thread, on host backends; colors on GPUs)"),
+      wordKey(&P::solver, &P::Solver::pcg, "solver", "pcg", {"auto", "eisenstat", "plain"},
+              "sgs/dilu PCG form (auto, eisenstat: Eisenstat's trick, no operator pass per "
+              "iteration; plain: textbook PCG)"),
 
       numberKey(&P::neighbor, &P::Neighbor::skin, "neighbor", "skin", {0, 10, true, false},
                 "Verlet skin [a]"),

@@ -93,6 +93,8 @@ struct Params {
     std::string preconditioner = "auto";
     /// Gauss–Seidel/DILU sweep order: "auto" (per backend), "colors" or "domains" (one per thread)
     std::string sweep_order = "auto";
+    /// Gauss–Seidel/DILU PCG form: "auto" (per backend), "eisenstat" (split) or "plain"
+    std::string pcg = "auto";
   } solver;
 
   struct Neighbor {

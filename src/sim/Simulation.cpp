@@ -131,6 +131,7 @@ Simulation::Simulation(const Params& p, Configuration c)
   op_.sixPiEta = 1.0;
   if (params_.solver.sweep_order == "colors") precond_.setDomains(0);
   if (params_.solver.sweep_order == "domains") precond_.setDomains(ExecSpace().concurrency());
+  if (params_.solver.pcg != "auto") precond_.setSplit(params_.solver.pcg == "eisenstat");
   forces_ = PartForces("Simulation::forces", N);
   W_ = View2<double>("Simulation::W", 6 * N, 1);
   rhs_ = View2<double>("Simulation::rhs", 6 * N, stressControl_ ? 2 : 1);
@@ -230,8 +231,8 @@ StepInfo Simulation::solve() {
 
 int Simulation::solveVelocities(const View2<double>& x, double& residual) {
   PhaseScope timed(timing_, Phase::Solve);
-  const CgResult cg = conjugateGradient(op_, precond_, rhs_, x, params_.solver.tolerance,
-                                        static_cast<int>(params_.solver.max_iterations), cgWork_);
+  const CgResult cg = precond_.solve(op_, rhs_, x, params_.solver.tolerance,
+                                     static_cast<int>(params_.solver.max_iterations), cgWork_);
   if (!cg.converged)
     throw SimulationError(fmt::format(
         "strain {:.6f}, step {}: PCG did not reach solver.tolerance = {:g} in "

@@ -1,0 +1,179 @@
+#pragma once
+/// \file EisenstatCg.hpp
+/// PCG with the Gauss–Seidel/DILU preconditioner M = (D̃+L) D̃⁻¹ (D̃+Lᵀ) by Eisenstat's trick
+/// (S. C. Eisenstat, SIAM J. Sci. Stat. Comput. 2, 1 (1981)): CG on the split system
+///   Â ŷ = X b,  Â = X A Xᵀ,  X = (D̃+L)⁻¹,  preconditioned by z = D̃ r̂,
+/// has the iterates of PCG with M (x = Xᵀ ŷ), and its operator needs no pass of A: since
+///   A = (D̃+L) + (D̃+Lᵀ) + (D − 2D̃),   Â p = t + X (p + (D − 2D̃) t),   t = Xᵀ p,
+/// an iteration is one backward and one forward sweep. x is updated by α t (= Xᵀ α p).
+/// The recurrence yields r̂ = X r, not r: the loop runs until |r|/|b|, estimated from
+/// r̂ᵀD̃r̂ = rᵀM⁻¹r scaled by the ratio |r|/(rᵀM⁻¹r)^½ at the last true residual, meets the
+/// tolerance; then one apply of A gives the true residual, and the loop goes on if it misses.
+/// Every vector but x, b is kept in sweep order; the sums run in that order, which comes from
+/// the neighbor list alone (a restart reproduces it).
+#include "ConjugateGradient.hpp"
+#include "SymmetricGaussSeidel.hpp"
+
+namespace shearjam {
+
+namespace detail {
+
+/// row(n, sums), n a position: out_n = b_i − (A x)_i, i = items(n); adds |out_n|² per column.
+struct ResidualByPosition {
+  View1<int> items;
+  View2<double> b, Ax, out;
+  int ncol;
+
+  KOKKOS_INLINE_FUNCTION void operator()(const int n, double* sums) const {
+    const int i = items(n);
+    for (int c = 0; c < ncol; ++c)
+      for (int q = 0; q < 6; ++q) {
+        const double v = b(6 * i + q, c) - Ax(6 * i + q, c);
+        out(6 * n + q, c) = v;
+        sums[c] += v * v;
+      }
+  }
+};
+
+/// row(n, sums): with step, x_i += α t_n and r̂_n −= α (t_n + v_n) (v_n + t_n = (Â p)_n);
+/// then z_n = D̃_n r̂_n, and r̂_n·z_n is added per column.
+struct StepRows {
+  View1<int> items;
+  BlockMatrices pivot;
+  View2<double> x, t, v, rh, z;
+  ColumnScalars alpha;
+  bool step;
+  int ncol;
+
+  KOKKOS_INLINE_FUNCTION void operator()(const int n, double* sums) const {
+    const int i = items(n);
+    for (int c = 0; c < ncol; ++c) {
+      double r[6];
+      for (int q = 0; q < 6; ++q) {
+        r[q] = rh(6 * n + q, c);
+        if (step) {
+          const double tq = t(6 * n + q, c);
+          x(6 * i + q, c) += alpha.v[c] * tq;
+          rh(6 * n + q, c) = r[q] = r[q] - alpha.v[c] * (tq + v(6 * n + q, c));
+        }
+      }
+      double rz = 0;
+      for (int q = 0; q < 6; ++q) {
+        double s = 0;
+        for (int u = 0; u < 6; ++u) s += pivot(n, q, u) * r[u];
+        z(6 * n + q, c) = s;
+        rz += r[q] * s;
+      }
+      sums[c] += rz;
+    }
+  }
+};
+
+/// row(n, sums): adds p_n·(t_n + v_n) = p_n·(Â p)_n per column.
+struct CurvatureRows {
+  View2<double> p, t, v;
+  int ncol;
+
+  KOKKOS_INLINE_FUNCTION void operator()(const int n, double* sums) const {
+    for (int c = 0; c < ncol; ++c)
+      for (int q = 0; q < 6; ++q)
+        sums[c] += p(6 * n + q, c) * (t(6 * n + q, c) + v(6 * n + q, c));
+  }
+};
+
+}  // namespace detail
+
+/// Solves A x = b for every column (x: the initial guess on entry) with M from S, which must
+/// have been updated from A with S.split set. Same result contract as conjugateGradient;
+/// `residual` is the true |b − A x|/|b| at the end.
+inline CgResult eisenstatConjugateGradient(const ResistanceOperator& A,
+                                           const SymmetricGaussSeidel& S, const View2<double>& b,
+                                           const View2<double>& x, double tolerance,
+                                           int maxIterations, CgWorkspace& work) {
+  const int n = static_cast<int>(b.extent(0)), ncol = static_cast<int>(b.extent(1)), N = n / 6;
+  if (ncol > kMaxColumns) Kokkos::abort("eisenstatConjugateGradient: more columns than kMaxColumns");
+  if (!S.split) Kokkos::abort("eisenstatConjugateGradient: the preconditioner was not split");
+  work.resize(n, ncol, true);
+  const auto sums = HostSums(Kokkos::subview(work.sums, std::make_pair(0, ncol)));
+  const auto items = S.order.items;
+
+  double bnorm[kMaxColumns], rnorm[kMaxColumns], rz[kMaxColumns], scale[kMaxColumns];
+  squaredNorms("Eisenstat::bnorm", b, sums);
+  for (int c = 0; c < ncol; ++c) {
+    bnorm[c] = math::sqrt(sums(c));
+    if (bnorm[c] == 0) Kokkos::deep_copy(Kokkos::subview(x, Kokkos::ALL(), c), 0.0);  // x = 0
+  }
+  const auto trueResidual = [&]() {  // work.v = b − A x by position; rnorm = its norms
+    A.apply(x, work.Ap);
+    reduceColumns("Eisenstat::residual", N,
+                  detail::ResidualByPosition{items, b, work.Ap, work.v, ncol}, sums);
+    for (int c = 0; c < ncol; ++c) rnorm[c] = math::sqrt(sums(c));
+  };
+  const auto stepRows = [&](bool step, const ColumnScalars& alpha) {
+    reduceColumns("Eisenstat::step", N,
+                  detail::StepRows{items, S.pivot, x, work.t, work.v, work.rh, work.z, alpha,
+                                   step, ncol},
+                  sums);
+  };
+
+  trueResidual();
+  S.forEachClass(true, "Eisenstat::setup", S.sweepRow(work.v, work.rh, true));  // r̂ = X r
+  stepRows(false, ColumnScalars{});
+  for (int c = 0; c < ncol; ++c)
+    rz[c] = sums(c), scale[c] = rz[c] > 0 ? rnorm[c] / math::sqrt(rz[c]) : 0;
+  Kokkos::deep_copy(work.p, work.z);
+  ColumnScalars gamma, beta;  // p ← γ z + β p, fused into the backward sweep
+  for (int c = 0; c < ncol; ++c) beta.v[c] = 1;
+
+  CgResult result;
+  bool exact = true;  // rnorm is the true residual of the current x
+  bool active[kMaxColumns];
+  const auto estimate = [&]() {  // the largest |r|/|b| estimate; marks the unconverged columns
+    bool any = false;
+    result.residual = 0;
+    for (int c = 0; c < ncol; ++c) {
+      const double rel =
+          bnorm[c] > 0 ? (exact ? rnorm[c] : scale[c] * math::sqrt(rz[c])) / bnorm[c] : 0;
+      result.residual = math::max(result.residual, rel);
+      active[c] = rel > tolerance;
+      any = any || active[c];
+    }
+    return any;
+  };
+  for (int it = 0;; ++it) {
+    bool any = estimate();
+    if (!any && !exact) {  // the estimate has converged: check the true residual
+      trueResidual();
+      exact = true;
+      for (int c = 0; c < ncol; ++c) scale[c] = rz[c] > 0 ? rnorm[c] / math::sqrt(rz[c]) : 0;
+      any = estimate();
+    }
+    result.iterations = it;
+    if (!any) {
+      result.converged = true;
+      return result;
+    }
+    if (it >= maxIterations) return result;
+
+    SymmetricGaussSeidel::SweepRow back = S.sweepRow(work.p, work.t, false);  // t = (D̃+Lᵀ)⁻¹ p
+    back.z = work.z, back.gamma = gamma, back.beta = beta;
+    S.forEachClass(false, "Eisenstat::backward", back);
+    SymmetricGaussSeidel::SweepRow forward = S.sweepRow(work.p, work.v, true);  // v = (D̃+L)⁻¹ (p + (D − 2D̃) t)
+    forward.shift = S.shift, forward.t = work.t;
+    S.forEachClass(true, "Eisenstat::forward", forward);
+    reduceColumns("Eisenstat::curvature", N,
+                  detail::CurvatureRows{work.p, work.t, work.v, ncol}, sums);
+    ColumnScalars alpha;
+    for (int c = 0; c < ncol; ++c) alpha.v[c] = active[c] && sums(c) > 0 ? rz[c] / sums(c) : 0;
+    stepRows(true, alpha);
+    for (int c = 0; c < ncol; ++c) {
+      const bool moved = alpha.v[c] != 0;  // a column that did not step keeps its direction
+      gamma.v[c] = moved ? 1 : 0;
+      beta.v[c] = moved ? sums(c) / rz[c] : 1;
+      if (moved) rz[c] = sums(c);
+    }
+    exact = false;
+  }
+}
+
+}  // namespace shearjam
