@@ -26,7 +26,11 @@ struct SymmetricGaussSeidel {
   /// The neighbor list by position (row n = particle items(n); partner = the neighbor's
   /// position, entry = its index in the list): the sweeps then stream through memory.
   View1<int> rowStart, partner, entry;
-  PairResistances pairs;                ///< op.pairs by position, gathered at each update
+  /// What the sweeps read, gathered at each update: row n's active pairs (PairResistance::
+  /// active) in [rowStart(n), rowEnd(n)), the partners before n first, up to lowerEnd(n):
+  /// a sweep visits only its own side, with no test per entry.
+  PairResistances pairs;
+  View1<int> sweepPartner, lowerEnd, rowEnd;
   BlockMatrices inverse;                ///< D̃⁻¹ by position
   BlockMatrices diag;                   ///< D by particle (work array of update)
   /// Also keep D̃ and D − 2D̃ by position, for the split (Eisenstat) PCG (EisenstatCg.hpp).
@@ -48,12 +52,7 @@ struct SymmetricGaussSeidel {
       Kokkos::deep_copy(classStarts, order.start);
       listByPosition(N);
     }
-    auto byPosition = pairs;
-    auto from = entry;
-    auto all = a.pairs;
-    Kokkos::parallel_for(
-        "SGS::gatherPairs", RangePolicy(0, static_cast<int>(entry.extent(0))),
-        KOKKOS_LAMBDA(const int e) { byPosition(e) = all(from(e)); });
+    gatherActivePairs(a.pairs, N);
     if (static_cast<int>(inverse.extent(0)) != N)
       inverse = BlockMatrices("SGS::inverse", N), diag = BlockMatrices("SGS::diagonal", N);
     if (split && static_cast<int>(pivot.extent(0)) != N)
@@ -61,8 +60,8 @@ struct SymmetricGaussSeidel {
     if (!split) pivot = shift = BlockMatrices();
     a.diagonalBlocks(diag);
     Kokkos::deep_copy(counts, 0);
-    const FactorRow row{order.items, rowStart, partner, pairs,      diag,
-                        inverse,     counts,   incomplete, pivot, shift};
+    const FactorRow row{order.items, rowStart, lowerEnd, sweepPartner, pairs, diag, inverse,
+                        counts,      incomplete, pivot,  shift};
     forEachClass(true, "SGS::factor", row);
     auto h = Kokkos::create_mirror_view_and_copy(HostSpace(), counts);
     fallbacks = h(1);
@@ -127,6 +126,24 @@ struct SymmetricGaussSeidel {
         KOKKOS_LAMBDA(const int i, double* s) { back(i, z, s); }, sums);
   }
 
+  /// pairs, sweepPartner, lowerEnd, rowEnd from the operator's pairs (each row its own slots).
+  void gatherActivePairs(const PairResistances& all, int N) {
+    auto start = rowStart, part = partner, from = entry, to = sweepPartner;
+    auto lower = lowerEnd, end = rowEnd;
+    auto byPosition = pairs;
+    Kokkos::parallel_for(
+        "SGS::gatherPairs", RangePolicy(0, N), KOKKOS_LAMBDA(const int n) {
+          int k = start(n);
+          for (int side = 0; side < 2; ++side) {  // the partners before n, then those after
+            for (int e = start(n); e < start(n + 1); ++e) {
+              const PairResistance& pe = all(from(e));
+              if ((part(e) < n) == (side == 0) && pe.active()) byPosition(k) = pe, to(k++) = part(e);
+            }
+            (side == 0 ? lower(n) : end(n)) = k;
+          }
+        });
+  }
+
   /// rowStart, partner and entry from the list and the order (host; once per order).
   void listByPosition(int N) {
     const auto offsets = Kokkos::create_mirror_view_and_copy(HostSpace(), orderedList.offsets);
@@ -145,6 +162,8 @@ struct SymmetricGaussSeidel {
     partner = View1<int>("SGS::partner", entries);
     entry = View1<int>("SGS::entry", entries);
     pairs = PairResistances("SGS::pairs", entries);
+    sweepPartner = View1<int>("SGS::sweepPartner", entries);
+    lowerEnd = View1<int>("SGS::lowerEnd", N), rowEnd = View1<int>("SGS::rowEnd", N);
     Kokkos::deep_copy(rowStart, start);
     Kokkos::deep_copy(partner, part);
     Kokkos::deep_copy(entry, ent);
@@ -180,7 +199,7 @@ struct SymmetricGaussSeidel {
 
   /// D̃ at position n (particle i = items(n)): D_i − Σ_{j before i} R_ij D̃_j⁻¹ R_ijᵀ.
   struct FactorRow {
-    View1<int> items, rowStart, partner;
+    View1<int> items, rowStart, lowerEnd, partner;
     PairResistances p;  ///< by position
     BlockMatrices diag, inv;
     View1<int> counts;
@@ -192,9 +211,8 @@ struct SymmetricGaussSeidel {
       double m[6][6];
       for (int q = 0; q < 6; ++q)
         for (int s = 0; s < 6; ++s) m[q][s] = diag(i, q, s);
-      for (int e = rowStart(n); dilu && e < rowStart(n + 1); ++e) {
+      for (int e = rowStart(n); dilu && e < lowerEnd(n); ++e) {
         const int nj = partner(e);
-        if (nj >= n || !p(e).active()) continue;
         double b[6][6], bd[6][6];
         p(e).crossBlock(b);  // R_ij; R_ji = R_ijᵀ
         for (int q = 0; q < 6; ++q)
@@ -232,7 +250,7 @@ struct SymmetricGaussSeidel {
   ///   s_n = src_n [+ shift_n t_n]  (no src: 0; no shift: no term).
   /// With z given, src_n ← γ z_n + β src_n first (the CG direction update, fused).
   struct SweepRow {
-    View1<int> rowStart, partner;
+    View1<int> rowStart, lowerEnd, rowEnd, partner;
     PairResistances p;  ///< by position
     BlockMatrices inv;
     View2<double> src, out;
@@ -269,11 +287,10 @@ struct SymmetricGaussSeidel {
       for (int col = 0; col < NC && shift.data(); ++col)
         for (int q = 0; q < 6; ++q)
           for (int u = 0; u < 6; ++u) s[col][q] += shift(n, q, u) * t(6 * n + u, col);
-      for (int e = rowStart(n); e < rowStart(n + 1); ++e) {  // each pair read once for all columns
+      const int first = lower ? rowStart(n) : lowerEnd(n), last = lower ? lowerEnd(n) : rowEnd(n);
+      for (int e = first; e < last; ++e) {  // each pair read once for all columns
         const int nj = partner(e);
-        if (lower ? nj >= n : nj <= n) continue;
         const PairResistance& pk = p(e);
-        if (!pk.active()) continue;
         for (int col = 0; col < NC; ++col) {
           Vec3 fk, tk;  // R_nj out_j = apply(−U_j, 0, Ω_j) (PairResistance::crossBlock)
           pk.apply(-load3(out, 6 * nj, col), Vec3{}, load3(out, 6 * nj + 3, col), fk, tk);
@@ -295,8 +312,8 @@ struct SymmetricGaussSeidel {
 
   /// out = D̃⁻¹ (src − Σ_{partners before (lower) / after} R out), vectors by position.
   SweepRow sweepRow(const View2<double>& src, const View2<double>& out, bool lower) const {
-    return {rowStart, partner, pairs, inverse, src, out, static_cast<int>(out.extent(1)),
-            lower,    false,   {},    {},      {},  {},  {}};
+    return {rowStart, lowerEnd, rowEnd, sweepPartner, pairs, inverse, src, out,
+            static_cast<int>(out.extent(1)), lower, false, {}, {}, {}, {}, {}};
   }
 };
 
