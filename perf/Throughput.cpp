@@ -3,9 +3,11 @@
 //   build/perf/shearjam_throughput [--N 500,2000] [--warmup 1.0] [--measure 0.2]
 //       [--from RUN/checkpoint.h5,...] [--mu-r 0] [--method midpoint|euler]
 //       [--preconditioner auto|block_jacobi|sgs|dilu] [--sweep-order auto|colors|domains]
-//       [--pcg auto|eisenstat|plain] [--json FILE]
+//       [--pcg auto|eisenstat|plain] [--tile K] [--settle S] [--json FILE]
 // --from times from a checkpoint of perf/reference.toml (strain >= 1: the steady state the issue
-// asks for) instead of a fresh packing warmed up by --warmup. Threads: OMP_NUM_THREADS.
+// asks for) instead of a fresh packing warmed up by --warmup. --tile K times the checkpoint's
+// state tiled K × K × K (sim/Tiling.hpp: K³ N particles, contact springs reset), after --settle S
+// untimed strain. Threads: OMP_NUM_THREADS.
 #include <fmt/format.h>
 
 #include <Kokkos_Core.hpp>
@@ -21,6 +23,7 @@
 #include "app/Version.hpp"
 #include "io/Checkpoint.hpp"
 #include "sim/Simulation.hpp"
+#include "sim/Tiling.hpp"
 
 using namespace shearjam;
 
@@ -29,7 +32,8 @@ namespace {
 struct Options {
   std::vector<int> sizes{500};
   std::vector<std::string> from;
-  double warmup = 1.0, measure = 0.2, muR = 0;
+  double warmup = 1.0, measure = 0.2, muR = 0, settle = 0;
+  int tile = 1;
   std::string method = "midpoint", preconditioner = "auto", sweepOrder = "auto", pcg = "auto", json;
 };
 
@@ -61,6 +65,10 @@ Options parse(int argc, char** argv) {
       o.preconditioner = value;
     } else if (key == "--sweep-order") {
       o.sweepOrder = value;
+    } else if (key == "--tile") {
+      o.tile = std::stoi(value);
+    } else if (key == "--settle") {
+      o.settle = std::stod(value);
     } else if (key == "--pcg") {
       o.pcg = value;
     } else if (key == "--json") {
@@ -134,8 +142,12 @@ Result fromCheckpoint(const std::string& path, const Options& o) {
   p.solver.sweep_order = o.sweepOrder;
   p.solver.pcg = o.pcg;
   p.integrator.method = o.method;
-  Simulation sim(p, configurationOf(c.sim));
-  sim.restore(c.sim);
+  const SimulationState state = tiled(c.sim, o.tile);
+  p.system.N = state.particles();
+  Simulation sim(p, configurationOf(state));
+  sim.restore(state);
+  const double start = sim.strain();
+  while (sim.strain() < start + o.settle) sim.step();
   Result r;
   timeWindow(sim, o, r);
   return r;

@@ -16,6 +16,7 @@ add_library(shearjam_core STATIC
   sim/FlowCurve.cpp
   sim/Sweep.cpp
   sim/Correlation.cpp
+  sim/Tiling.cpp
   app/Scheduler.cpp
   io/Hdf5.cpp
   io/Checkpoint.cpp

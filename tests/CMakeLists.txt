@@ -18,6 +18,7 @@ add_executable(shearjam_tests
   TrajectoryTest.cpp
   SweepTest.cpp
   CorrelationTest.cpp
+  TilingTest.cpp
 )
 target_link_libraries(shearjam_tests PRIVATE shearjam_core GTest::gtest)
 target_compile_definitions(shearjam_tests PRIVATE
