@@ -76,8 +76,7 @@ struct CurvatureRows {
 
   KOKKOS_INLINE_FUNCTION void operator()(const int n, double* sums) const {
     for (int c = 0; c < ncol; ++c)
-      for (int q = 0; q < 6; ++q)
-        sums[c] += p(6 * n + q, c) * (t(6 * n + q, c) + v(6 * n + q, c));
+      for (int q = 0; q < 6; ++q) sums[c] += p(6 * n + q, c) * (t(6 * n + q, c) + v(6 * n + q, c));
   }
 };
 
@@ -91,7 +90,8 @@ inline CgResult eisenstatConjugateGradient(const ResistanceOperator& A,
                                            const View2<double>& x, double tolerance,
                                            int maxIterations, CgWorkspace& work) {
   const int n = static_cast<int>(b.extent(0)), ncol = static_cast<int>(b.extent(1)), N = n / 6;
-  if (ncol > kMaxColumns) Kokkos::abort("eisenstatConjugateGradient: more columns than kMaxColumns");
+  if (ncol > kMaxColumns)
+    Kokkos::abort("eisenstatConjugateGradient: more columns than kMaxColumns");
   if (!S.split) Kokkos::abort("eisenstatConjugateGradient: the preconditioner was not split");
   work.resize(n, ncol, true);
   const auto sums = HostSums(Kokkos::subview(work.sums, std::make_pair(0, ncol)));
@@ -110,10 +110,10 @@ inline CgResult eisenstatConjugateGradient(const ResistanceOperator& A,
     for (int c = 0; c < ncol; ++c) rnorm[c] = math::sqrt(sums(c));
   };
   const auto stepRows = [&](bool step, const ColumnScalars& alpha) {
-    reduceColumns("Eisenstat::step", N,
-                  detail::StepRows{items, S.pivot, x, work.t, work.v, work.rh, work.z, alpha,
-                                   step, ncol},
-                  sums);
+    reduceColumns(
+        "Eisenstat::step", N,
+        detail::StepRows{items, S.pivot, x, work.t, work.v, work.rh, work.z, alpha, step, ncol},
+        sums);
   };
 
   trueResidual();
@@ -158,11 +158,12 @@ inline CgResult eisenstatConjugateGradient(const ResistanceOperator& A,
     SymmetricGaussSeidel::SweepRow back = S.sweepRow(work.p, work.t, false);  // t = (D̃+Lᵀ)⁻¹ p
     back.z = work.z, back.gamma = gamma, back.beta = beta;
     S.forEachClass(false, "Eisenstat::backward", back);
-    SymmetricGaussSeidel::SweepRow forward = S.sweepRow(work.p, work.v, true);  // v = (D̃+L)⁻¹ (p + (D − 2D̃) t)
+    SymmetricGaussSeidel::SweepRow forward =
+        S.sweepRow(work.p, work.v, true);  // v = (D̃+L)⁻¹ (p + (D − 2D̃) t)
     forward.shift = S.shift, forward.t = work.t;
     S.forEachClass(true, "Eisenstat::forward", forward);
-    reduceColumns("Eisenstat::curvature", N,
-                  detail::CurvatureRows{work.p, work.t, work.v, ncol}, sums);
+    reduceColumns("Eisenstat::curvature", N, detail::CurvatureRows{work.p, work.t, work.v, ncol},
+                  sums);
     ColumnScalars alpha;
     for (int c = 0; c < ncol; ++c) alpha.v[c] = active[c] && sums(c) > 0 ? rz[c] / sums(c) : 0;
     stepRows(true, alpha);

@@ -31,8 +31,8 @@ struct SymmetricGaussSeidel {
   /// a sweep visits only its own side, with no test per entry.
   PairResistances pairs;
   View1<int> sweepPartner, lowerEnd, rowEnd;
-  BlockMatrices inverse;                ///< D̃⁻¹ by position
-  BlockMatrices diag;                   ///< D by particle (work array of update)
+  BlockMatrices inverse;  ///< D̃⁻¹ by position
+  BlockMatrices diag;     ///< D by particle (work array of update)
   /// Also keep D̃ and D − 2D̃ by position, for the split (Eisenstat) PCG (EisenstatCg.hpp).
   bool split = false;
   BlockMatrices pivot, shift;
@@ -60,8 +60,8 @@ struct SymmetricGaussSeidel {
     if (!split) pivot = shift = BlockMatrices();
     a.diagonalBlocks(diag);
     Kokkos::deep_copy(counts, 0);
-    const FactorRow row{order.items, rowStart, lowerEnd, sweepPartner, pairs, diag, inverse,
-                        counts,      incomplete, pivot,  shift};
+    const FactorRow row{order.items, rowStart, lowerEnd,   sweepPartner, pairs, diag,
+                        inverse,     counts,   incomplete, pivot,        shift};
     forEachClass(true, "SGS::factor", row);
     auto h = Kokkos::create_mirror_view_and_copy(HostSpace(), counts);
     fallbacks = h(1);
@@ -137,7 +137,8 @@ struct SymmetricGaussSeidel {
           for (int side = 0; side < 2; ++side) {  // the partners before n, then those after
             for (int e = start(n); e < start(n + 1); ++e) {
               const PairResistance& pe = all(from(e));
-              if ((part(e) < n) == (side == 0) && pe.active()) byPosition(k) = pe, to(k++) = part(e);
+              if ((part(e) < n) == (side == 0) && pe.active())
+                byPosition(k) = pe, to(k++) = part(e);
             }
             (side == 0 ? lower(n) : end(n)) = k;
           }
@@ -281,7 +282,8 @@ struct SymmetricGaussSeidel {
       for (int col = 0; col < NC && src.data(); ++col)
         for (int q = 0; q < 6; ++q) {
           double v = src(6 * n + q, col);
-          if (z.data()) src(6 * n + q, col) = v = gamma.v[col] * z(6 * n + q, col) + beta.v[col] * v;
+          if (z.data())
+            src(6 * n + q, col) = v = gamma.v[col] * z(6 * n + q, col) + beta.v[col] * v;
           s[col][q] = v;
         }
       for (int col = 0; col < NC && shift.data(); ++col)
@@ -312,8 +314,22 @@ struct SymmetricGaussSeidel {
 
   /// out = D̃⁻¹ (src − Σ_{partners before (lower) / after} R out), vectors by position.
   SweepRow sweepRow(const View2<double>& src, const View2<double>& out, bool lower) const {
-    return {rowStart, lowerEnd, rowEnd, sweepPartner, pairs, inverse, src, out,
-            static_cast<int>(out.extent(1)), lower, false, {}, {}, {}, {}, {}};
+    return {rowStart,
+            lowerEnd,
+            rowEnd,
+            sweepPartner,
+            pairs,
+            inverse,
+            src,
+            out,
+            static_cast<int>(out.extent(1)),
+            lower,
+            false,
+            {},
+            {},
+            {},
+            {},
+            {}};
   }
 };
 

@@ -208,8 +208,8 @@ int main(int argc, char** argv) {
         "\"peak_resident_bytes_per_particle\": {:.6g}, \"measured_strain\": {:.6g}, "
         "\"time_shares\": {{{}}}}}{}\n",
         r.N, threads, backendName(), o.method, o.muR, r.preconditioner, r.split, r.sweepOrder,
-        r.classes, r.startStrain, perStrain, stepsPerStrain, particleSteps, cgPerStep, cgPerSolve, cgPerSecond,
-        r.bytes / r.N, r.strain, shares, k + 1 < results.size() ? "," : "");
+        r.classes, r.startStrain, perStrain, stepsPerStrain, particleSteps, cgPerStep, cgPerSolve,
+        cgPerSecond, r.bytes / r.N, r.strain, shares, k + 1 < results.size() ? "," : "");
   }
   json += "]\n";
   if (!o.json.empty()) std::ofstream(o.json) << json;

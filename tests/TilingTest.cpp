@@ -1,12 +1,16 @@
 // A tiled state: every particle keeps its neighborhood (the minimum-image separations to all
-// particles within a cutoff, Lees–Edwards offset included), and its radius and velocities.
+// particles within a cutoff, Lees–Edwards offset included), its radius and velocities, and its
+// neighbor-list row with the springs, each entry pointing to a partner at the same separation.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <array>
 #include <vector>
 
+#include "NeighborList.hpp"
 #include "TestSystems.hpp"
+#include "io/Checkpoint.hpp"
+#include "sim/Simulation.hpp"
 #include "sim/Tiling.hpp"
 
 using namespace shearjam;
@@ -26,6 +30,24 @@ Separations neighborhood(const SimulationState& s, int i, double rc) {
   std::sort(out.begin(), out.end());
   return out;
 }
+/// A pair's springs as particle i sees them, from entry m of row i: stored once, on the entry of
+/// the smaller index, ξ from that side (ContactHistory::of).
+struct Spring {
+  double xi[3], psi[3];
+  int flags;
+};
+Spring springSeenFrom(const SimulationState& st, int i, int m) {
+  const int j = st.neighbors[m];
+  int stored = m;
+  for (int n = st.offsets[j]; i > j && n < st.offsets[j + 1]; ++n)
+    if (st.neighbors[n] == i) stored = n;
+  const double side = i < j ? 1 : -1;
+  Spring out{};
+  for (int q = 0; q < 3; ++q)
+    out.xi[q] = side * st.xi[3 * stored + q], out.psi[q] = st.psi[3 * stored + q];
+  out.flags = st.flags[stored];
+  return out;
+}
 }  // namespace
 
 TEST(Tiling, EveryCopyKeepsItsNeighborhoodAndItsVelocities) {
@@ -40,15 +62,30 @@ TEST(Tiling, EveryCopyKeepsItsNeighborhoodAndItsVelocities) {
     for (int d = 0; d < 3; ++d) s.x.push_back(x(i, d));
     s.radius.push_back(a(i));
   }
-  for (int q = 0; q < 6 * N; ++q) s.W.push_back(q), s.parts.push_back(-q), s.parts.push_back(0.5 * q);
+  for (int q = 0; q < 6 * N; ++q)
+    s.W.push_back(q), s.parts.push_back(-q), s.parts.push_back(0.5 * q);
   for (int q = 0; q < 3 * N; ++q) s.displacement.push_back(q * q);
+  NeighborList list;
+  buildNeighborList(sys.box, sys.x, sys.radius, 0.5, 0.3, list);
+  auto offsets = Kokkos::create_mirror_view_and_copy(HostSpace(), list.offsets);
+  auto nbr = Kokkos::create_mirror_view_and_copy(HostSpace(), list.neighbors);
+  for (int i = 0; i <= N; ++i) s.offsets.push_back(offsets(i));
+  for (int m = 0; m < list.pairs; ++m) {
+    s.neighbors.push_back(nbr(m)), s.flags.push_back(m % 3);
+    for (int q = 0; q < 3; ++q) s.xi.push_back(m + 0.1 * q), s.psi.push_back(-m - 0.1 * q);
+  }
+  ASSERT_GT(list.pairs, N);  // a list worth tiling
   s.needBuild = 0;
-  s.offsets.assign(N + 1, 0);
 
   const SimulationState t = tiled(s, k);
   const int M = k * k * k * N;
   ASSERT_EQ(t.particles(), M);
-  EXPECT_EQ(t.needBuild, 1);  // the list is rebuilt
+  EXPECT_EQ(t.needBuild, 0);
+  ASSERT_EQ(t.offsets.size(), static_cast<size_t>(M) + 1);
+  const auto separation = [](const SimulationState& st, int i, int j) {
+    return st.box.separation(Vec3{st.x[3 * i], st.x[3 * i + 1], st.x[3 * i + 2]},
+                             Vec3{st.x[3 * j], st.x[3 * j + 1], st.x[3 * j + 2]});
+  };
   EXPECT_DOUBLE_EQ(t.box.Lx, k * s.box.Lx);
   EXPECT_DOUBLE_EQ(t.box.Ly, k * s.box.Ly);
   const double rc = 0.45 * std::min({s.box.Lx, s.box.Ly, s.box.Lz});  // unique minimum images
@@ -61,12 +98,55 @@ TEST(Tiling, EveryCopyKeepsItsNeighborhoodAndItsVelocities) {
         for (int d = 0; d < 3; ++d)
           ASSERT_NEAR(got[m][d], want[m][d], 1e-9) << "copy " << copy << " particle " << i;
       EXPECT_EQ(t.radius[j], s.radius[i]);
+      ASSERT_EQ(t.offsets[j + 1] - t.offsets[j], s.offsets[i + 1] - s.offsets[i]);
+      for (int m = s.offsets[i], m2 = t.offsets[j]; m < s.offsets[i + 1]; ++m, ++m2) {
+        EXPECT_EQ(t.neighbors[m2] % N, s.neighbors[m]);
+        const Vec3 d = separation(t, j, t.neighbors[m2]) - separation(s, i, s.neighbors[m]);
+        EXPECT_LT(norm(d), 1e-9) << "copy " << copy << " entry " << m;
+        const Spring want = springSeenFrom(s, i, m), got = springSeenFrom(t, j, m2);
+        EXPECT_EQ(got.flags, want.flags) << "copy " << copy << " entry " << m;
+        for (int q = 0; q < 3; ++q) {
+          EXPECT_EQ(got.xi[q], want.xi[q]) << "copy " << copy << " entry " << m;
+          EXPECT_EQ(got.psi[q], want.psi[q]) << "copy " << copy << " entry " << m;
+        }
+      }
       for (int q = 0; q < 6; ++q) {
         EXPECT_EQ(t.W[6 * j + q], s.W[6 * i + q]);
         for (int c = 0; c < 2; ++c)
           EXPECT_EQ(t.parts[c * 6 * M + 6 * j + q], s.parts[c * 6 * N + 6 * i + q]);
       }
-      for (int d = 0; d < 3; ++d)
-        EXPECT_EQ(t.displacement[d * M + j], s.displacement[d * N + i]);
+      for (int d = 0; d < 3; ++d) EXPECT_EQ(t.displacement[d * M + j], s.displacement[d * N + i]);
     }
+}
+
+// A periodic replica of a sheared frictional suspension under imposed stress steps like the
+// original: the same rate, stress and time step (intensive quantities), to solver precision.
+TEST(Tiling, ATiledStateStepsLikeTheOriginal) {
+  Params p;
+  p.system.N = 100;
+  p.system.phi = 0.45;
+  p.shear.control = "stress";
+  p.shear.stress = 10;
+  p.physics.mu_s = 1;
+  p.physics.mu_r = 0.5;
+  p.integrator.method = "midpoint";
+  Simulation original(p, generatePacking(p.system));
+  for (int k = 0; k < 40; ++k) original.step();
+  const SimulationState t = tiled(original.state(), 2);
+  Params pt = p;
+  pt.system.N = t.particles();
+  Simulation replica(pt, configurationOf(t));
+  replica.restore(t);
+  int springs = 0;
+  for (double v : t.xi) springs += v != 0;
+  ASSERT_GT(springs, 80);  // stretched springs are carried
+  for (int k = 0; k < 3; ++k) {
+    const StepInfo a = original.step(), b = replica.step();
+    EXPECT_NEAR(b.rate, a.rate, 1e-6 * std::fabs(a.rate)) << "step " << k;
+    EXPECT_NEAR(b.dt, a.dt, 1e-6 * a.dt) << "step " << k;
+    EXPECT_NEAR(b.stress.contact.xy, a.stress.contact.xy, 1e-6 * std::fabs(a.stress.contact.xy))
+        << "step " << k;
+    EXPECT_NEAR(b.stress.hydro.xy, a.stress.hydro.xy, 1e-6 * std::fabs(a.stress.hydro.xy))
+        << "step " << k;
+  }
 }

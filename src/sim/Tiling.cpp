@@ -2,46 +2,87 @@
 
 #include <cmath>
 #include <stdexcept>
+#include <string>
 
 namespace shearjam {
 
+namespace {
+int wrapIndex(double v, int k) {
+  const int n = static_cast<int>(std::lround(v)) % k;
+  return n < 0 ? n + k : n;
+}
+Vec3 at(const std::vector<double>& x, int i) {
+  return {x[3 * i], x[3 * i + 1], x[3 * i + 2]};
+}
+}  // namespace
+
 SimulationState tiled(const SimulationState& s, int k) {
   if (k < 1) throw std::invalid_argument("tiled: k must be at least 1");
-  if (k == 1) return s;  // as it is: list and springs kept
+  if (k == 1) return s;  // as it is
   const int N = s.particles(), copies = k * k * k;
+  const size_t M = static_cast<size_t>(N) * copies, n6 = 6 * static_cast<size_t>(N);
   SimulationState t = s;
   t.box.Lx = k * s.box.Lx, t.box.Ly = k * s.box.Ly, t.box.Lz = k * s.box.Lz;
   t.box.offset = std::fmod(k * s.box.offset, t.box.Lx);
-  t.needBuild = 1;
-  t.offsets.clear(), t.neighbors.clear(), t.xi.clear(), t.psi.clear(), t.flags.clear();
-  t.x.resize(3 * static_cast<size_t>(N) * copies);
-  t.radius.resize(static_cast<size_t>(N) * copies);
-  t.W.resize(6 * static_cast<size_t>(N) * copies);
-  // Column-major per-particle arrays (parts: 6N × columns, displacement: N × 3).
-  const int partColumns = N > 0 ? static_cast<int>(s.parts.size() / (6 * static_cast<size_t>(N))) : 0;
-  t.parts.resize(s.parts.size() * copies);
-  t.displacement.resize(s.displacement.size() * copies);
-  const size_t M = static_cast<size_t>(N) * copies;
+  t.x.resize(3 * M), t.radius.resize(M), t.W.resize(6 * M);
+  t.parts.resize(s.parts.size() * copies), t.displacement.resize(s.displacement.size() * copies);
+  const int partColumns = N > 0 ? static_cast<int>(s.parts.size() / n6) : 0;
+  const auto copyOf = [&](int a, int b, int c) { return N * (a + k * (b + k * c)); };
   for (int c = 0; c < k; ++c)
     for (int b = 0; b < k; ++b)
-      for (int a = 0; a < k; ++a) {
-        const size_t base = static_cast<size_t>(N) * (a + k * (b + k * c));
+      for (int a = 0; a < k; ++a)
         for (int i = 0; i < N; ++i) {
-          const size_t j = base + i;
-          Vec3 r{s.x[3 * i] + a * s.box.Lx + b * s.box.offset, s.x[3 * i + 1] + b * s.box.Ly,
-                 s.x[3 * i + 2] + c * s.box.Lz};
-          r = t.box.wrap(r);
+          const size_t j = copyOf(a, b, c) + i;
+          const Vec3 r = t.box.wrap(
+              at(s.x, i) + Vec3{a * s.box.Lx + b * s.box.offset, b * s.box.Ly, c * s.box.Lz});
           t.x[3 * j] = r.x, t.x[3 * j + 1] = r.y, t.x[3 * j + 2] = r.z;
           t.radius[j] = s.radius[i];
           for (int q = 0; q < 6; ++q) t.W[6 * j + q] = s.W[6 * i + q];
           for (int col = 0; col < partColumns; ++col)
             for (int q = 0; q < 6; ++q)
-              t.parts[col * 6 * M + 6 * j + q] = s.parts[col * 6 * static_cast<size_t>(N) + 6 * i + q];
-          if (!s.displacement.empty())
-            for (int d = 0; d < 3; ++d)
-              t.displacement[d * M + j] = s.displacement[d * static_cast<size_t>(N) + i];
+              t.parts[col * 6 * M + 6 * j + q] = s.parts[col * n6 + 6 * i + q];
+          for (size_t d = 0; d < s.displacement.size() / N; ++d)
+            t.displacement[d * M + j] = s.displacement[d * N + i];
         }
+  if (s.needBuild) return t;
+  // The list: row i' (copy of i) holds, in row i's order, the copy j' of each partner j that
+  // lies at r_i' − (r_i − r_j). Springs are stored on the entry of the smaller index, ξ from
+  // that particle's side (ContactHistory): the pair's state comes from the original's stored
+  // entry, ξ turned to i's side, then to min(i', j')'s.
+  const size_t entries = s.neighbors.size();
+  t.offsets.assign(M + 1, 0);
+  t.neighbors.resize(entries * copies), t.flags.resize(entries * copies);
+  t.xi.resize(3 * entries * copies), t.psi.resize(3 * entries * copies);
+  size_t e = 0;
+  for (int i2 = 0; i2 < static_cast<int>(M); ++i2) {
+    const int i = i2 % N;
+    const Vec3 ri2 = at(t.x, i2);
+    for (int m = s.offsets[i]; m < s.offsets[i + 1]; ++m, ++e) {
+      const int j = s.neighbors[m];
+      const Vec3 rij = s.box.separation(at(s.x, i), at(s.x, j));
+      const Vec3 target = t.box.wrap(ri2 - rij), xj = at(s.x, j);
+      const int b = wrapIndex((target.y - xj.y) / s.box.Ly, k);
+      const int c = wrapIndex((target.z - xj.z) / s.box.Lz, k);
+      const int a = wrapIndex((target.x - xj.x - b * s.box.offset) / s.box.Lx, k);
+      const int j2 = copyOf(a, b, c) + j;
+      const Vec3 d = t.box.separation(ri2, at(t.x, j2)) - rij;
+      if (std::fabs(d.x) + std::fabs(d.y) + std::fabs(d.z) > 1e-8 * (1 + norm(rij)))
+        throw std::logic_error("tiled: no copy of neighbor " + std::to_string(j) + " of particle " +
+                               std::to_string(i) + " at its separation");
+      int stored = m;
+      if (i > j) {  // the mirror entry (j, i) holds the pair's state
+        stored = -1;
+        for (int n = s.offsets[j]; n < s.offsets[j + 1]; ++n)
+          if (s.neighbors[n] == i) stored = n;
+        if (stored < 0) throw std::logic_error("tiled: the neighbor list is not symmetric");
       }
+      const double sign = (i < j ? 1.0 : -1.0) * (i2 < j2 ? 1.0 : -1.0);
+      t.neighbors[e] = j2, t.flags[e] = s.flags[stored];
+      for (int q = 0; q < 3; ++q)
+        t.xi[3 * e + q] = sign * s.xi[3 * stored + q], t.psi[3 * e + q] = s.psi[3 * stored + q];
+    }
+    t.offsets[i2 + 1] = static_cast<int>(e);
+  }
   return t;
 }
 

@@ -1,9 +1,8 @@
 #pragma once
 /// \file Tiling.hpp
-/// A state tiled k × k × k: the benchmarks' larger systems made from a steady-state checkpoint
-/// (every particle keeps its neighborhood, so the gaps, and hence the solver's work per particle,
-/// are those of the steady state). The neighbor list is rebuilt at the first step, so contact
-/// springs start from zero; velocities and displacements are copied.
+/// A state tiled k × k × k: the benchmarks' larger systems made from a steady-state checkpoint.
+/// Every particle keeps its neighborhood, its velocities, its displacement, and its neighbor-list
+/// row with the contact springs, so the tiled state is a steady state too (a periodic replica).
 #include "SimulationState.hpp"
 
 namespace shearjam {
