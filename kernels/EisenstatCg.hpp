@@ -9,7 +9,7 @@
 /// The recurrence yields r̂ = X r, not r: the loop runs until |r|/|b|, estimated from
 /// r̂ᵀD̃r̂ = rᵀM⁻¹r scaled by the ratio |r|/(rᵀM⁻¹r)^½ at the last true residual, meets the
 /// tolerance; then one apply of A gives the true residual, and the loop goes on if it misses.
-/// Every vector but x, b is kept in sweep order; the sums run in that order, which comes from
+/// Every vector but b is kept in sweep order; the sums run in that order, which comes from
 /// the neighbor list alone (a restart reproduces it).
 #include "ConjugateGradient.hpp"
 #include "SymmetricGaussSeidel.hpp"
@@ -35,25 +35,42 @@ struct ResidualByPosition {
   }
 };
 
-/// row(n, sums): with step, x_i += α t_n and r̂_n −= α (t_n + v_n) (v_n + t_n = (Â p)_n);
+/// Rows of particle items(n) to position n (gather) or back (scatter), every column.
+struct PermuteRows {
+  View1<int> items;
+  View2<double> byParticle, byPosition;
+  bool gather;
+  int ncol;
+
+  KOKKOS_INLINE_FUNCTION void operator()(const int n) const {
+    const int i = items(n);
+    for (int c = 0; c < ncol; ++c)
+      for (int q = 0; q < 6; ++q) {
+        if (gather)
+          byPosition(6 * n + q, c) = byParticle(6 * i + q, c);
+        else
+          byParticle(6 * i + q, c) = byPosition(6 * n + q, c);
+      }
+  }
+};
+
+/// row(n, sums): with step, x_n += α t_n and r̂_n −= α (t_n + v_n) (v_n + t_n = (Â p)_n);
 /// then z_n = D̃_n r̂_n, and r̂_n·z_n is added per column.
 struct StepRows {
-  View1<int> items;
   BlockMatrices pivot;
-  View2<double> x, t, v, rh, z;
+  View2<double> x, t, v, rh, z;  ///< all by position
   ColumnScalars alpha;
   bool step;
   int ncol;
 
   KOKKOS_INLINE_FUNCTION void operator()(const int n, double* sums) const {
-    const int i = items(n);
     for (int c = 0; c < ncol; ++c) {
       double r[6];
       for (int q = 0; q < 6; ++q) {
         r[q] = rh(6 * n + q, c);
         if (step) {
           const double tq = t(6 * n + q, c);
-          x(6 * i + q, c) += alpha.v[c] * tq;
+          x(6 * n + q, c) += alpha.v[c] * tq;
           rh(6 * n + q, c) = r[q] = r[q] - alpha.v[c] * (tq + v(6 * n + q, c));
         }
       }
@@ -103,7 +120,14 @@ inline CgResult eisenstatConjugateGradient(const ResistanceOperator& A,
     bnorm[c] = math::sqrt(sums(c));
     if (bnorm[c] == 0) Kokkos::deep_copy(Kokkos::subview(x, Kokkos::ALL(), c), 0.0);  // x = 0
   }
+  // x by position (work.r) during the iterations: the updates then stream through memory.
+  const auto permute = [&](bool gather) {
+    Kokkos::parallel_for("Eisenstat::permute", RangePolicy(0, N),
+                         detail::PermuteRows{items, x, work.r, gather, ncol});
+  };
+  permute(true);
   const auto trueResidual = [&]() {  // work.v = b − A x by position; rnorm = its norms
+    permute(false);
     A.apply(x, work.Ap);
     reduceColumns("Eisenstat::residual", N,
                   detail::ResidualByPosition{items, b, work.Ap, work.v, ncol}, sums);
@@ -112,7 +136,7 @@ inline CgResult eisenstatConjugateGradient(const ResistanceOperator& A,
   const auto stepRows = [&](bool step, const ColumnScalars& alpha) {
     reduceColumns(
         "Eisenstat::step", N,
-        detail::StepRows{items, S.pivot, x, work.t, work.v, work.rh, work.z, alpha, step, ncol},
+        detail::StepRows{S.pivot, work.r, work.t, work.v, work.rh, work.z, alpha, step, ncol},
         sums);
   };
 
@@ -153,7 +177,10 @@ inline CgResult eisenstatConjugateGradient(const ResistanceOperator& A,
       result.converged = true;
       return result;
     }
-    if (it >= maxIterations) return result;
+    if (it >= maxIterations) {
+      permute(false);
+      return result;
+    }
 
     SymmetricGaussSeidel::SweepRow back = S.sweepRow(work.p, work.t, false);  // t = (D̃+Lᵀ)⁻¹ p
     back.z = work.z, back.gamma = gamma, back.beta = beta;

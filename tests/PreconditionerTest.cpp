@@ -281,6 +281,15 @@ TEST(Preconditioner, EisenstatSplitMatchesPlainPcg) {
     const CgResult again = M.solve(f.op, b, x, tolerance, 2000, work);
     EXPECT_TRUE(again.converged) << label;
     EXPECT_EQ(again.iterations, 0) << label;
+    // Capped at 5 iterations from x = 0: not converged, and x is the 5th iterate (its true
+    // residual below the initial 1 and above the tolerance).
+    const View2<double> capped("capped", f.n, 3);
+    const CgResult five = M.solve(f.op, b, capped, tolerance, 5, work);
+    EXPECT_FALSE(five.converged) << label;
+    EXPECT_EQ(five.iterations, 5) << label;
+    const double rel = test::relativeResidual(f.op, capped, b, 0);
+    EXPECT_LT(rel, 0.5) << label;
+    EXPECT_GT(rel, tolerance) << label;
     std::printf("%s: plain PCG %d iterations, Eisenstat %d\n", label.c_str(), plain.iterations,
                 split.iterations);
   }
