@@ -17,9 +17,11 @@ using test::slurp;
 namespace {
 
 /// A base input and a 4-point sweep over it (each point about half a second on one thread).
-fs::path writeSweep(const fs::path& dir) {
+fs::path writeSweep(const fs::path& dir, double strain = 0.04) {
   std::ofstream(dir / "base.toml") << "[system]\nN = 80\nphi = 0.4\n[shear]\ncontrol = "
-                                      "\"stress\"\n[run]\nstrain = 0.04\ntransient_strain = "
+                                      "\"stress\"\n[run]\nstrain = "
+                                   << strain
+                                   << "\ntransient_strain = "
                                       "0.01\noutput_strain = 0.01\n";
   std::ofstream(dir / "sweep.toml") << "base = \"base.toml\"\n[set]\n\"physics.mu_r\" = 0.5\n"
                                        "[vary]\n\"shear.stress\" = [1.0, 10.0]\n"
@@ -110,7 +112,8 @@ TEST(Sweep, MpiAndSerialSweepsWriteTheSameTable) {
 
 TEST(Sweep, AKilledSweepResumesOnlyWhatIsMissing) {
   const fs::path dir = test::scratchDir("sweep_resume");
-  const fs::path sweep = writeSweep(dir);
+  // Points long enough (~0.5 s each) that the kill below lands inside the second one.
+  const fs::path sweep = writeSweep(dir, 0.12);
   const std::string run = kOneThread + SHEARJAM_BINARY + " sweep " + sweep.string() + " --out ";
   ASSERT_EQ(test::sh(run + (dir / "straight").string()).status, 0);
   // Kill (SIGTERM) a little after the first point finished, while the second runs.

@@ -3,8 +3,21 @@
 #include <random>
 
 #include "NeighborList.hpp"
+#include "config/Params.hpp"
 
 namespace shearjam::test {
+
+/// A frictional (μs = 1, μr = 0.5) suspension of N particles at φ under imposed stress σ/σ0 = 10.
+inline Params frictionalStressParams(int N, double phi) {
+  Params p;
+  p.system.N = N;
+  p.system.phi = phi;
+  p.shear.control = "stress";
+  p.shear.stress = 10;
+  p.physics.mu_s = 1;
+  p.physics.mu_r = 0.5;
+  return p;
+}
 
 struct HostSystem {
   Box box;

@@ -122,13 +122,7 @@ TEST(Tiling, EveryCopyKeepsItsNeighborhoodAndItsVelocities) {
 // A periodic replica of a sheared frictional suspension under imposed stress steps like the
 // original: the same rate, stress and time step (intensive quantities), to solver precision.
 TEST(Tiling, ATiledStateStepsLikeTheOriginal) {
-  Params p;
-  p.system.N = 100;
-  p.system.phi = 0.45;
-  p.shear.control = "stress";
-  p.shear.stress = 10;
-  p.physics.mu_s = 1;
-  p.physics.mu_r = 0.5;
+  Params p = test::frictionalStressParams(100, 0.45);
   p.integrator.method = "midpoint";
   Simulation original(p, generatePacking(p.system));
   for (int k = 0; k < 40; ++k) original.step();

@@ -8,6 +8,7 @@
 #include <set>
 
 #include "Shell.hpp"
+#include "TestSystems.hpp"
 #include "io/Hdf5.hpp"
 #include "io/Trajectory.hpp"
 
@@ -17,14 +18,7 @@ namespace fs = std::filesystem;
 namespace {
 
 Params trajectoryParams() {
-  Params p;
-  p.system.N = 100;
-  p.system.phi = 0.5;
-  p.shear.control = "stress";
-  p.shear.stress = 10;
-  p.physics.mu_s = 1;
-  p.physics.mu_r = 0.5;
-  return p;
+  return test::frictionalStressParams(100, 0.5);
 }
 
 std::vector<int> intAttribute(hid_t loc, const std::string& name) {
