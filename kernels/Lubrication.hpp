@@ -74,6 +74,15 @@ struct PairResistance {
     t = YBi * cross(dU, d) + YCii * tangential(wi, d) + YCij * tangential(wj, d);
   }
 
+  /// Row i's response to the partner's motion alone, crossBlock·(U_j, Ω_j) = apply(−U_j, 0, Ω_j),
+  /// without the Ω_i terms (the Gauss–Seidel sweeps' inner loop):
+  ///   F = −[XA dd + YA (I−dd)]·U_j − YB_j Ω_j×d,  T = −YB_i U_j×d + YC_ij (I−dd)·Ω_j.
+  KOKKOS_INLINE_FUNCTION void applyPartner(const Vec3& uj, const Vec3& wj, Vec3& f, Vec3& t) const {
+    const double un = dot(uj, d);
+    f = (YA - XA) * un * d - YA * uj - YBj * cross(wj, d);
+    t = YBi * cross(d, uj) + YCij * tangential(wj, d);
+  }
+
   /// False beyond ξ_max (every coefficient zero): kernels skip such neighbor entries.
   KOKKOS_INLINE_FUNCTION bool active() const {
     return XA != 0 || YA != 0 || YBi != 0 || YBj != 0 || YCii != 0 || YCij != 0;

@@ -294,8 +294,8 @@ struct SymmetricGaussSeidel {
         const int nj = partner(e);
         const PairResistance& pk = p(e);
         for (int col = 0; col < NC; ++col) {
-          Vec3 fk, tk;  // R_nj out_j = apply(−U_j, 0, Ω_j) (PairResistance::crossBlock)
-          pk.apply(-load3(out, 6 * nj, col), Vec3{}, load3(out, 6 * nj + 3, col), fk, tk);
+          Vec3 fk, tk;  // R_nj out_j
+          pk.applyPartner(load3(out, 6 * nj, col), load3(out, 6 * nj + 3, col), fk, tk);
           const double v[6] = {fk.x, fk.y, fk.z, tk.x, tk.y, tk.z};
           for (int q = 0; q < 6; ++q) s[col][q] -= v[q];
         }

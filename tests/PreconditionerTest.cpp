@@ -104,7 +104,7 @@ TEST(SweepOrder, DomainInteriorsPrecedeAColoredInterface) {
   EXPECT_GT(interior, 0);
 }
 
-TEST(Lubrication, CrossBlockIsTheResponseToThePartnerAndTheTransposeOfItsMirror) {
+TEST(Lubrication, CrossBlockAndApplyPartnerAreTheResponseToThePartner) {
   std::mt19937_64 g(5);
   std::normal_distribution<double> n;
   for (int trial = 0; trial < 20; ++trial) {
@@ -118,13 +118,16 @@ TEST(Lubrication, CrossBlockIsTheResponseToThePartnerAndTheTransposeOfItsMirror)
     pij.crossBlock(bij);
     pji.crossBlock(bji);
     const Vec3 U{n(g), n(g), n(g)}, W{n(g), n(g), n(g)};
-    Vec3 f, t;
+    Vec3 f, t, fp, tp;
     pij.apply(-U, Vec3{}, W, f, t);
+    pij.applyPartner(U, W, fp, tp);
     const double v[6] = {U.x, U.y, U.z, W.x, W.y, W.z}, ft[6] = {f.x, f.y, f.z, t.x, t.y, t.z};
+    const double partner[6] = {fp.x, fp.y, fp.z, tp.x, tp.y, tp.z};
     for (int q = 0; q < 6; ++q) {
       double s = 0;
       for (int u = 0; u < 6; ++u) s += bij[q][u] * v[u];
       EXPECT_NEAR(s, ft[q], 1e-12 * (1 + std::fabs(ft[q])));
+      EXPECT_NEAR(partner[q], ft[q], 1e-12 * (1 + std::fabs(ft[q])));
       for (int u = 0; u < 6; ++u)
         EXPECT_NEAR(bij[q][u], bji[u][q], 1e-12 * (1 + std::fabs(bij[q][u])));
     }
