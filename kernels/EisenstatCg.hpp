@@ -64,7 +64,21 @@ struct StepRows {
   int ncol;
 
   KOKKOS_INLINE_FUNCTION void operator()(const int n, double* sums) const {
-    for (int c = 0; c < ncol; ++c) {
+    switch (ncol) {  // a compile-time column count: unrolled loops, sums in registers
+      case 1:
+        return row<1>(n, sums);
+      case 2:
+        return row<2>(n, sums);
+      case 3:
+        return row<3>(n, sums);
+      default:
+        return row<kMaxColumns>(n, sums);
+    }
+  }
+
+  template <int NC>
+  KOKKOS_INLINE_FUNCTION void row(const int n, double* sums) const {
+    for (int c = 0; c < NC; ++c) {
       double r[6];
       for (int q = 0; q < 6; ++q) {
         r[q] = rh(6 * n + q, c);
