@@ -3,7 +3,8 @@
 //   build/perf/shearjam_throughput [--N 500,2000] [--warmup 1.0] [--measure 0.2]
 //       [--from RUN/checkpoint.h5,...] [--mu-r 0] [--method midpoint|euler]
 //       [--preconditioner auto|block_jacobi|sgs|dilu] [--sweep-order auto|colors|domains]
-//       [--pcg auto|eisenstat|plain] [--tile K] [--settle S] [--json FILE]
+//       [--pcg auto|eisenstat|plain] [--warm-start extrapolate|previous] [--tile K]
+//       [--settle S] [--json FILE]
 // --from times from a checkpoint of perf/reference.toml (strain >= 1: the steady state the issue
 // asks for) instead of a fresh packing warmed up by --warmup. --tile K times the checkpoint's
 // state tiled K × K × K (sim/Tiling.hpp: K³ N particles, contact springs reset), after --settle S
@@ -34,7 +35,8 @@ struct Options {
   std::vector<std::string> from;
   double warmup = 1.0, measure = 0.2, muR = 0, settle = 0;
   int tile = 1;
-  std::string method = "midpoint", preconditioner = "auto", sweepOrder = "auto", pcg = "auto", json;
+  std::string method = "midpoint", preconditioner = "auto", sweepOrder = "auto", pcg = "auto",
+              warmStart = "extrapolate", json;
 };
 
 std::vector<std::string> split(const std::string& list) {
@@ -69,6 +71,8 @@ Options parse(int argc, char** argv) {
       o.tile = std::stoi(value);
     } else if (key == "--settle") {
       o.settle = std::stod(value);
+    } else if (key == "--warm-start") {
+      o.warmStart = value;
     } else if (key == "--pcg") {
       o.pcg = value;
     } else if (key == "--json") {
@@ -126,6 +130,7 @@ Result fresh(int N, const Options& o) {
   p.solver.preconditioner = o.preconditioner;
   p.solver.sweep_order = o.sweepOrder;
   p.solver.pcg = o.pcg;
+  p.solver.warm_start = o.warmStart;
   Simulation sim(p, generatePacking(p.system));
   const auto t0 = std::chrono::steady_clock::now();
   while (sim.strain() < o.warmup) sim.step();
@@ -141,6 +146,7 @@ Result fromCheckpoint(const std::string& path, const Options& o) {
   p.solver.preconditioner = o.preconditioner;
   p.solver.sweep_order = o.sweepOrder;
   p.solver.pcg = o.pcg;
+  p.solver.warm_start = o.warmStart;
   p.integrator.method = o.method;
   const SimulationState state = tiled(c.sim, o.tile);
   p.system.N = state.particles();

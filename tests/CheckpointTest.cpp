@@ -48,6 +48,9 @@ void expectSameState(const SimulationState& a, const SimulationState& b) {
   EXPECT_EQ(a.flags, b.flags);
   EXPECT_EQ(a.W, b.W);
   EXPECT_EQ(a.parts, b.parts);
+  EXPECT_EQ(a.solveHistory, b.solveHistory);
+  EXPECT_EQ(a.solveTimes, b.solveTimes);
+  EXPECT_EQ(a.previousSolution, b.previousSolution);
 }
 
 /// Summary text without the wall-clock field.
@@ -93,6 +96,7 @@ TEST(Checkpoint, RestartContinuesBitIdentically) {
     for (double v : a.xi) springs += v != 0;
     EXPECT_GT(springs, 10) << control << ": the test must carry stretched springs";
     EXPECT_NE(c.sim.kn, a.kn) << control << ": k_n adapted in the second half";
+    EXPECT_EQ(c.sim.solveHistory, 2) << control << ": the warm-start history is carried";
   }
 }
 

@@ -65,6 +65,7 @@ TEST(Tiling, EveryCopyKeepsItsNeighborhoodAndItsVelocities) {
   for (int q = 0; q < 6 * N; ++q)
     s.W.push_back(q), s.parts.push_back(-q), s.parts.push_back(0.5 * q);
   for (int q = 0; q < 3 * N; ++q) s.displacement.push_back(q * q);
+  for (int q = 0; q < 12 * N; ++q) s.previousSolution.push_back(0.25 * q);
   NeighborList list;
   buildNeighborList(sys.box, sys.x, sys.radius, 0.5, 0.3, list);
   auto offsets = Kokkos::create_mirror_view_and_copy(HostSpace(), list.offsets);
@@ -103,17 +104,20 @@ TEST(Tiling, EveryCopyKeepsItsNeighborhoodAndItsVelocities) {
         EXPECT_EQ(t.neighbors[m2] % N, s.neighbors[m]);
         const Vec3 d = separation(t, j, t.neighbors[m2]) - separation(s, i, s.neighbors[m]);
         EXPECT_LT(norm(d), 1e-9) << "copy " << copy << " entry " << m;
-        const Spring want = springSeenFrom(s, i, m), got = springSeenFrom(t, j, m2);
-        EXPECT_EQ(got.flags, want.flags) << "copy " << copy << " entry " << m;
+        const Spring original = springSeenFrom(s, i, m), copied = springSeenFrom(t, j, m2);
+        EXPECT_EQ(copied.flags, original.flags) << "copy " << copy << " entry " << m;
         for (int q = 0; q < 3; ++q) {
-          EXPECT_EQ(got.xi[q], want.xi[q]) << "copy " << copy << " entry " << m;
-          EXPECT_EQ(got.psi[q], want.psi[q]) << "copy " << copy << " entry " << m;
+          EXPECT_EQ(copied.xi[q], original.xi[q]) << "copy " << copy << " entry " << m;
+          EXPECT_EQ(copied.psi[q], original.psi[q]) << "copy " << copy << " entry " << m;
         }
       }
       for (int q = 0; q < 6; ++q) {
         EXPECT_EQ(t.W[6 * j + q], s.W[6 * i + q]);
-        for (int c = 0; c < 2; ++c)
+        for (int c = 0; c < 2; ++c) {
           EXPECT_EQ(t.parts[c * 6 * M + 6 * j + q], s.parts[c * 6 * N + 6 * i + q]);
+          EXPECT_EQ(t.previousSolution[c * 6 * M + 6 * j + q],
+                    s.previousSolution[c * 6 * N + 6 * i + q]);
+        }
       }
       for (int d = 0; d < 3; ++d) EXPECT_EQ(t.displacement[d * M + j], s.displacement[d * N + i]);
     }

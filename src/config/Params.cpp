@@ -176,6 +176,9 @@ const std::vector<KeySpec>& keySpecs() {
       wordKey(&P::solver, &P::Solver::pcg, "solver", "pcg", {"auto", "eisenstat", "plain"},
               "sgs/dilu PCG form (auto, eisenstat: Eisenstat's trick, no operator pass per "
               "iteration; plain: textbook PCG)"),
+      wordKey(&P::solver, &P::Solver::warm_start, "solver", "warm_start",
+              {"extrapolate", "previous"},
+              "PCG initial guess: the line through the last two solutions, or the last one"),
 
       numberKey(&P::neighbor, &P::Neighbor::skin, "neighbor", "skin", {0, 10, true, false},
                 "Verlet skin [a]"),

@@ -95,6 +95,8 @@ struct Params {
     std::string sweep_order = "auto";
     /// Gauss–Seidel/DILU PCG form: "auto" (per backend), "eisenstat" (split) or "plain"
     std::string pcg = "auto";
+    /// PCG initial guess: "extrapolate" (the line through the last two solutions) or "previous"
+    std::string warm_start = "extrapolate";
   } solver;
 
   struct Neighbor {

@@ -83,6 +83,10 @@ void writeCheckpoint(const std::string& path, const Checkpoint& c) {
     h5::writeArray(sim, "velocity_nonaffine", s.W, dims1(s.W.size()));
     h5::writeArray(sim, "velocity_parts", s.parts, dims1(s.parts.size()));
     h5::writeArray(sim, "nonaffine_displacement", s.displacement, dims1(s.displacement.size()));
+    h5::writeScalar(sim, "solve_history", s.solveHistory);
+    h5::writeArray(sim, "solve_times",
+                   std::vector<double>(s.solveTimes.begin(), s.solveTimes.end()), {2});
+    h5::writeArray(sim, "previous_solution", s.previousSolution, dims1(s.previousSolution.size()));
 
     const RunState& r = c.run;
     h5::Handle run = h5::createGroup(file, "run");
@@ -146,6 +150,13 @@ Checkpoint readCheckpoint(const std::string& path) {
     s.W = h5::readArray<double>(sim, "velocity_nonaffine");
     s.parts = h5::readArray<double>(sim, "velocity_parts");
     s.displacement = h5::readArray<double>(sim, "nonaffine_displacement");
+    if (h5::exists(sim, "solve_history")) {  // absent before the extrapolated warm start
+      s.solveHistory = h5::readScalar<int>(sim, "solve_history");
+      const auto times = h5::readArray<double>(sim, "solve_times");
+      if (times.size() != 2) throw std::runtime_error("malformed solve_times");
+      s.solveTimes = {times[0], times[1]};
+      s.previousSolution = h5::readArray<double>(sim, "previous_solution");
+    }
 
     RunState& r = c.run;
     h5::Handle run = h5::openGroup(file, "run");

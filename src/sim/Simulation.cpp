@@ -171,7 +171,7 @@ void Simulation::refreshNeighbors() {
   needBuild_ = false;
 }
 
-StepInfo Simulation::solve() {
+StepInfo Simulation::solve(double at) {
   ProfilingRegion region("Simulation::solve");
   const auto& ph = params_.physics;
   {
@@ -199,13 +199,13 @@ StepInfo Simulation::solve() {
     // b = R_FE:E∞ + F_R + F_C
     op_.affineForcing(geom_, rate_, rhs_, 0);
     setPairForces(forces_, rhs_, 0, true);
-    info.cgIterations = solveVelocities(W_, info.cgResidual);
+    info.cgIterations = solveVelocities(W_, at, info.cgResidual);
   } else {
     // Column A: unit-rate forcing; column B: F_R + F_C at rest. σ_xy is linear in γ̇:
     // σ = γ̇ (σ_A + η0) + σ_B, so γ̇ = (σ − σ_B)/(σ_A + η0) holds the imposed stress exactly.
     op_.affineForcing(geom_, 1.0, rhs_, 0);
     setPairForces(forces_, rhs_, 1, false);
-    info.cgIterations = solveVelocities(parts_, info.cgResidual);
+    info.cgIterations = solveVelocities(parts_, at, info.cgResidual);
     PhaseScope timed(timing_, Phase::Stress);
     const StressParts a = computeStress(stressSum(parts_, 0, 1.0, false));
     const StressParts b = computeStress(stressSum(parts_, 1, 0.0, true));
@@ -229,8 +229,36 @@ StepInfo Simulation::solve() {
   return info;
 }
 
-int Simulation::solveVelocities(const View2<double>& x, double& residual) {
+void Simulation::warmStart(const View2<double>& x, double at) {
+  if (params_.solver.warm_start != "extrapolate" || solveHistory_ == 0 || at == lastSolveTime_)
+    return;  // nothing to extrapolate from, or the same time again
+  if (previousSolution_.extent(0) != x.extent(0) || previousSolution_.extent(1) != x.extent(1)) {
+    previousSolution_ = View2<double>("Simulation::previousSolution", x.extent(0), x.extent(1));
+    solveHistory_ = 1;
+  }
+  // At most one interval ahead: the step may grow between solves (dt/2 → dt/2, or dt_n/dt_n−1).
+  const double ratio =
+      solveHistory_ == 2
+          ? std::min(2.0, (at - lastSolveTime_) / (lastSolveTime_ - previousSolveTime_))
+          : 0.0;
+  const auto prev = previousSolution_;
+  const int ncol = static_cast<int>(x.extent(1));
+  Kokkos::parallel_for(
+      "Simulation::warmStart", RangePolicy(0, static_cast<int>(x.extent(0))),
+      KOKKOS_LAMBDA(const int k) {
+        for (int c = 0; c < ncol; ++c) {
+          const double last = x(k, c);
+          x(k, c) = last + ratio * (last - prev(k, c));
+          prev(k, c) = last;
+        }
+      });
+  previousSolveTime_ = lastSolveTime_;
+  solveHistory_ = 2;
+}
+
+int Simulation::solveVelocities(const View2<double>& x, double at, double& residual) {
   PhaseScope timed(timing_, Phase::Solve);
+  warmStart(x, at);
   const CgResult cg = precond_.solve(op_, rhs_, x, params_.solver.tolerance,
                                      static_cast<int>(params_.solver.max_iterations), cgWork_);
   if (!cg.converged)
@@ -239,6 +267,8 @@ int Simulation::solveVelocities(const View2<double>& x, double& residual) {
         "solver.max_iterations = {} (relative residual {:.3e})",
         strain_, steps_, params_.solver.tolerance, params_.solver.max_iterations, cg.residual));
   residual = cg.residual;
+  lastSolveTime_ = at;
+  solveHistory_ = std::max(solveHistory_, 1);
   if (timing_) ++timing_->solves, timing_->iterations += cg.iterations;
   return cg.iterations;
 }
@@ -277,7 +307,7 @@ double Simulation::shearStress(const Sym3& particleStress, double rate) const {
 
 StepInfo Simulation::evaluate() {
   refreshNeighbors();
-  return solve();
+  return solve(time_);
 }
 
 void Simulation::advance(const View2<double>& W, double dt, const ContactStates& from) {
@@ -308,7 +338,7 @@ StepInfo Simulation::step() {
   refreshNeighbors();
   const Box start = config_.box;
   Kokkos::deep_copy(x0_, config_.x);
-  StepInfo info = solve();
+  StepInfo info = solve(time_);
   double wMax = 0;
   const double dt = stepSize(W_, wMax);
   auto requireFinite = [&](double speed) {
@@ -325,7 +355,7 @@ StepInfo Simulation::step() {
     from = contactsStart_;
     advance(W_, 0.5 * dt, from);  // predictor to t + dt/2
     const int predictorIterations = info.cgIterations;
-    info = solve();  // corrector velocities (and the stress of the step)
+    info = solve(time_ + 0.5 * dt);  // corrector velocities (and the stress of the step)
     info.cgIterations += predictorIterations;
     config_.box = start;
     wMax = largestSpeed(W_);
@@ -427,6 +457,9 @@ SimulationState Simulation::state() const {
   s.W = toHostVector(W_);
   if (stressControl_) s.parts = toHostVector(parts_);
   s.displacement = toHostVector(displacement_);
+  s.solveHistory = solveHistory_;
+  s.solveTimes = {previousSolveTime_, lastSolveTime_};
+  if (solveHistory_ == 2) s.previousSolution = toHostVector(previousSolution_);
   return s;
 }
 
@@ -471,6 +504,14 @@ void Simulation::restore(const SimulationState& s) {
   fromHost(s.W, W_, "velocities");
   fromHost(s.displacement, displacement_, "non-affine displacement");
   if (stressControl_) fromHost(s.parts, parts_, "stress-control velocities");
+  const View2<double>& target = stressControl_ ? parts_ : W_;
+  solveHistory_ = s.solveHistory, previousSolveTime_ = s.solveTimes[0],
+  lastSolveTime_ = s.solveTimes[1];
+  if (solveHistory_ == 2) {
+    previousSolution_ =
+        View2<double>("Simulation::previousSolution", target.extent(0), target.extent(1));
+    fromHost(s.previousSolution, previousSolution_, "previous solution");
+  }
 }
 
 }  // namespace shearjam

@@ -107,9 +107,14 @@ class Simulation {
   void setStiffness(double kn);
   /// k_n "auto": called every step with its largest overlap.
   void adaptStiffness(double overlap);
-  StepInfo solve();
-  /// PCG on rhs_ into x (warm start from x); throws when it does not converge.
-  int solveVelocities(const View2<double>& x, double& residual);
+  /// Solves at time `at` (the predictor at time_, the corrector at time_ + dt/2).
+  StepInfo solve(double at);
+  /// PCG on rhs_ into x at time `at`, warm-started from x (extrapolated, see warmStart);
+  /// throws when it does not converge.
+  int solveVelocities(const View2<double>& x, double at, double& residual);
+  /// solver.warm_start = "extrapolate": x ← x + (x − x_prev)(at − t_last)/(t_last − t_prev),
+  /// the line through the last two solutions (x holds the last one).
+  void warmStart(const View2<double>& x, double at);
   StressSum stressSum(const View2<double>& W, int column, double rate, bool nonHydro) const;
   double stepSize(const View2<double>& W, double& wMax) const;
   /// Positions from x0_ and springs from `from`, advanced by W over dt.
@@ -138,8 +143,11 @@ class Simulation {
   ContactHistory contacts_;
   ContactStates contactsStart_;  ///< springs at the start of a midpoint step
   View2<double> W_, rhs_;
-  View2<double> displacement_;  ///< N × 3 non-affine displacement since the last clear
-  View2<double> parts_;         ///< stress control: velocities of columns A (unit rate) and B
+  View2<double> displacement_;      ///< N × 3 non-affine displacement since the last clear
+  View2<double> parts_;             ///< stress control: velocities of columns A (unit rate) and B
+  View2<double> previousSolution_;  ///< the solution of the solve before the last
+  double previousSolveTime_ = 0, lastSolveTime_ = 0;
+  int solveHistory_ = 0;  ///< solutions held: 0, 1 (the last, in the target) or 2
   Positions x0_;
   PhaseTimes* timing_ = nullptr;
 };

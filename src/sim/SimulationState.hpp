@@ -4,6 +4,7 @@
 /// stores so that a restart continues bit-identically (same thread count and backend).
 /// The neighbor list is kept as built (not rebuilt at the restart), because its rebuild times and
 /// entry order enter the sums; the PCG warm starts (W, and the stress-control columns) too.
+#include <array>
 #include <vector>
 
 #include "Box.hpp"
@@ -26,6 +27,11 @@ struct SimulationState {
   std::vector<double> W;                ///< 6N: non-affine velocities of the last solve
   std::vector<double> parts;            ///< stress control: 6N × 2 (column-major), else empty
   std::vector<double> displacement;     ///< N × 3 (column-major) non-affine displacement
+  /// Warm-start history: solutions held (0, 1 or 2), the times of the solve before the last and
+  /// of the last, and the solution before the last (W's or parts' shape); 0 when absent.
+  int solveHistory = 0;
+  std::array<double, 2> solveTimes{};
+  std::vector<double> previousSolution;
 
   int particles() const { return static_cast<int>(radius.size()); }
 };

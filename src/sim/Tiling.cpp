@@ -1,5 +1,6 @@
 #include "sim/Tiling.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -14,19 +15,31 @@ int wrapIndex(double v, int k) {
 Vec3 at(const std::vector<double>& x, int i) {
   return {x[3 * i], x[3 * i + 1], x[3 * i + 2]};
 }
+
+/// A column-major array of `rows` rows per particle (N particles, any column count), copied
+/// to every one of the `copies` copies (copy c of particle i is particle c N + i).
+std::vector<double> tileColumns(const std::vector<double>& v, int N, int rows, int copies) {
+  const size_t n = static_cast<size_t>(rows) * N, M = n * copies;
+  std::vector<double> out(v.size() * copies);
+  for (size_t col = 0; N > 0 && col < v.size() / n; ++col)
+    for (int c = 0; c < copies; ++c)
+      std::copy(v.begin() + col * n, v.begin() + (col + 1) * n, out.begin() + col * M + c * n);
+  return out;
+}
 }  // namespace
 
 SimulationState tiled(const SimulationState& s, int k) {
   if (k < 1) throw std::invalid_argument("tiled: k must be at least 1");
   if (k == 1) return s;  // as it is
   const int N = s.particles(), copies = k * k * k;
-  const size_t M = static_cast<size_t>(N) * copies, n6 = 6 * static_cast<size_t>(N);
+  const size_t M = static_cast<size_t>(N) * copies;
   SimulationState t = s;
   t.box.Lx = k * s.box.Lx, t.box.Ly = k * s.box.Ly, t.box.Lz = k * s.box.Lz;
   t.box.offset = std::fmod(k * s.box.offset, t.box.Lx);
-  t.x.resize(3 * M), t.radius.resize(M), t.W.resize(6 * M);
-  t.parts.resize(s.parts.size() * copies), t.displacement.resize(s.displacement.size() * copies);
-  const int partColumns = N > 0 ? static_cast<int>(s.parts.size() / n6) : 0;
+  t.x.resize(3 * M), t.radius.resize(M);
+  t.W = tileColumns(s.W, N, 6, copies), t.parts = tileColumns(s.parts, N, 6, copies);
+  t.previousSolution = tileColumns(s.previousSolution, N, 6, copies);
+  t.displacement = tileColumns(s.displacement, N, 1, copies);
   const auto copyOf = [&](int a, int b, int c) { return N * (a + k * (b + k * c)); };
   for (int c = 0; c < k; ++c)
     for (int b = 0; b < k; ++b)
@@ -37,12 +50,6 @@ SimulationState tiled(const SimulationState& s, int k) {
               at(s.x, i) + Vec3{a * s.box.Lx + b * s.box.offset, b * s.box.Ly, c * s.box.Lz});
           t.x[3 * j] = r.x, t.x[3 * j + 1] = r.y, t.x[3 * j + 2] = r.z;
           t.radius[j] = s.radius[i];
-          for (int q = 0; q < 6; ++q) t.W[6 * j + q] = s.W[6 * i + q];
-          for (int col = 0; col < partColumns; ++col)
-            for (int q = 0; q < 6; ++q)
-              t.parts[col * 6 * M + 6 * j + q] = s.parts[col * n6 + 6 * i + q];
-          for (size_t d = 0; d < s.displacement.size() / N; ++d)
-            t.displacement[d * M + j] = s.displacement[d * N + i];
         }
   if (s.needBuild) return t;
   // The list: row i' (copy of i) holds, in row i's order, the copy j' of each partner j that
