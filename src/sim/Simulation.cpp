@@ -229,19 +229,10 @@ StepInfo Simulation::solve(double at) {
   return info;
 }
 
-void Simulation::warmStart(const View2<double>& x, double at) {
-  if (params_.solver.warm_start != "extrapolate" || solveHistory_ == 0 || at == lastSolveTime_)
-    return;  // nothing to extrapolate from, or the same time again
-  if (previousSolution_.extent(0) != x.extent(0) || previousSolution_.extent(1) != x.extent(1)) {
-    previousSolution_ = View2<double>("Simulation::previousSolution", x.extent(0), x.extent(1));
-    solveHistory_ = 1;
-  }
-  // At most one interval ahead: the step may grow between solves (dt/2 → dt/2, or dt_n/dt_n−1).
-  const double ratio =
-      solveHistory_ == 2
-          ? std::min(2.0, (at - lastSolveTime_) / (lastSolveTime_ - previousSolveTime_))
-          : 0.0;
-  const auto prev = previousSolution_;
+namespace {
+/// x ← x + ratio (x − prev), prev ← the old x. (A free function: nvcc takes no device lambda in
+/// a private member.)
+void extrapolate(const View2<double>& x, const View2<double>& prev, double ratio) {
   const int ncol = static_cast<int>(x.extent(1));
   Kokkos::parallel_for(
       "Simulation::warmStart", RangePolicy(0, static_cast<int>(x.extent(0))),
@@ -252,6 +243,22 @@ void Simulation::warmStart(const View2<double>& x, double at) {
           prev(k, c) = last;
         }
       });
+}
+}  // namespace
+
+void Simulation::warmStart(const View2<double>& x, double at) {
+  if (params_.solver.warm_start != "extrapolate" || solveHistory_ == 0 || at == lastSolveTime_)
+    return;  // nothing to extrapolate from, or the same time again
+  if (previousSolution_.extent(0) != x.extent(0) || previousSolution_.extent(1) != x.extent(1)) {
+    previousSolution_ = View2<double>("Simulation::previousSolution", x.extent(0), x.extent(1));
+    solveHistory_ = 1;
+  }
+  // Clamped at 2: a step that grows sharply between solves would otherwise extrapolate far.
+  const double ratio =
+      solveHistory_ == 2
+          ? std::min(2.0, (at - lastSolveTime_) / (lastSolveTime_ - previousSolveTime_))
+          : 0.0;
+  extrapolate(x, previousSolution_, ratio);
   previousSolveTime_ = lastSolveTime_;
   solveHistory_ = 2;
 }
