@@ -139,9 +139,8 @@ inline CgResult eisenstatConjugateGradient(const ResistanceOperator& A,
     Kokkos::parallel_for("Eisenstat::permute", RangePolicy(0, N),
                          detail::PermuteRows{items, x, work.r, gather, ncol});
   };
-  permute(true);
-  const auto trueResidual = [&]() {  // work.v = b − A x by position; rnorm = its norms
-    permute(false);
+  const auto trueResidual = [&](bool scatter) {  // work.v = b − A x by position; rnorm
+    if (scatter) permute(false);                 // x from its iterate in work.r
     A.apply(x, work.Ap);
     reduceColumns("Eisenstat::residual", N,
                   detail::ResidualByPosition{items, b, work.Ap, work.v, ncol}, sums);
@@ -154,7 +153,8 @@ inline CgResult eisenstatConjugateGradient(const ResistanceOperator& A,
         sums);
   };
 
-  trueResidual();
+  trueResidual(false);
+  permute(true);
   S.forEachClass(true, "Eisenstat::setup", S.sweepRow(work.v, work.rh, true));  // r̂ = X r
   stepRows(false, ColumnScalars{});
   for (int c = 0; c < ncol; ++c)
@@ -181,7 +181,7 @@ inline CgResult eisenstatConjugateGradient(const ResistanceOperator& A,
   for (int it = 0;; ++it) {
     bool any = estimate();
     if (!any && !exact) {  // the estimate has converged: check the true residual
-      trueResidual();
+      trueResidual(true);
       exact = true;
       for (int c = 0; c < ncol; ++c) scale[c] = rz[c] > 0 ? rnorm[c] / math::sqrt(rz[c]) : 0;
       any = estimate();
