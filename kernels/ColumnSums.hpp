@@ -9,6 +9,22 @@ namespace shearjam {
 /// The most right-hand sides one PCG solve takes (stress control uses two).
 constexpr int kMaxColumns = 4;
 
+/// Calls row.row<NC>(args...) with NC = ncol as a compile-time constant (kMaxColumns above 3):
+/// the kernels' per-column accumulators then stay in registers.
+template <class Row, class... Args>
+KOKKOS_INLINE_FUNCTION void withColumnCount(const Row& row, int ncol, Args... args) {
+  switch (ncol) {
+    case 1:
+      return row.template row<1>(args...);
+    case 2:
+      return row.template row<2>(args...);
+    case 3:
+      return row.template row<3>(args...);
+    default:
+      return row.template row<kMaxColumns>(args...);
+  }
+}
+
 /// Per-column scalars (α, β) passed by value into kernels: no host-to-device copy.
 struct ColumnScalars {
   double v[kMaxColumns] = {};

@@ -64,16 +64,7 @@ struct StepRows {
   int ncol;
 
   KOKKOS_INLINE_FUNCTION void operator()(const int n, double* sums) const {
-    switch (ncol) {  // a compile-time column count: unrolled loops, sums in registers
-      case 1:
-        return row<1>(n, sums);
-      case 2:
-        return row<2>(n, sums);
-      case 3:
-        return row<3>(n, sums);
-      default:
-        return row<kMaxColumns>(n, sums);
-    }
+    withColumnCount(*this, ncol, n, sums);
   }
 
   template <int NC>

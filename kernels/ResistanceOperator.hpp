@@ -50,16 +50,7 @@ struct ResistanceOperator {
     int ncol;
 
     KOKKOS_INLINE_FUNCTION void operator()(const int i, double* sums) const {
-      switch (ncol) {  // a compile-time column count keeps the accumulators in registers
-        case 1:
-          return row<1>(i, sums);
-        case 2:
-          return row<2>(i, sums);
-        case 3:
-          return row<3>(i, sums);
-        default:
-          return row<kMaxColumns>(i, sums);
-      }
+      withColumnCount(*this, ncol, i, sums);
     }
 
     template <int NC>

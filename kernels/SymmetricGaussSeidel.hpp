@@ -263,18 +263,7 @@ struct SymmetricGaussSeidel {
     View2<double> z;
     ColumnScalars gamma, beta;
 
-    KOKKOS_INLINE_FUNCTION void operator()(const int n) const {
-      switch (ncol) {  // a compile-time column count keeps the accumulators in registers
-        case 1:
-          return row<1>(n);
-        case 2:
-          return row<2>(n);
-        case 3:
-          return row<3>(n);
-        default:
-          return row<kMaxColumns>(n);
-      }
-    }
+    KOKKOS_INLINE_FUNCTION void operator()(const int n) const { withColumnCount(*this, ncol, n); }
 
     template <int NC>
     KOKKOS_INLINE_FUNCTION void row(const int n) const {
