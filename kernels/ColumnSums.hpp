@@ -57,15 +57,20 @@ void reduceColumns(const char* label, int n, const Row& row, const HostSums& sum
   Kokkos::parallel_reduce(label, RangePolicy(0, n), f, sums);
 }
 
+/// row(k, sums): adds v(k, c)² to sums[c] for every column c < ncol.
+struct SquaredNorms {
+  View2<double> v;
+  int ncol;
+
+  KOKKOS_INLINE_FUNCTION void operator()(const int k, double* sums) const {
+    for (int c = 0; c < ncol; ++c) sums[c] += v(k, c) * v(k, c);
+  }
+};
+
 /// sums(c) = |v(:, c)|² for every column c < sums.extent(0).
 inline void squaredNorms(const char* label, const View2<double>& v, const HostSums& sums) {
-  const int ncol = static_cast<int>(sums.extent(0));
-  reduceColumns(
-      label, static_cast<int>(v.extent(0)),
-      KOKKOS_LAMBDA(const int k, double* s) {
-        for (int c = 0; c < ncol; ++c) s[c] += v(k, c) * v(k, c);
-      },
-      sums);
+  reduceColumns(label, static_cast<int>(v.extent(0)),
+                SquaredNorms{v, static_cast<int>(sums.extent(0))}, sums);
 }
 
 }  // namespace shearjam

@@ -17,6 +17,22 @@ struct CgResult {
   bool converged = false;
 };
 
+/// Column c of a multi-vector, as a one-column multi-vector (LayoutLeft: contiguous).
+inline View2<double> columnOf(const View2<double>& a, int c) {
+  return Kokkos::subview(a, Kokkos::ALL(), std::make_pair(c, c + 1));
+}
+
+/// The work vectors of one split (Eisenstat) solve: Views of a CgWorkspace, or of one of its
+/// columns.
+struct CgVectors {
+  View2<double> r, z, p, Ap, t, v, rh;
+
+  CgVectors column(int c) const {
+    return {columnOf(r, c), columnOf(z, c),  columnOf(p, c), columnOf(Ap, c),
+            columnOf(t, c), columnOf(v, c), columnOf(rh, c)};
+  }
+};
+
 /// Work vectors, kept between solves so a time step allocates nothing.
 struct CgWorkspace {
   View2<double> r, z, p, Ap;
@@ -35,6 +51,7 @@ struct CgWorkspace {
       rh = View2<double>("CG::rh", n, ncol);
     }
   }
+  CgVectors vectors() const { return {r, z, p, Ap, t, v, rh}; }
 };
 
 /// Solves A x = b for every column of b; x holds the initial guess on entry (warm start).

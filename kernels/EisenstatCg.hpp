@@ -11,6 +11,9 @@
 /// tolerance; then one apply of A gives the true residual, and the loop goes on if it misses.
 /// Every vector but b is kept in sweep order; the sums run in that order, which comes from
 /// the neighbor list alone (a restart reproduces it).
+/// The iterations are written once (eisenstatIterations) over a loop executor: launched
+/// kernels over every column at once, or, on host threads, one right-hand side per thread
+/// swept in the calling thread (eisenstatByColumns: no barrier inside a solve).
 #include "ConjugateGradient.hpp"
 #include "SymmetricGaussSeidel.hpp"
 
@@ -102,55 +105,109 @@ struct CurvatureRows {
   }
 };
 
-}  // namespace detail
+/// out_n = from_n for every row (a copy), or 0 with no `from`.
+struct CopyRows {
+  View2<double> from, out;
+  int ncol;
 
-/// Solves A x = b for every column (x: the initial guess on entry) with M from S, which must
-/// have been updated from A with S.split set. Same result contract as conjugateGradient;
-/// `residual` is the true |b − A x|/|b| at the end.
-inline CgResult eisenstatConjugateGradient(const ResistanceOperator& A,
-                                           const SymmetricGaussSeidel& S, const View2<double>& b,
-                                           const View2<double>& x, double tolerance,
-                                           int maxIterations, CgWorkspace& work) {
+  KOKKOS_INLINE_FUNCTION void operator()(const int k) const {
+    for (int c = 0; c < ncol; ++c) out(k, c) = from.data() ? from(k, c) : 0.0;
+  }
+};
+
+/// row(i, nullptr): the rows of a functor that can also add sums, without them.
+template <class Row>
+struct WithoutSums {
+  Row row;
+  KOKKOS_INLINE_FUNCTION void operator()(const int i) const { row(i, nullptr); }
+};
+
+/// Kernels launched on ExecSpace, every row in parallel (sweeps class by class).
+struct LaunchedLoops {
+  HostSums sums;  ///< at least the largest `count` of sum()
+
+  template <class F>
+  void forEach(const char* label, int n, const F& f) const {
+    Kokkos::parallel_for(label, RangePolicy(0, n), f);
+  }
+  template <class Row>
+  void sum(const char* label, int n, const Row& row, double* out, int count) const {
+    const HostSums s(Kokkos::subview(sums, std::make_pair(0, count)));
+    reduceColumns(label, n, row, s);
+    for (int k = 0; k < count; ++k) out[k] = s(k);
+  }
+  template <class F>
+  void sweep(const SymmetricGaussSeidel& S, bool ascending, const char* label, const F& f) const {
+    S.forEachClass(ascending, label, f);
+  }
+};
+
+/// The same loops run in order in the calling thread (host memory only): one solve per
+/// thread. Ascending positions visit the classes in order, so a sweep is the same sweep.
+struct InlineLoops {
+  template <class F>
+  void forEach(const char*, int n, const F& f) const {
+    for (int i = 0; i < n; ++i) f(i);
+  }
+  template <class Row>
+  void sum(const char*, int n, const Row& row, double* out, int count) const {
+    for (int k = 0; k < count; ++k) out[k] = 0;
+    for (int i = 0; i < n; ++i) row(i, out);
+  }
+  template <class F>
+  void sweep(const SymmetricGaussSeidel& S, bool ascending, const char*, const F& f) const {
+    const int N = static_cast<int>(S.order.items.extent(0));
+    if (ascending)
+      for (int n = 0; n < N; ++n) f(n);
+    else
+      for (int n = N - 1; n >= 0; --n) f(n);
+  }
+};
+
+/// The iterations of eisenstatConjugateGradient (see there) over the loops of `loops`.
+template <class Loops>
+CgResult eisenstatIterations(const Loops& loops, const ResistanceOperator& A,
+                             const SymmetricGaussSeidel& S, const View2<double>& b,
+                             const View2<double>& x, double tolerance, int maxIterations,
+                             const CgVectors& work) {
   const int n = static_cast<int>(b.extent(0)), ncol = static_cast<int>(b.extent(1)), N = n / 6;
-  if (ncol > kMaxColumns)
-    Kokkos::abort("eisenstatConjugateGradient: more columns than kMaxColumns");
-  if (!S.split) Kokkos::abort("eisenstatConjugateGradient: the preconditioner was not split");
-  work.resize(n, ncol, true);
-  const auto sums = HostSums(Kokkos::subview(work.sums, std::make_pair(0, ncol)));
   const auto items = S.order.items;
-
+  double sums[kMaxColumns];
   double bnorm[kMaxColumns], rnorm[kMaxColumns], rz[kMaxColumns], scale[kMaxColumns];
-  squaredNorms("Eisenstat::bnorm", b, sums);
-  for (int c = 0; c < ncol; ++c) {
-    bnorm[c] = math::sqrt(sums(c));
-    if (bnorm[c] == 0) Kokkos::deep_copy(Kokkos::subview(x, Kokkos::ALL(), c), 0.0);  // x = 0
+  loops.sum("Eisenstat::bnorm", n, SquaredNorms{b, ncol}, sums, ncol);
+  bool zero = false;
+  for (int c = 0; c < ncol; ++c) bnorm[c] = math::sqrt(sums[c]), zero = zero || bnorm[c] == 0;
+  if (zero) {  // x = 0 in the columns with b = 0
+    for (int c = 0; c < ncol; ++c)
+      if (bnorm[c] == 0)
+        loops.forEach("Eisenstat::zero", n,
+                      CopyRows{View2<double>(), columnOf(x, c), 1});
   }
   // x by position (work.r) during the iterations: the updates then stream through memory.
   const auto permute = [&](bool gather) {
-    Kokkos::parallel_for("Eisenstat::permute", RangePolicy(0, N),
-                         detail::PermuteRows{items, x, work.r, gather, ncol});
+    loops.forEach("Eisenstat::permute", N, PermuteRows{items, x, work.r, gather, ncol});
   };
   const auto trueResidual = [&](bool scatter) {  // work.v = b − A x by position; rnorm
     if (scatter) permute(false);                 // x from its iterate in work.r
-    A.apply(x, work.Ap);
-    reduceColumns("Eisenstat::residual", N,
-                  detail::ResidualByPosition{items, b, work.Ap, work.v, ncol}, sums);
-    for (int c = 0; c < ncol; ++c) rnorm[c] = math::sqrt(sums(c));
+    loops.forEach("ResistanceOperator::apply", N, WithoutSums<ResistanceOperator::Rows>{
+                                                      A.rows(x, work.Ap)});
+    loops.sum("Eisenstat::residual", N, ResidualByPosition{items, b, work.Ap, work.v, ncol},
+              sums, ncol);
+    for (int c = 0; c < ncol; ++c) rnorm[c] = math::sqrt(sums[c]);
   };
   const auto stepRows = [&](bool step, const ColumnScalars& alpha) {
-    reduceColumns(
-        "Eisenstat::step", N,
-        detail::StepRows{S.pivot, work.r, work.t, work.v, work.rh, work.z, alpha, step, ncol},
-        sums);
+    loops.sum("Eisenstat::step", N,
+              StepRows{S.pivot, work.r, work.t, work.v, work.rh, work.z, alpha, step, ncol}, sums,
+              ncol);
   };
 
   trueResidual(false);
   permute(true);
-  S.forEachClass(true, "Eisenstat::setup", S.sweepRow(work.v, work.rh, true));  // r̂ = X r
+  loops.sweep(S, true, "Eisenstat::setup", S.sweepRow(work.v, work.rh, true));  // r̂ = X r
   stepRows(false, ColumnScalars{});
   for (int c = 0; c < ncol; ++c)
-    rz[c] = sums(c), scale[c] = rz[c] > 0 ? rnorm[c] / math::sqrt(rz[c]) : 0;
-  Kokkos::deep_copy(work.p, work.z);
+    rz[c] = sums[c], scale[c] = rz[c] > 0 ? rnorm[c] / math::sqrt(rz[c]) : 0;
+  loops.forEach("Eisenstat::direction", n, CopyRows{work.z, work.p, ncol});
   ColumnScalars gamma, beta;  // p ← γ z + β p, fused into the backward sweep
   for (int c = 0; c < ncol; ++c) beta.v[c] = 1;
 
@@ -189,24 +246,76 @@ inline CgResult eisenstatConjugateGradient(const ResistanceOperator& A,
 
     SymmetricGaussSeidel::SweepRow back = S.sweepRow(work.p, work.t, false);  // t = (D̃+Lᵀ)⁻¹ p
     back.z = work.z, back.gamma = gamma, back.beta = beta;
-    S.forEachClass(false, "Eisenstat::backward", back);
+    loops.sweep(S, false, "Eisenstat::backward", back);
     SymmetricGaussSeidel::SweepRow forward =
         S.sweepRow(work.p, work.v, true);  // v = (D̃+L)⁻¹ (p + (D − 2D̃) t)
     forward.shift = S.shift, forward.t = work.t;
-    S.forEachClass(true, "Eisenstat::forward", forward);
-    reduceColumns("Eisenstat::curvature", N, detail::CurvatureRows{work.p, work.t, work.v, ncol},
-                  sums);
+    loops.sweep(S, true, "Eisenstat::forward", forward);
+    loops.sum("Eisenstat::curvature", N, CurvatureRows{work.p, work.t, work.v, ncol}, sums, ncol);
     ColumnScalars alpha;
-    for (int c = 0; c < ncol; ++c) alpha.v[c] = active[c] && sums(c) > 0 ? rz[c] / sums(c) : 0;
+    for (int c = 0; c < ncol; ++c) alpha.v[c] = active[c] && sums[c] > 0 ? rz[c] / sums[c] : 0;
     stepRows(true, alpha);
     for (int c = 0; c < ncol; ++c) {
       const bool moved = alpha.v[c] != 0;  // a column that did not step keeps its direction
       gamma.v[c] = moved ? 1 : 0;
-      beta.v[c] = moved ? sums(c) / rz[c] : 1;
-      if (moved) rz[c] = sums(c);
+      beta.v[c] = moved ? sums[c] / rz[c] : 1;
+      if (moved) rz[c] = sums[c];
     }
     exact = false;
   }
+}
+
+inline void checkSplitSolve(const SymmetricGaussSeidel& S, int ncol) {
+  if (ncol > kMaxColumns)
+    Kokkos::abort("eisenstatConjugateGradient: more columns than kMaxColumns");
+  if (!S.split) Kokkos::abort("eisenstatConjugateGradient: the preconditioner was not split");
+}
+
+}  // namespace detail
+
+/// Solves A x = b for every column (x: the initial guess on entry) with M from S, which must
+/// have been updated from A with S.split set. Same result contract as conjugateGradient;
+/// `residual` is the true |b − A x|/|b| at the end.
+inline CgResult eisenstatConjugateGradient(const ResistanceOperator& A,
+                                           const SymmetricGaussSeidel& S, const View2<double>& b,
+                                           const View2<double>& x, double tolerance,
+                                           int maxIterations, CgWorkspace& work) {
+  const int ncol = static_cast<int>(b.extent(1));
+  detail::checkSplitSolve(S, ncol);
+  work.resize(static_cast<int>(b.extent(0)), ncol, true);
+  return detail::eisenstatIterations(detail::LaunchedLoops{work.sums}, A, S, b, x, tolerance,
+                                     maxIterations, work.vectors());
+}
+
+/// The same solve with each column on its own host thread, swept sequentially in that thread
+/// (no barrier inside a solve; S's order is best one domain). Host memory spaces only.
+/// Iterations and residual are the largest over the columns; converged if every one is.
+inline CgResult eisenstatByColumns(const ResistanceOperator& A, const SymmetricGaussSeidel& S,
+                                   const View2<double>& b, const View2<double>& x,
+                                   double tolerance, int maxIterations, CgWorkspace& work) {
+  const int ncol = static_cast<int>(b.extent(1));
+  detail::checkSplitSolve(S, ncol);
+  work.resize(static_cast<int>(b.extent(0)), ncol, true);
+  const CgVectors all = work.vectors();
+  CgVectors vectors[kMaxColumns];
+  View2<double> bc[kMaxColumns], xc[kMaxColumns];
+  for (int c = 0; c < ncol; ++c) vectors[c] = all.column(c), bc[c] = columnOf(b, c), xc[c] = columnOf(x, c);
+  CgResult results[kMaxColumns];
+  using Host = Kokkos::DefaultHostExecutionSpace;
+  Kokkos::parallel_for(
+      "Eisenstat::columns", Kokkos::RangePolicy<Host>(0, ncol, Kokkos::ChunkSize(1)),
+      [&](const int c) {
+        results[c] = detail::eisenstatIterations(detail::InlineLoops{}, A, S, bc[c], xc[c],
+                                                 tolerance, maxIterations, vectors[c]);
+      });
+  CgResult out;
+  out.converged = true;
+  for (int c = 0; c < ncol; ++c) {
+    out.iterations = std::max(out.iterations, results[c].iterations);
+    out.residual = std::max(out.residual, results[c].residual);
+    out.converged = out.converged && results[c].converged;
+  }
+  return out;
 }
 
 }  // namespace shearjam

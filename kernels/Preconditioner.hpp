@@ -35,9 +35,21 @@ class Preconditioner {
   void setSplit(bool on) { sgs_.split = on; }
   bool split() const { return kind_ != PreconditionerKind::BlockJacobi && sgs_.split; }
 
+  /// Split solves of several right-hand sides: one per host thread, each swept sequentially
+  /// over one domain (eisenstatByColumns), instead of all columns in every launched kernel.
+  /// Host memory spaces only (elsewhere ignored); update() next.
+  void setByColumns(bool on) {
+    byColumns_ = on && kHostMemory;
+    if (byColumns_) sgs_.domains = 1;
+  }
+  bool byColumns() const { return byColumns_ && split(); }
+
   /// A x = b by PCG with this preconditioner, updated from A (x: the initial guess).
   CgResult solve(const ResistanceOperator& A, const View2<double>& b, const View2<double>& x,
                  double tolerance, int maxIterations, CgWorkspace& work) const {
+    if constexpr (kHostMemory)
+      if (byColumns() && b.extent(1) > 1)
+        return eisenstatByColumns(A, sgs_, b, x, tolerance, maxIterations, work);
     if (split()) return eisenstatConjugateGradient(A, sgs_, b, x, tolerance, maxIterations, work);
     return conjugateGradient(A, *this, b, x, tolerance, maxIterations, work);
   }
@@ -71,7 +83,10 @@ class Preconditioner {
   }
 
  private:
+  static constexpr bool kHostMemory =
+      Kokkos::SpaceAccessibility<Kokkos::HostSpace, MemSpace>::accessible;
   PreconditionerKind kind_;
+  bool byColumns_ = false;
   BlockJacobi jacobi_;
   SymmetricGaussSeidel sgs_;
 };

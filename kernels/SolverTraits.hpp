@@ -21,6 +21,14 @@ struct SolverTraits {
                ? Space().concurrency()
                : 0;
   }
+  /// Split solves with several right-hand sides, on host threads below kByColumnsBelow
+  /// particles: one column per thread, each swept sequentially (Preconditioner::setByColumns).
+  /// Small systems have too few rows per thread for domains (their interface is most of the
+  /// particles); large ones stream the matrix once per column per thread.
+  static constexpr int kByColumnsBelow = 8000;
+  static bool byColumns(int particles, int columns) {
+    return sweepDomains() > 1 && columns > 1 && particles < kByColumnsBelow;
+  }
 };
 
 }  // namespace shearjam

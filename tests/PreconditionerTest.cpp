@@ -243,7 +243,7 @@ TEST(Preconditioner, DiluNeedsFewerIterationsThanBlockJacobi) {
 // residual (checked independently of the solver) in the iterations of textbook PCG (the same
 // iterates in exact arithmetic; the stop tests differ, by a few iterations at most), in every
 // sweep order, leave a zero right-hand side's column at zero, and stop at once when warm-started
-// from a converged solution.
+// from a converged solution. By columns (one thread each) it must do the same.
 TEST(Preconditioner, EisenstatSplitMatchesPlainPcg) {
   Fixture f(200, 0.33);
   const View2<double> b = randomColumns(f.n, 3, 29);
@@ -251,17 +251,21 @@ TEST(Preconditioner, EisenstatSplitMatchesPlainPcg) {
   struct Case {
     PreconditionerKind kind;
     int domains;
+    bool byColumns;
   };
-  const Case cases[4] = {{PreconditionerKind::SymmetricGaussSeidel, 0},
-                         {PreconditionerKind::Dilu, 0},
-                         {PreconditionerKind::Dilu, 1},
-                         {PreconditionerKind::Dilu, 3}};
+  const Case cases[5] = {{PreconditionerKind::SymmetricGaussSeidel, 0, false},
+                         {PreconditionerKind::Dilu, 0, false},
+                         {PreconditionerKind::Dilu, 1, false},
+                         {PreconditionerKind::Dilu, 3, false},
+                         {PreconditionerKind::Dilu, 1, true}};
   const double tolerance = 1e-10;
   for (const Case& cs : cases) {
-    const std::string label =
-        std::string(Preconditioner::name(cs.kind)) + " domains " + std::to_string(cs.domains);
+    const std::string label = std::string(Preconditioner::name(cs.kind)) + " domains " +
+                              std::to_string(cs.domains) + (cs.byColumns ? " by columns" : "");
     Preconditioner M(cs.kind);
     M.setDomains(cs.domains);
+    M.setByColumns(cs.byColumns);
+    ASSERT_EQ(M.byColumns(), cs.byColumns);
     M.setSplit(true);
     ASSERT_TRUE(M.split());
     ASSERT_EQ(M.update(f.op), 0);
@@ -295,5 +299,38 @@ TEST(Preconditioner, EisenstatSplitMatchesPlainPcg) {
     EXPECT_GT(rel, tolerance) << label;
     std::printf("%s: plain PCG %d iterations, Eisenstat %d\n", label.c_str(), plain.iterations,
                 split.iterations);
+  }
+}
+
+// One right-hand side per thread runs the iterations of the launched solve, column by column:
+// the same iterations and, up to the order of the parallel sums, the same x.
+TEST(Preconditioner, EisenstatByColumnsEqualsLaunchedSolve) {
+  Fixture f(300, 0.33);
+  const View2<double> b = randomColumns(f.n, 2, 31);
+  Preconditioner launched(PreconditionerKind::Dilu), byColumns(PreconditionerKind::Dilu);
+  launched.setDomains(1);
+  byColumns.setByColumns(true);
+  ASSERT_EQ(launched.update(f.op), 0);
+  ASSERT_EQ(byColumns.update(f.op), 0);
+  ASSERT_EQ(byColumns.domains(), 1);
+  const double tolerance = 1e-10;
+  CgWorkspace wl, wc;
+  const View2<double> x("x", f.n, 2);
+  const CgResult both = byColumns.solve(f.op, b, x, tolerance, 2000, wc);
+  ASSERT_TRUE(both.converged);
+  auto hx = Kokkos::create_mirror_view_and_copy(HostSpace(), x);
+  for (int c = 0; c < 2; ++c) {  // each column alone, launched
+    const View2<double> bc = columnOf(b, c), xl("xl", f.n, 1);
+    const CgResult one = launched.solve(f.op, bc, xl, tolerance, 2000, wl);
+    ASSERT_TRUE(one.converged);
+    EXPECT_GE(both.iterations, one.iterations);
+    EXPECT_LT(test::relativeResidual(f.op, x, b, c), tolerance) << "column " << c;
+    auto hl = Kokkos::create_mirror_view_and_copy(HostSpace(), xl);
+    double diff = 0, norm = 0;
+    for (int k = 0; k < f.n; ++k)
+      diff = std::max(diff, std::abs(hx(k, c) - hl(k, 0))), norm = std::max(norm, std::abs(hl(k, 0)));
+    EXPECT_LT(diff, 1e-12 * norm) << "column " << c;
+    std::printf("column %d: %d iterations alone, max |x - x_launched| / max |x| = %.2e\n", c,
+                one.iterations, diff / norm);
   }
 }

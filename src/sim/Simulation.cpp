@@ -131,10 +131,14 @@ Simulation::Simulation(const Params& p, Configuration c)
   op_.sixPiEta = 1.0;
   if (params_.solver.sweep_order == "colors") precond_.setDomains(0);
   if (params_.solver.sweep_order == "domains") precond_.setDomains(ExecSpace().concurrency());
+  const int columns = stressControl_ ? 2 : 1;
+  if (params_.solver.sweep_order == "columns" ||
+      (params_.solver.sweep_order == "auto" && SolverTraits<ExecSpace>::byColumns(N, columns)))
+    precond_.setByColumns(true);
   if (params_.solver.pcg != "auto") precond_.setSplit(params_.solver.pcg == "eisenstat");
   forces_ = PartForces("Simulation::forces", N);
   W_ = View2<double>("Simulation::W", 6 * N, 1);
-  rhs_ = View2<double>("Simulation::rhs", 6 * N, stressControl_ ? 2 : 1);
+  rhs_ = View2<double>("Simulation::rhs", 6 * N, columns);
   if (stressControl_) parts_ = View2<double>("Simulation::parts", 6 * N, 2);
   x0_ = Positions("Simulation::x0", N);
   displacement_ = View2<double>("Simulation::displacement", N, 3);
