@@ -54,8 +54,11 @@ class Preconditioner {
     return conjugateGradient(A, *this, b, x, tolerance, maxIterations, work);
   }
 
-  int update(const ResistanceOperator& op) {
-    return kind_ == PreconditionerKind::BlockJacobi ? jacobi_.update(op) : sgs_.update(op);
+  /// refactor false: Gauss–Seidel/DILU keep the last factorization's pivots D̃ (see
+  /// SymmetricGaussSeidel::update); block Jacobi always refactors.
+  int update(const ResistanceOperator& op, bool refactor = true) {
+    return kind_ == PreconditionerKind::BlockJacobi ? jacobi_.update(op)
+                                                    : sgs_.update(op, refactor);
   }
   void apply(const View2<double>& r, const View2<double>& z) const {
     if (kind_ == PreconditionerKind::BlockJacobi)

@@ -41,9 +41,29 @@ struct SymmetricGaussSeidel {
   int fallbacks = 0;                    ///< DILU pivots of the last update replaced by D_i
 
   /// Factorizes; returns the number of diagonal blocks D_i that are not positive definite.
-  int update(const ResistanceOperator& a) {
-    op = a;
+  /// With refactor false (and a factorization of this order to keep), L and D come from `a`
+  /// but D̃ is kept from the last factorization: M stays SPD (D̃ is), the split identity
+  /// holds (shift = D − 2D̃ anew), and the update has no sequential pass; D is not checked.
+  int update(const ResistanceOperator& a, bool refactor = true) {
     const int N = static_cast<int>(a.radius.extent(0));
+    if (!refactor && a.list.neighbors.data() == orderedList.neighbors.data() &&
+        orderedDomains == domains && static_cast<int>(inverse.extent(0)) == N &&
+        split == (pivot.extent(0) > 0)) {
+      op = a;
+      gatherActivePairs(a.pairs, N);
+      if (split) {
+        a.diagonalBlocks(diag);
+        auto items = order.items;
+        auto d = diag, p = pivot, sh = shift;
+        Kokkos::parallel_for(
+            "SGS::shift", RangePolicy(0, N), KOKKOS_LAMBDA(const int n) {
+              for (int q = 0; q < 6; ++q)
+                for (int u = 0; u < 6; ++u) sh(n, q, u) = d(items(n), q, u) - 2 * p(n, q, u);
+            });
+      }
+      return 0;
+    }
+    op = a;
     if (orderedList.neighbors.data() != a.list.neighbors.data() || orderedDomains != domains) {
       order = domains > 0 ? domainOrdering(a.list, N, domains) : greedyColoring(a.list, N);
       orderedList = a.list;

@@ -334,3 +334,44 @@ TEST(Preconditioner, EisenstatByColumnsEqualsLaunchedSolve) {
                 one.iterations, diff / norm);
   }
 }
+
+// An update that keeps the pivots (the midpoint corrector's): D̃ stays bit for bit, L and
+// D − 2D̃ come from the new operator, and the split PCG converges to the new system's true
+// residual (with a stale shift it would solve another system and never pass its check).
+TEST(Preconditioner, KeptPivotsSolveTheNewSystem) {
+  Fixture f(200, 0.33);
+  ResistanceOperator moved = f.op;  // same list, other coefficients (δ 1e-3 → 2e-3)
+  moved.pairs = PairResistances("moved", f.op.list.pairs);
+  moved.update(f.geom, 0.5, 2e-3);
+  SymmetricGaussSeidel S;
+  S.split = true;
+  S.domains = 1;
+  ASSERT_EQ(S.update(f.op), 0);
+  auto pivot = Kokkos::create_mirror_view_and_copy(HostSpace(), S.pivot);
+  ASSERT_EQ(S.update(moved, false), 0);
+  auto kept = Kokkos::create_mirror_view_and_copy(HostSpace(), S.pivot);
+  auto shift = Kokkos::create_mirror_view_and_copy(HostSpace(), S.shift);
+  BlockMatrices diag("diag", f.n / 6);
+  moved.diagonalBlocks(diag);
+  auto d = Kokkos::create_mirror_view_and_copy(HostSpace(), diag);
+  auto items = Kokkos::create_mirror_view_and_copy(HostSpace(), S.order.items);
+  for (int n = 0; n < f.n / 6; ++n)
+    for (int q = 0; q < 6; ++q)
+      for (int u = 0; u < 6; ++u) {
+        ASSERT_EQ(kept(n, q, u), pivot(n, q, u));
+        ASSERT_NEAR(shift(n, q, u), d(items(n), q, u) - 2 * kept(n, q, u),
+                    1e-12 * std::abs(d(items(n), q, u)));
+      }
+  const View2<double> b = randomColumns(f.n, 1, 37), x("x", f.n, 1), fresh("fresh", f.n, 1);
+  CgWorkspace work;
+  const double tolerance = 1e-10;
+  const CgResult keptSolve = eisenstatConjugateGradient(moved, S, b, x, tolerance, 2000, work);
+  ASSERT_TRUE(keptSolve.converged);
+  EXPECT_LT(test::relativeResidual(moved, x, b, 0), tolerance);
+  ASSERT_EQ(S.update(moved), 0);  // refactored: the reference iteration count
+  const CgResult freshSolve = eisenstatConjugateGradient(moved, S, b, fresh, tolerance, 2000, work);
+  ASSERT_TRUE(freshSolve.converged);
+  EXPECT_LE(keptSolve.iterations, 2 * freshSolve.iterations);
+  std::printf("kept pivots %d iterations, refactored %d\n", keptSolve.iterations,
+              freshSolve.iterations);
+}

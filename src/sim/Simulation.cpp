@@ -175,7 +175,7 @@ void Simulation::refreshNeighbors() {
   needBuild_ = false;
 }
 
-StepInfo Simulation::solve(double at) {
+StepInfo Simulation::solve(double at, bool refactor) {
   ProfilingRegion region("Simulation::solve");
   const auto& ph = params_.physics;
   {
@@ -191,7 +191,7 @@ StepInfo Simulation::solve(double at) {
   int bad = 0;
   {
     PhaseScope timed(timing_, Phase::Preconditioner);
-    bad = precond_.update(op_);
+    bad = precond_.update(op_, refactor);
   }
   if (bad > 0)
     throw SimulationError(
@@ -366,7 +366,7 @@ StepInfo Simulation::step() {
     from = contactsStart_;
     advance(W_, 0.5 * dt, from);  // predictor to t + dt/2
     const int predictorIterations = info.cgIterations;
-    info = solve(time_ + 0.5 * dt);  // corrector velocities (and the stress of the step)
+    info = solve(time_ + 0.5 * dt, false);  // corrector velocities (and the stress of the step)
     info.cgIterations += predictorIterations;
     config_.box = start;
     wMax = largestSpeed(W_);

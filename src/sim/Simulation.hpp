@@ -107,8 +107,10 @@ class Simulation {
   void setStiffness(double kn);
   /// k_n "auto": called every step with its largest overlap.
   void adaptStiffness(double overlap);
-  /// Solves at time `at` (the predictor at time_, the corrector at time_ + dt/2).
-  StepInfo solve(double at);
+  /// Solves at time `at` (the predictor at time_, the corrector at time_ + dt/2). With
+  /// refactor false (the corrector) the preconditioner keeps the predictor's DILU pivots:
+  /// measured, the same CG iterations per solve and no sequential factorization pass.
+  StepInfo solve(double at, bool refactor = true);
   /// PCG on rhs_ into x at time `at`, warm-started from x (extrapolated, see warmStart);
   /// throws when it does not converge.
   int solveVelocities(const View2<double>& x, double at, double& residual);
