@@ -17,6 +17,19 @@ struct CgResult {
   bool converged = false;
 };
 
+/// The result of solves of several columns: the most iterations, the largest residual, and
+/// converged if every one is.
+inline CgResult worstOf(const CgResult* results, int count) {
+  CgResult out;
+  out.converged = true;
+  for (int c = 0; c < count; ++c) {
+    out.iterations = results[c].iterations > out.iterations ? results[c].iterations : out.iterations;
+    out.residual = results[c].residual > out.residual ? results[c].residual : out.residual;
+    out.converged = out.converged && results[c].converged;
+  }
+  return out;
+}
+
 /// Column c of a multi-vector, as a one-column multi-vector (LayoutLeft: contiguous).
 inline View2<double> columnOf(const View2<double>& a, int c) {
   return Kokkos::subview(a, Kokkos::ALL(), std::make_pair(c, c + 1));

@@ -308,14 +308,7 @@ inline CgResult eisenstatByColumns(const ResistanceOperator& A, const SymmetricG
         results[c] = detail::eisenstatIterations(detail::InlineLoops{}, A, S, bc[c], xc[c],
                                                  tolerance, maxIterations, vectors[c]);
       });
-  CgResult out;
-  out.converged = true;
-  for (int c = 0; c < ncol; ++c) {
-    out.iterations = std::max(out.iterations, results[c].iterations);
-    out.residual = std::max(out.residual, results[c].residual);
-    out.converged = out.converged && results[c].converged;
-  }
-  return out;
+  return worstOf(results, ncol);
 }
 
 }  // namespace shearjam

@@ -35,23 +35,29 @@ class Preconditioner {
   void setSplit(bool on) { sgs_.split = on; }
   bool split() const { return kind_ != PreconditionerKind::BlockJacobi && sgs_.split; }
 
-  /// Split solves of several right-hand sides: one per host thread, each swept sequentially
-  /// over one domain (eisenstatByColumns), instead of all columns in every launched kernel.
-  /// Host memory spaces only (elsewhere ignored); update() next.
-  void setByColumns(bool on) {
-    byColumns_ = on && kHostMemory;
-    if (byColumns_) sgs_.domains = 1;
+  /// How split solves treat several right-hand sides (SolverTraits.hpp). Threads needs host
+  /// memory (elsewhere it falls back to Sequential) and sweeps one domain; update() next.
+  void setColumnSolve(ColumnSolve mode) {
+    columns_ = mode == ColumnSolve::Threads && !kHostMemory ? ColumnSolve::Sequential : mode;
+    if (columns_ == ColumnSolve::Threads) sgs_.domains = 1;
   }
-  bool byColumns() const { return byColumns_ && split(); }
+  ColumnSolve columnSolve() const { return columns_; }
 
   /// A x = b by PCG with this preconditioner, updated from A (x: the initial guess).
   CgResult solve(const ResistanceOperator& A, const View2<double>& b, const View2<double>& x,
                  double tolerance, int maxIterations, CgWorkspace& work) const {
+    if (!split()) return conjugateGradient(A, *this, b, x, tolerance, maxIterations, work);
+    const int ncol = static_cast<int>(b.extent(1));
+    if (ncol == 1 || columns_ == ColumnSolve::Fused)
+      return eisenstatConjugateGradient(A, sgs_, b, x, tolerance, maxIterations, work);
     if constexpr (kHostMemory)
-      if (byColumns() && b.extent(1) > 1)
+      if (columns_ == ColumnSolve::Threads)
         return eisenstatByColumns(A, sgs_, b, x, tolerance, maxIterations, work);
-    if (split()) return eisenstatConjugateGradient(A, sgs_, b, x, tolerance, maxIterations, work);
-    return conjugateGradient(A, *this, b, x, tolerance, maxIterations, work);
+    CgResult results[kMaxColumns];
+    for (int c = 0; c < ncol && c < kMaxColumns; ++c)
+      results[c] = eisenstatConjugateGradient(A, sgs_, columnOf(b, c), columnOf(x, c), tolerance,
+                                              maxIterations, work);
+    return worstOf(results, ncol);
   }
 
   /// refactor false: Gauss–Seidel/DILU keep the last factorization's pivots D̃ (see
@@ -74,6 +80,9 @@ class Preconditioner {
       sgs_.applyDot(r, z, sums);
   }
 
+  static const char* name(ColumnSolve c) {
+    return c == ColumnSolve::Fused ? "fused" : c == ColumnSolve::Sequential ? "sequential" : "threads";
+  }
   static const char* name(PreconditionerKind k) {
     switch (k) {
       case PreconditionerKind::BlockJacobi:
@@ -89,7 +98,7 @@ class Preconditioner {
   static constexpr bool kHostMemory =
       Kokkos::SpaceAccessibility<Kokkos::HostSpace, MemSpace>::accessible;
   PreconditionerKind kind_;
-  bool byColumns_ = false;
+  ColumnSolve columns_ = ColumnSolve::Fused;
   BlockJacobi jacobi_;
   SymmetricGaussSeidel sgs_;
 };

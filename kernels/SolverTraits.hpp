@@ -8,6 +8,14 @@ namespace shearjam {
 
 enum class PreconditionerKind { BlockJacobi, SymmetricGaussSeidel, Dilu };
 
+/// How a split PCG solve treats several right-hand sides (solver.columns):
+///  - Fused: every kernel serves all columns (one pass over the matrix for all);
+///  - Sequential: one solve per column, each on the whole space, each stopping at its own
+///    convergence (a fused solve sweeps converged columns until the last one converges);
+///  - Threads: one column per host thread, swept in that thread over one domain (no barrier
+///    inside a solve; host memory only).
+enum class ColumnSolve { Fused, Sequential, Threads };
+
 template <class Space>
 struct SolverTraits {
   static constexpr PreconditionerKind preconditioner = PreconditionerKind::Dilu;
@@ -21,13 +29,14 @@ struct SolverTraits {
                ? Space().concurrency()
                : 0;
   }
-  /// Split solves with several right-hand sides, on host threads below kByColumnsBelow
-  /// particles: one column per thread, each swept sequentially (Preconditioner::setByColumns).
-  /// Small systems have too few rows per thread for domains (their interface is most of the
-  /// particles); large ones stream the matrix once per column per thread.
-  static constexpr int kByColumnsBelow = 8000;
-  static bool byColumns(int particles, int columns) {
-    return sweepDomains() > 1 && columns > 1 && particles < kByColumnsBelow;
+  /// Several right-hand sides: on host spaces a thread per column below kThreadsBelow
+  /// particles (small systems have too few rows per thread for domains; at N = 500 this ran
+  /// 1.4x faster than fused even on 1 thread), else one column after the other on every
+  /// thread. GPUs: fused (not measured there).
+  static constexpr int kThreadsBelow = 8000;
+  static ColumnSolve columnSolve(int particles) {
+    if (sweepDomains() == 0) return ColumnSolve::Fused;
+    return particles < kThreadsBelow ? ColumnSolve::Threads : ColumnSolve::Sequential;
   }
 };
 

@@ -3,7 +3,8 @@
 //   build/perf/shearjam_throughput [--N 500,2000] [--warmup 1.0] [--measure 0.2]
 //       [--from RUN/checkpoint.h5,...] [--mu-r 0] [--method midpoint|euler]
 //       [--preconditioner auto|block_jacobi|sgs|dilu] [--sweep-order auto|colors|domains]
-//       [--pcg auto|eisenstat|plain] [--warm-start extrapolate|previous] [--tile K]
+//       [--pcg auto|eisenstat|plain] [--warm-start extrapolate|previous]
+//       [--columns auto|fused|sequential|threads] [--tile K]
 //       [--settle S] [--json FILE]
 // --from times from a checkpoint of perf/reference.toml (strain >= 1: the steady state the issue
 // asks for) instead of a fresh packing warmed up by --warmup. --tile K times the checkpoint's
@@ -36,7 +37,7 @@ struct Options {
   double warmup = 1.0, measure = 0.2, muR = 0, settle = 0;
   int tile = 1;
   std::string method = "midpoint", preconditioner = "auto", sweepOrder = "auto", pcg = "auto",
-              warmStart = "extrapolate", json;
+              warmStart = "extrapolate", columns = "auto", json;
 };
 
 std::vector<std::string> split(const std::string& list) {
@@ -73,6 +74,8 @@ Options parse(int argc, char** argv) {
       o.settle = std::stod(value);
     } else if (key == "--warm-start") {
       o.warmStart = value;
+    } else if (key == "--columns") {
+      o.columns = value;
     } else if (key == "--pcg") {
       o.pcg = value;
     } else if (key == "--json") {
@@ -119,18 +122,25 @@ void timeWindow(Simulation& sim, const Options& o, Result& r) {
   r.startStrain = start;
   r.phases = phases;
   r.classes = sim.preconditioner().classes();
-  r.sweepOrder = fmt::format("classes ({} domains)", sim.preconditioner().domains());
+  r.sweepOrder = fmt::format("classes ({} domains), columns {}", sim.preconditioner().domains(),
+                             Preconditioner::name(sim.preconditioner().columnSolve()));
   r.preconditioner = Preconditioner::name(sim.preconditioner().kind());
   r.split = sim.preconditioner().split();
   r.bytes = peakResidentBytes();
 }
 
-Result fresh(int N, const Options& o) {
-  Params p = referenceParams(N, o.muR, o.method);
+/// The solver choices of the command line.
+void setSolver(const Options& o, Params& p) {
   p.solver.preconditioner = o.preconditioner;
   p.solver.sweep_order = o.sweepOrder;
   p.solver.pcg = o.pcg;
   p.solver.warm_start = o.warmStart;
+  p.solver.columns = o.columns;
+}
+
+Result fresh(int N, const Options& o) {
+  Params p = referenceParams(N, o.muR, o.method);
+  setSolver(o, p);
   Simulation sim(p, generatePacking(p.system));
   const auto t0 = std::chrono::steady_clock::now();
   while (sim.strain() < o.warmup) sim.step();
@@ -143,10 +153,7 @@ Result fresh(int N, const Options& o) {
 Result fromCheckpoint(const std::string& path, const Options& o) {
   const Checkpoint c = readCheckpoint(path);
   Params p = parseParams(c.input, path);
-  p.solver.preconditioner = o.preconditioner;
-  p.solver.sweep_order = o.sweepOrder;
-  p.solver.pcg = o.pcg;
-  p.solver.warm_start = o.warmStart;
+  setSolver(o, p);
   p.integrator.method = o.method;
   const SimulationState state = tiled(c.sim, o.tile);
   p.system.N = state.particles();

@@ -243,7 +243,7 @@ TEST(Preconditioner, DiluNeedsFewerIterationsThanBlockJacobi) {
 // residual (checked independently of the solver) in the iterations of textbook PCG (the same
 // iterates in exact arithmetic; the stop tests differ, by a few iterations at most), in every
 // sweep order, leave a zero right-hand side's column at zero, and stop at once when warm-started
-// from a converged solution. By columns (one thread each) it must do the same.
+// from a converged solution. Column by column (in turn, or one thread each) it must do the same.
 TEST(Preconditioner, EisenstatSplitMatchesPlainPcg) {
   Fixture f(200, 0.33);
   const View2<double> b = randomColumns(f.n, 3, 29);
@@ -251,21 +251,24 @@ TEST(Preconditioner, EisenstatSplitMatchesPlainPcg) {
   struct Case {
     PreconditionerKind kind;
     int domains;
-    bool byColumns;
+    ColumnSolve columns;
   };
-  const Case cases[5] = {{PreconditionerKind::SymmetricGaussSeidel, 0, false},
-                         {PreconditionerKind::Dilu, 0, false},
-                         {PreconditionerKind::Dilu, 1, false},
-                         {PreconditionerKind::Dilu, 3, false},
-                         {PreconditionerKind::Dilu, 1, true}};
+  const Case cases[6] = {{PreconditionerKind::SymmetricGaussSeidel, 0, ColumnSolve::Fused},
+                         {PreconditionerKind::Dilu, 0, ColumnSolve::Fused},
+                         {PreconditionerKind::Dilu, 1, ColumnSolve::Fused},
+                         {PreconditionerKind::Dilu, 3, ColumnSolve::Fused},
+                         {PreconditionerKind::Dilu, 3, ColumnSolve::Sequential},
+                         {PreconditionerKind::Dilu, 1, ColumnSolve::Threads}};
+  const char* columnNames[3] = {"", " sequential", " threads"};
   const double tolerance = 1e-10;
   for (const Case& cs : cases) {
     const std::string label = std::string(Preconditioner::name(cs.kind)) + " domains " +
-                              std::to_string(cs.domains) + (cs.byColumns ? " by columns" : "");
+                              std::to_string(cs.domains) +
+                              columnNames[static_cast<int>(cs.columns)];
     Preconditioner M(cs.kind);
     M.setDomains(cs.domains);
-    M.setByColumns(cs.byColumns);
-    ASSERT_EQ(M.byColumns(), cs.byColumns);
+    M.setColumnSolve(cs.columns);
+    ASSERT_EQ(M.columnSolve(), cs.columns);
     M.setSplit(true);
     ASSERT_TRUE(M.split());
     ASSERT_EQ(M.update(f.op), 0);
@@ -304,12 +307,12 @@ TEST(Preconditioner, EisenstatSplitMatchesPlainPcg) {
 
 // One right-hand side per thread runs the iterations of the launched solve, column by column:
 // the same iterations and, up to the order of the parallel sums, the same x.
-TEST(Preconditioner, EisenstatByColumnsEqualsLaunchedSolve) {
+TEST(Preconditioner, EisenstatThreadPerColumnEqualsLaunchedSolve) {
   Fixture f(300, 0.33);
   const View2<double> b = randomColumns(f.n, 2, 31);
   Preconditioner launched(PreconditionerKind::Dilu), byColumns(PreconditionerKind::Dilu);
   launched.setDomains(1);
-  byColumns.setByColumns(true);
+  byColumns.setColumnSolve(ColumnSolve::Threads);
   ASSERT_EQ(launched.update(f.op), 0);
   ASSERT_EQ(byColumns.update(f.op), 0);
   ASSERT_EQ(byColumns.domains(), 1);

@@ -171,10 +171,14 @@ const std::vector<KeySpec>& keySpecs() {
               {"auto", "block_jacobi", "sgs", "dilu"},
               "PCG preconditioner (auto: the one perf/NOTES.md measured best on this backend)"),
       wordKey(&P::solver, &P::Solver::sweep_order, "solver", "sweep_order",
-              {"auto", "colors", "domains", "columns"},
-              "sgs/dilu order (columns: one right-hand side per thread, each swept in one "
-              "domain; auto: columns below 8000 particles and domains, one per thread, above "
-              "on host backends; colors on GPUs)"),
+              {"auto", "colors", "domains"},
+              "sgs/dilu order (auto: domains, one per thread, on host backends; colors on GPUs)"),
+      wordKey(&P::solver, &P::Solver::columns, "solver", "columns",
+              {"auto", "fused", "sequential", "threads"},
+              "split PCG with several right-hand sides (stress control): fused (all in every "
+              "kernel), sequential (one after the other), threads (one per host thread, each "
+              "swept over one domain); auto: threads below 8000 particles and sequential above "
+              "on host backends, fused on GPUs"),
       wordKey(&P::solver, &P::Solver::pcg, "solver", "pcg", {"auto", "eisenstat", "plain"},
               "sgs/dilu PCG form (auto, eisenstat: Eisenstat's trick, no operator pass per "
               "iteration; plain: textbook PCG)"),

@@ -131,10 +131,12 @@ Simulation::Simulation(const Params& p, Configuration c)
   op_.sixPiEta = 1.0;
   if (params_.solver.sweep_order == "colors") precond_.setDomains(0);
   if (params_.solver.sweep_order == "domains") precond_.setDomains(ExecSpace().concurrency());
+  const std::string& cs = params_.solver.columns;
+  precond_.setColumnSolve(cs == "fused"        ? ColumnSolve::Fused
+                          : cs == "sequential" ? ColumnSolve::Sequential
+                          : cs == "threads"    ? ColumnSolve::Threads
+                                               : SolverTraits<ExecSpace>::columnSolve(N));
   const int columns = stressControl_ ? 2 : 1;
-  if (params_.solver.sweep_order == "columns" ||
-      (params_.solver.sweep_order == "auto" && SolverTraits<ExecSpace>::byColumns(N, columns)))
-    precond_.setByColumns(true);
   if (params_.solver.pcg != "auto") precond_.setSplit(params_.solver.pcg == "eisenstat");
   forces_ = PartForces("Simulation::forces", N);
   W_ = View2<double>("Simulation::W", 6 * N, 1);
