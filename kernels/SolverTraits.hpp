@@ -29,14 +29,17 @@ struct SolverTraits {
                ? Space().concurrency()
                : 0;
   }
-  /// Several right-hand sides: on host spaces a thread per column below kThreadsBelow
-  /// particles (small systems have too few rows per thread for domains; at N = 500 this ran
-  /// 1.4x faster than fused even on 1 thread), else one column after the other on every
-  /// thread. GPUs: fused (not measured there).
-  static constexpr int kThreadsBelow = 8000;
+  /// Several right-hand sides (perf/NOTES.md, 2 threads): on host spaces a thread per column
+  /// below kThreadsBelow particles (N = 500: 44 s/strain against 92 fused; equal at 4000,
+  /// where a thread's cache no longer holds the matrix) and on one thread (no launches);
+  /// above, one column after the other on every thread (N = 16000: 4077 s/strain against
+  /// 4393 fused and 5012 by threads). GPUs: fused (not measured there).
+  static constexpr int kThreadsBelow = 4000;
   static ColumnSolve columnSolve(int particles) {
-    if (sweepDomains() == 0) return ColumnSolve::Fused;
-    return particles < kThreadsBelow ? ColumnSolve::Threads : ColumnSolve::Sequential;
+    const int threads = sweepDomains();
+    if (threads == 0) return ColumnSolve::Fused;
+    return threads == 1 || particles < kThreadsBelow ? ColumnSolve::Threads
+                                                     : ColumnSolve::Sequential;
   }
 };
 

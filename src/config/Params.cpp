@@ -177,8 +177,8 @@ const std::vector<KeySpec>& keySpecs() {
               {"auto", "fused", "sequential", "threads"},
               "split PCG with several right-hand sides (stress control): fused (all in every "
               "kernel), sequential (one after the other), threads (one per host thread, each "
-              "swept over one domain); auto: threads below 8000 particles and sequential above "
-              "on host backends, fused on GPUs"),
+              "swept over one domain); auto: threads on one thread or below 4000 particles, "
+              "else sequential, on host backends; fused on GPUs"),
       wordKey(&P::solver, &P::Solver::pcg, "solver", "pcg", {"auto", "eisenstat", "plain"},
               "sgs/dilu PCG form (auto, eisenstat: Eisenstat's trick, no operator pass per "
               "iteration; plain: textbook PCG)"),
