@@ -23,7 +23,8 @@ inline CgResult worstOf(const CgResult* results, int count) {
   CgResult out;
   out.converged = true;
   for (int c = 0; c < count; ++c) {
-    out.iterations = results[c].iterations > out.iterations ? results[c].iterations : out.iterations;
+    out.iterations =
+        results[c].iterations > out.iterations ? results[c].iterations : out.iterations;
     out.residual = results[c].residual > out.residual ? results[c].residual : out.residual;
     out.converged = out.converged && results[c].converged;
   }
@@ -41,7 +42,7 @@ struct CgVectors {
   View2<double> r, z, p, Ap, t, v, rh;
 
   CgVectors column(int c) const {
-    return {columnOf(r, c), columnOf(z, c),  columnOf(p, c), columnOf(Ap, c),
+    return {columnOf(r, c), columnOf(z, c), columnOf(p, c), columnOf(Ap, c),
             columnOf(t, c), columnOf(v, c), columnOf(rh, c)};
   }
 };

@@ -180,8 +180,7 @@ CgResult eisenstatIterations(const Loops& loops, const ResistanceOperator& A,
   if (zero) {  // x = 0 in the columns with b = 0
     for (int c = 0; c < ncol; ++c)
       if (bnorm[c] == 0)
-        loops.forEach("Eisenstat::zero", n,
-                      CopyRows{View2<double>(), columnOf(x, c), 1});
+        loops.forEach("Eisenstat::zero", n, CopyRows{View2<double>(), columnOf(x, c), 1});
   }
   // x by position (work.r) during the iterations: the updates then stream through memory.
   const auto permute = [&](bool gather) {
@@ -189,10 +188,10 @@ CgResult eisenstatIterations(const Loops& loops, const ResistanceOperator& A,
   };
   const auto trueResidual = [&](bool scatter) {  // work.v = b − A x by position; rnorm
     if (scatter) permute(false);                 // x from its iterate in work.r
-    loops.forEach("ResistanceOperator::apply", N, WithoutSums<ResistanceOperator::Rows>{
-                                                      A.rows(x, work.Ap)});
-    loops.sum("Eisenstat::residual", N, ResidualByPosition{items, b, work.Ap, work.v, ncol},
-              sums, ncol);
+    loops.forEach("ResistanceOperator::apply", N,
+                  WithoutSums<ResistanceOperator::Rows>{A.rows(x, work.Ap)});
+    loops.sum("Eisenstat::residual", N, ResidualByPosition{items, b, work.Ap, work.v, ncol}, sums,
+              ncol);
     for (int c = 0; c < ncol; ++c) rnorm[c] = math::sqrt(sums[c]);
   };
   const auto stepRows = [&](bool step, const ColumnScalars& alpha) {
@@ -291,23 +290,24 @@ inline CgResult eisenstatConjugateGradient(const ResistanceOperator& A,
 /// (no barrier inside a solve; S's order is best one domain). Host memory spaces only.
 /// Iterations and residual are the largest over the columns; converged if every one is.
 inline CgResult eisenstatByColumns(const ResistanceOperator& A, const SymmetricGaussSeidel& S,
-                                   const View2<double>& b, const View2<double>& x,
-                                   double tolerance, int maxIterations, CgWorkspace& work) {
+                                   const View2<double>& b, const View2<double>& x, double tolerance,
+                                   int maxIterations, CgWorkspace& work) {
   const int ncol = static_cast<int>(b.extent(1));
   detail::checkSplitSolve(S, ncol);
   work.resize(static_cast<int>(b.extent(0)), ncol, true);
   const CgVectors all = work.vectors();
   CgVectors vectors[kMaxColumns];
   View2<double> bc[kMaxColumns], xc[kMaxColumns];
-  for (int c = 0; c < ncol; ++c) vectors[c] = all.column(c), bc[c] = columnOf(b, c), xc[c] = columnOf(x, c);
+  for (int c = 0; c < ncol; ++c)
+    vectors[c] = all.column(c), bc[c] = columnOf(b, c), xc[c] = columnOf(x, c);
   CgResult results[kMaxColumns];
   using Host = Kokkos::DefaultHostExecutionSpace;
-  Kokkos::parallel_for(
-      "Eisenstat::columns", Kokkos::RangePolicy<Host>(0, ncol, Kokkos::ChunkSize(1)),
-      [&](const int c) {
-        results[c] = detail::eisenstatIterations(detail::InlineLoops{}, A, S, bc[c], xc[c],
-                                                 tolerance, maxIterations, vectors[c]);
-      });
+  Kokkos::parallel_for("Eisenstat::columns",
+                       Kokkos::RangePolicy<Host>(0, ncol, Kokkos::ChunkSize(1)), [&](const int c) {
+                         results[c] =
+                             detail::eisenstatIterations(detail::InlineLoops{}, A, S, bc[c], xc[c],
+                                                         tolerance, maxIterations, vectors[c]);
+                       });
   return worstOf(results, ncol);
 }
 

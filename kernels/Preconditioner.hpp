@@ -81,7 +81,9 @@ class Preconditioner {
   }
 
   static const char* name(ColumnSolve c) {
-    return c == ColumnSolve::Fused ? "fused" : c == ColumnSolve::Sequential ? "sequential" : "threads";
+    return c == ColumnSolve::Fused        ? "fused"
+           : c == ColumnSolve::Sequential ? "sequential"
+                                          : "threads";
   }
   static const char* name(PreconditionerKind k) {
     switch (k) {

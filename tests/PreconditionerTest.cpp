@@ -331,7 +331,8 @@ TEST(Preconditioner, EisenstatThreadPerColumnEqualsLaunchedSolve) {
     auto hl = Kokkos::create_mirror_view_and_copy(HostSpace(), xl);
     double diff = 0, norm = 0;
     for (int k = 0; k < f.n; ++k)
-      diff = std::max(diff, std::abs(hx(k, c) - hl(k, 0))), norm = std::max(norm, std::abs(hl(k, 0)));
+      diff = std::max(diff, std::abs(hx(k, c) - hl(k, 0))),
+      norm = std::max(norm, std::abs(hl(k, 0)));
     EXPECT_LT(diff, 1e-12 * norm) << "column " << c;
     std::printf("column %d: %d iterations alone, max |x - x_launched| / max |x| = %.2e\n", c,
                 one.iterations, diff / norm);
