@@ -12,6 +12,9 @@ set(CMAKE_CXX_EXTENSIONS OFF)
 option(SHEARJAM_ENABLE_MPI "Spread sweeps over MPI ranks" ON)
 option(SHEARJAM_ENABLE_TESTS "Build the GoogleTest suite" ON)
 option(SHEARJAM_ENABLE_PERF "Build the benchmarks in perf/" ON)
+# -march=native made the solves 15% faster on this machine (perf/NOTES.md); turn it off for
+# binaries that must run on another CPU than the one that builds them.
+option(SHEARJAM_NATIVE "Tune for the building machine's CPU (-march=native)" ON)
 
 include(cmake/Dependencies.cmake)
 
@@ -21,6 +24,9 @@ target_include_directories(shearjam_kernels INTERFACE ${CMAKE_CURRENT_SOURCE_DIR
 target_link_libraries(shearjam_kernels INTERFACE Kokkos::kokkos ${SHEARJAM_KOKKOSKERNELS_TARGET})
 target_compile_options(shearjam_kernels INTERFACE
   $<$<COMPILE_LANG_AND_ID:CXX,GNU,Clang>:-Wall -Wextra -Wshadow>)
+if(SHEARJAM_NATIVE)
+  target_compile_options(shearjam_kernels INTERFACE $<$<COMPILE_LANG_AND_ID:CXX,GNU,Clang>:-march=native>)
+endif()
 
 add_subdirectory(src)
 if(SHEARJAM_ENABLE_TESTS)

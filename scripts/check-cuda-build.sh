@@ -11,7 +11,7 @@ export PATH=/usr/sbin:/usr/bin:/sbin:/bin          # CUDA 13's ptxas must not sh
 unset CUDA_HOME CUDA_ROOT CUDA_PATH LIBRARY_PATH CPATH
 export NVCC_WRAPPER_DEFAULT_COMPILER=g++-11
 cmake -S . -B build-cuda -G Ninja -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_COMPILER=g++-11 \
-  -DCMAKE_C_COMPILER=gcc-11 -DKokkos_ROOT="$prefix" -DSHEARJAM_ENABLE_MPI=OFF \
+  -DCMAKE_C_COMPILER=gcc-11 -DKokkos_ROOT="$prefix" -DSHEARJAM_ENABLE_MPI=OFF -DSHEARJAM_NATIVE=OFF \
   >build-cuda.configure.log 2>&1 || { cat build-cuda.configure.log; exit 1; }
 start=$(date +%s)
 cmake --build build-cuda -j "${JOBS:-$(nproc)}"
