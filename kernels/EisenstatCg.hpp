@@ -301,6 +301,9 @@ inline CgResult eisenstatByColumns(const ResistanceOperator& A, const SymmetricG
   for (int c = 0; c < ncol; ++c)
     vectors[c] = all.column(c), bc[c] = columnOf(b, c), xc[c] = columnOf(x, c);
   CgResult results[kMaxColumns];
+  if (ncol == 1)  // in this thread
+    return detail::eisenstatIterations(detail::InlineLoops{}, A, S, b, x, tolerance, maxIterations,
+                                       vectors[0]);
   using Host = Kokkos::DefaultHostExecutionSpace;
   Kokkos::parallel_for("Eisenstat::columns",
                        Kokkos::RangePolicy<Host>(0, ncol, Kokkos::ChunkSize(1)), [&](const int c) {

@@ -48,11 +48,11 @@ class Preconditioner {
                  double tolerance, int maxIterations, CgWorkspace& work) const {
     if (!split()) return conjugateGradient(A, *this, b, x, tolerance, maxIterations, work);
     const int ncol = static_cast<int>(b.extent(1));
+    if constexpr (kHostMemory)
+      if (columns_ == ColumnSolve::Threads)  // also one column: its solve without launches
+        return eisenstatByColumns(A, sgs_, b, x, tolerance, maxIterations, work);
     if (ncol == 1 || columns_ == ColumnSolve::Fused)
       return eisenstatConjugateGradient(A, sgs_, b, x, tolerance, maxIterations, work);
-    if constexpr (kHostMemory)
-      if (columns_ == ColumnSolve::Threads)
-        return eisenstatByColumns(A, sgs_, b, x, tolerance, maxIterations, work);
     CgResult results[kMaxColumns];
     for (int c = 0; c < ncol && c < kMaxColumns; ++c)
       results[c] = eisenstatConjugateGradient(A, sgs_, columnOf(b, c), columnOf(x, c), tolerance,

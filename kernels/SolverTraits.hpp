@@ -29,17 +29,17 @@ struct SolverTraits {
                ? Space().concurrency()
                : 0;
   }
-  /// Several right-hand sides (perf/NOTES.md, 2 threads): on host spaces a thread per column
-  /// below kThreadsBelow particles (N = 500: 44 s/strain against 92 fused; equal at 4000,
-  /// where a thread's cache no longer holds the matrix) and on one thread (no launches);
-  /// above, one column after the other on every thread (N = 16000: 4077 s/strain against
-  /// 4393 fused and 5012 by threads). GPUs: fused (not measured there).
-  static constexpr int kThreadsBelow = 4000;
+  /// On host spaces a thread per column (its solve in that thread, no launches) on one thread
+  /// or when the threads' domains would hold fewer than kDomainParticles particles each, else
+  /// one column after the other on every thread's domain. Measured on 2 threads
+  /// (perf/NOTES.md): N = 500 44 s/strain against 92 fused; equal at N = 4000; N = 16000
+  /// sequential 4077 against 4393 fused and 5012 by threads. GPUs: fused (not measured there).
+  static constexpr int kDomainParticles = 2000;
   static ColumnSolve columnSolve(int particles) {
     const int threads = sweepDomains();
     if (threads == 0) return ColumnSolve::Fused;
-    return threads == 1 || particles < kThreadsBelow ? ColumnSolve::Threads
-                                                     : ColumnSolve::Sequential;
+    return threads == 1 || particles < kDomainParticles * threads ? ColumnSolve::Threads
+                                                                  : ColumnSolve::Sequential;
   }
 };
 

@@ -336,6 +336,11 @@ TEST(Preconditioner, EisenstatThreadPerColumnEqualsLaunchedSolve) {
     EXPECT_LT(diff, 1e-12 * norm) << "column " << c;
     std::printf("column %d: %d iterations alone, max |x - x_launched| / max |x| = %.2e\n", c,
                 one.iterations, diff / norm);
+    const View2<double> x1("x1", f.n, 1);  // one column by threads: in the calling thread
+    const CgResult single = byColumns.solve(f.op, bc, x1, tolerance, 2000, wc);
+    EXPECT_EQ(single.iterations, one.iterations) << "column " << c;
+    auto h1 = Kokkos::create_mirror_view_and_copy(HostSpace(), x1);
+    for (int k = 0; k < f.n; ++k) ASSERT_NEAR(h1(k, 0), hl(k, 0), 1e-12 * norm) << "column " << c;
   }
 }
 

@@ -175,10 +175,10 @@ const std::vector<KeySpec>& keySpecs() {
               "sgs/dilu order (auto: domains, one per thread, on host backends; colors on GPUs)"),
       wordKey(&P::solver, &P::Solver::columns, "solver", "columns",
               {"auto", "fused", "sequential", "threads"},
-              "split PCG with several right-hand sides (stress control): fused (all in every "
-              "kernel), sequential (one after the other), threads (one per host thread, each "
-              "swept over one domain); auto: threads on one thread or below 4000 particles, "
-              "else sequential, on host backends; fused on GPUs"),
+              "split PCG right-hand sides: fused (all in every kernel), sequential (one after "
+              "the other), threads (one per host thread, each swept over one domain, no "
+              "launches); auto: threads on one thread or below 2000 particles per thread, else "
+              "sequential, on host backends; fused on GPUs"),
       wordKey(&P::solver, &P::Solver::pcg, "solver", "pcg", {"auto", "eisenstat", "plain"},
               "sgs/dilu PCG form (auto, eisenstat: Eisenstat's trick, no operator pass per "
               "iteration; plain: textbook PCG)"),

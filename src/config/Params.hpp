@@ -93,8 +93,8 @@ struct Params {
     std::string preconditioner = "auto";
     /// Gauss–Seidel/DILU sweep order: "auto" (per backend), "colors" or "domains" (one per thread)
     std::string sweep_order = "auto";
-    /// Split PCG with several right-hand sides: "auto" (per backend), "fused", "sequential" or
-    /// "threads" (kernels/SolverTraits.hpp, ColumnSolve)
+    /// Split PCG right-hand sides: "auto" (per backend), "fused", "sequential" or "threads"
+    /// (kernels/SolverTraits.hpp, ColumnSolve)
     std::string columns = "auto";
     /// Gauss–Seidel/DILU PCG form: "auto" (per backend), "eisenstat" (split) or "plain"
     std::string pcg = "auto";
