@@ -177,8 +177,9 @@ const std::vector<KeySpec>& keySpecs() {
               {"auto", "fused", "sequential", "threads"},
               "split PCG right-hand sides: fused (all in every kernel), sequential (one after "
               "the other), threads (one per host thread, each swept over one domain, no "
-              "launches); auto: threads on one thread or below 2000 particles per thread, else "
-              "sequential, on host backends; fused on GPUs"),
+              "launches, whatever sweep_order says); auto: threads on one thread or below 2000 "
+              "particles per thread, else sequential, on host backends; fused on GPUs and "
+              "with an explicit sweep_order"),
       wordKey(&P::solver, &P::Solver::pcg, "solver", "pcg", {"auto", "eisenstat", "plain"},
               "sgs/dilu PCG form (auto, eisenstat: Eisenstat's trick, no operator pass per "
               "iteration; plain: textbook PCG)"),

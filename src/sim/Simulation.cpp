@@ -131,11 +131,15 @@ Simulation::Simulation(const Params& p, Configuration c)
   op_.sixPiEta = 1.0;
   if (params_.solver.sweep_order == "colors") precond_.setDomains(0);
   if (params_.solver.sweep_order == "domains") precond_.setDomains(ExecSpace().concurrency());
+  // "auto" keeps an explicit sweep order (threads would sweep one domain) with fused columns.
   const std::string& cs = params_.solver.columns;
+  const ColumnSolve automatic = params_.solver.sweep_order == "auto"
+                                    ? SolverTraits<ExecSpace>::columnSolve(N)
+                                    : ColumnSolve::Fused;
   precond_.setColumnSolve(cs == "fused"        ? ColumnSolve::Fused
                           : cs == "sequential" ? ColumnSolve::Sequential
                           : cs == "threads"    ? ColumnSolve::Threads
-                                               : SolverTraits<ExecSpace>::columnSolve(N));
+                                               : automatic);
   const int columns = stressControl_ ? 2 : 1;
   if (params_.solver.pcg != "auto") precond_.setSplit(params_.solver.pcg == "eisenstat");
   forces_ = PartForces("Simulation::forces", N);
