@@ -17,18 +17,11 @@ struct CgResult {
   bool converged = false;
 };
 
-/// The result of solves of several columns: the most iterations, the largest residual, and
-/// converged if every one is.
-inline CgResult worstOf(const CgResult* results, int count) {
-  CgResult out;
-  out.converged = true;
-  for (int c = 0; c < count; ++c) {
-    out.iterations =
-        results[c].iterations > out.iterations ? results[c].iterations : out.iterations;
-    out.residual = results[c].residual > out.residual ? results[c].residual : out.residual;
-    out.converged = out.converged && results[c].converged;
-  }
-  return out;
+/// The result of two solves (of different columns) taken as one: the more iterations, the
+/// larger residual, converged if both are. Start from CgResult{0, 0, true}.
+inline CgResult worstOf(const CgResult& a, const CgResult& b) {
+  return {a.iterations > b.iterations ? a.iterations : b.iterations,
+          a.residual > b.residual ? a.residual : b.residual, a.converged && b.converged};
 }
 
 /// Column c of a multi-vector, as a one-column multi-vector (LayoutLeft: contiguous).

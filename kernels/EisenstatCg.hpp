@@ -296,14 +296,14 @@ inline CgResult eisenstatByColumns(const ResistanceOperator& A, const SymmetricG
   detail::checkSplitSolve(S, ncol);
   work.resize(static_cast<int>(b.extent(0)), ncol, true);
   const CgVectors all = work.vectors();
+  if (ncol == 1)  // in this thread
+    return detail::eisenstatIterations(detail::InlineLoops{}, A, S, b, x, tolerance, maxIterations,
+                                       all);
   CgVectors vectors[kMaxColumns];
   View2<double> bc[kMaxColumns], xc[kMaxColumns];
   for (int c = 0; c < ncol; ++c)
     vectors[c] = all.column(c), bc[c] = columnOf(b, c), xc[c] = columnOf(x, c);
   CgResult results[kMaxColumns];
-  if (ncol == 1)  // in this thread
-    return detail::eisenstatIterations(detail::InlineLoops{}, A, S, b, x, tolerance, maxIterations,
-                                       vectors[0]);
   using Host = Kokkos::DefaultHostExecutionSpace;
   Kokkos::parallel_for("Eisenstat::columns",
                        Kokkos::RangePolicy<Host>(0, ncol, Kokkos::ChunkSize(1)), [&](const int c) {
@@ -311,7 +311,9 @@ inline CgResult eisenstatByColumns(const ResistanceOperator& A, const SymmetricG
                              detail::eisenstatIterations(detail::InlineLoops{}, A, S, bc[c], xc[c],
                                                          tolerance, maxIterations, vectors[c]);
                        });
-  return worstOf(results, ncol);
+  CgResult out{0, 0, true};
+  for (int c = 0; c < ncol; ++c) out = worstOf(out, results[c]);
+  return out;
 }
 
 }  // namespace shearjam

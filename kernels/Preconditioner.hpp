@@ -53,11 +53,11 @@ class Preconditioner {
         return eisenstatByColumns(A, sgs_, b, x, tolerance, maxIterations, work);
     if (ncol == 1 || columns_ == ColumnSolve::Fused)
       return eisenstatConjugateGradient(A, sgs_, b, x, tolerance, maxIterations, work);
-    CgResult results[kMaxColumns];
-    for (int c = 0; c < ncol && c < kMaxColumns; ++c)
-      results[c] = eisenstatConjugateGradient(A, sgs_, columnOf(b, c), columnOf(x, c), tolerance,
-                                              maxIterations, work);
-    return worstOf(results, ncol);
+    CgResult out{0, 0, true};
+    for (int c = 0; c < ncol; ++c)
+      out = worstOf(out, eisenstatConjugateGradient(A, sgs_, columnOf(b, c), columnOf(x, c),
+                                                    tolerance, maxIterations, work));
+    return out;
   }
 
   /// refactor false: Gauss–Seidel/DILU keep the last factorization's pivots D̃ (see

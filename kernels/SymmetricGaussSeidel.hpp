@@ -45,13 +45,22 @@ struct SymmetricGaussSeidel {
   /// but D̃ is kept from the last factorization: M stays SPD (D̃ is), the split identity
   /// holds (shift = D − 2D̃ anew), and the update has no sequential pass; D is not checked.
   int update(const ResistanceOperator& a, bool refactor = true) {
+    op = a;
     const int N = static_cast<int>(a.radius.extent(0));
-    if (!refactor && a.list.neighbors.data() == orderedList.neighbors.data() &&
-        orderedDomains == domains && static_cast<int>(inverse.extent(0)) == N &&
-        split == (pivot.extent(0) > 0)) {
-      op = a;
-      gatherActivePairs(a.pairs, N);
-      if (split) {
+    bool keep = !refactor && static_cast<int>(inverse.extent(0)) == N &&
+                split == (pivot.extent(0) > 0);  // pivots of this size and form to keep
+    if (orderedList.neighbors.data() != a.list.neighbors.data() || orderedDomains != domains) {
+      keep = false;  // a new order: the pivots belong to the old one
+      order = domains > 0 ? domainOrdering(a.list, N, domains) : greedyColoring(a.list, N);
+      orderedList = a.list;
+      orderedDomains = domains;
+      classStarts = View1<int>("SGS::classStarts", order.start.extent(0));
+      Kokkos::deep_copy(classStarts, order.start);
+      listByPosition(N);
+    }
+    gatherActivePairs(a.pairs, N);
+    if (keep) {
+      if (split) {  // shift = D − 2D̃ with the new D
         a.diagonalBlocks(diag);
         auto items = order.items;
         auto d = diag, p = pivot, sh = shift;
@@ -63,16 +72,6 @@ struct SymmetricGaussSeidel {
       }
       return 0;
     }
-    op = a;
-    if (orderedList.neighbors.data() != a.list.neighbors.data() || orderedDomains != domains) {
-      order = domains > 0 ? domainOrdering(a.list, N, domains) : greedyColoring(a.list, N);
-      orderedList = a.list;
-      orderedDomains = domains;
-      classStarts = View1<int>("SGS::classStarts", order.start.extent(0));
-      Kokkos::deep_copy(classStarts, order.start);
-      listByPosition(N);
-    }
-    gatherActivePairs(a.pairs, N);
     if (static_cast<int>(inverse.extent(0)) != N)
       inverse = BlockMatrices("SGS::inverse", N), diag = BlockMatrices("SGS::diagonal", N);
     if (split && static_cast<int>(pivot.extent(0)) != N)
