@@ -28,6 +28,13 @@ KOKKOS_INLINE_FUNCTION void withColumnCount(const Row& row, int ncol, Args... ar
 /// Per-column scalars (α, β) passed by value into kernels: no host-to-device copy.
 struct ColumnScalars {
   double v[kMaxColumns] = {};
+
+  /// Column c's value as the first of a one-column set (a solve of that column alone).
+  KOKKOS_INLINE_FUNCTION ColumnScalars of(int c) const {
+    ColumnScalars one;
+    one.v[0] = v[c];
+    return one;
+  }
 };
 
 using HostSums = Kokkos::View<double*, HostSpace>;

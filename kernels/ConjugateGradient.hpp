@@ -13,7 +13,7 @@ namespace shearjam {
 
 struct CgResult {
   int iterations = 0;
-  double residual = 0;  ///< largest relative residual |r|/|b| over the columns
+  double residual = 0;  ///< largest relative residual |r|/|b| (or |r|/scale) over the columns
   bool converged = false;
 };
 
@@ -62,10 +62,12 @@ struct CgWorkspace {
 };
 
 /// Solves A x = b for every column of b; x holds the initial guess on entry (warm start).
+/// Column c has converged when |r_c| ≤ tolerance · s_c, s_c = scale.v[c] where that is positive
+/// and |b_c| otherwise (the relative residual).
 template <class Operator, class Preconditioner>
 CgResult conjugateGradient(const Operator& A, const Preconditioner& M, const View2<double>& b,
                            const View2<double>& x, double tolerance, int maxIterations,
-                           CgWorkspace& work) {
+                           CgWorkspace& work, const ColumnScalars& scale = {}) {
   const int n = static_cast<int>(b.extent(0)), ncol = static_cast<int>(b.extent(1));
   if (ncol > kMaxColumns) Kokkos::abort("conjugateGradient: more columns than kMaxColumns");
   work.resize(n, ncol);
@@ -75,10 +77,11 @@ CgResult conjugateGradient(const Operator& A, const Preconditioner& M, const Vie
   const HostSums pAp(columns), rrz(both);  // rrz: r·r per column, then r·z per column
 
   squaredNorms("CG::bnorm", b, pAp);
-  double bnorm[kMaxColumns], rz[kMaxColumns];
+  double bnorm[kMaxColumns], unit[kMaxColumns], rz[kMaxColumns];
   bool active[kMaxColumns];
   for (int c = 0; c < ncol; ++c) {
     bnorm[c] = math::sqrt(pAp(c));
+    unit[c] = scale.v[c] > 0 ? scale.v[c] : bnorm[c];
     if (bnorm[c] == 0) Kokkos::deep_copy(Kokkos::subview(x, Kokkos::ALL(), c), 0.0);  // x = 0
   }
 
@@ -96,7 +99,7 @@ CgResult conjugateGradient(const Operator& A, const Preconditioner& M, const Vie
     result.residual = 0;
     bool any = false;
     for (int c = 0; c < ncol; ++c) {
-      const double rel = bnorm[c] > 0 ? math::sqrt(rrz(c)) / bnorm[c] : 0;
+      const double rel = bnorm[c] > 0 ? math::sqrt(rrz(c)) / unit[c] : 0;
       result.residual = math::max(result.residual, rel);
       active[c] = rel > tolerance;
       any = any || active[c];

@@ -169,14 +169,18 @@ template <class Loops>
 CgResult eisenstatIterations(const Loops& loops, const ResistanceOperator& A,
                              const SymmetricGaussSeidel& S, const View2<double>& b,
                              const View2<double>& x, double tolerance, int maxIterations,
-                             const CgVectors& work) {
+                             const CgVectors& work, const ColumnScalars& scale) {
   const int n = static_cast<int>(b.extent(0)), ncol = static_cast<int>(b.extent(1)), N = n / 6;
   const auto items = S.order.items;
   double sums[kMaxColumns];
-  double bnorm[kMaxColumns], rnorm[kMaxColumns], rz[kMaxColumns], scale[kMaxColumns];
+  double bnorm[kMaxColumns], unit[kMaxColumns], rnorm[kMaxColumns], rz[kMaxColumns];
+  double ratio[kMaxColumns];  // |r|/(rᵀM⁻¹r)^½ at the last true residual
   loops.sum("Eisenstat::bnorm", n, SquaredNorms{b, ncol}, sums, ncol);
   bool zero = false;
-  for (int c = 0; c < ncol; ++c) bnorm[c] = math::sqrt(sums[c]), zero = zero || bnorm[c] == 0;
+  for (int c = 0; c < ncol; ++c) {
+    bnorm[c] = math::sqrt(sums[c]), zero = zero || bnorm[c] == 0;
+    unit[c] = scale.v[c] > 0 ? scale.v[c] : bnorm[c];  // |r_c| is measured in units of this
+  }
   if (zero) {  // x = 0 in the columns with b = 0
     for (int c = 0; c < ncol; ++c)
       if (bnorm[c] == 0)
@@ -205,7 +209,7 @@ CgResult eisenstatIterations(const Loops& loops, const ResistanceOperator& A,
   loops.sweep(S, true, "Eisenstat::setup", S.sweepRow(work.v, work.rh, true));  // r̂ = X r
   stepRows(false, ColumnScalars{});
   for (int c = 0; c < ncol; ++c)
-    rz[c] = sums[c], scale[c] = rz[c] > 0 ? rnorm[c] / math::sqrt(rz[c]) : 0;
+    rz[c] = sums[c], ratio[c] = rz[c] > 0 ? rnorm[c] / math::sqrt(rz[c]) : 0;
   loops.forEach("Eisenstat::direction", n, CopyRows{work.z, work.p, ncol});
   ColumnScalars gamma, beta;  // p ← γ z + β p, fused into the backward sweep
   for (int c = 0; c < ncol; ++c) beta.v[c] = 1;
@@ -218,7 +222,7 @@ CgResult eisenstatIterations(const Loops& loops, const ResistanceOperator& A,
     result.residual = 0;
     for (int c = 0; c < ncol; ++c) {
       const double rel =
-          bnorm[c] > 0 ? (exact ? rnorm[c] : scale[c] * math::sqrt(rz[c])) / bnorm[c] : 0;
+          bnorm[c] > 0 ? (exact ? rnorm[c] : ratio[c] * math::sqrt(rz[c])) / unit[c] : 0;
       result.residual = math::max(result.residual, rel);
       active[c] = rel > tolerance;
       any = any || active[c];
@@ -230,7 +234,7 @@ CgResult eisenstatIterations(const Loops& loops, const ResistanceOperator& A,
     if (!any && !exact) {  // the estimate has converged: check the true residual
       trueResidual(true);
       exact = true;
-      for (int c = 0; c < ncol; ++c) scale[c] = rz[c] > 0 ? rnorm[c] / math::sqrt(rz[c]) : 0;
+      for (int c = 0; c < ncol; ++c) ratio[c] = rz[c] > 0 ? rnorm[c] / math::sqrt(rz[c]) : 0;
       any = estimate();
     }
     result.iterations = it;
@@ -273,17 +277,18 @@ inline void checkSplitSolve(const SymmetricGaussSeidel& S, int ncol) {
 }  // namespace detail
 
 /// Solves A x = b for every column (x: the initial guess on entry) with M from S, which must
-/// have been updated from A with S.split set. Same result contract as conjugateGradient;
-/// `residual` is the true |b − A x|/|b| at the end.
+/// have been updated from A with S.split set. Same contract as conjugateGradient (scale
+/// included); `residual` is the true |b − A x|/|b| (or /scale) at the end.
 inline CgResult eisenstatConjugateGradient(const ResistanceOperator& A,
                                            const SymmetricGaussSeidel& S, const View2<double>& b,
                                            const View2<double>& x, double tolerance,
-                                           int maxIterations, CgWorkspace& work) {
+                                           int maxIterations, CgWorkspace& work,
+                                           const ColumnScalars& scale = {}) {
   const int ncol = static_cast<int>(b.extent(1));
   detail::checkSplitSolve(S, ncol);
   work.resize(static_cast<int>(b.extent(0)), ncol, true);
   return detail::eisenstatIterations(detail::LaunchedLoops{work.sums}, A, S, b, x, tolerance,
-                                     maxIterations, work.vectors());
+                                     maxIterations, work.vectors(), scale);
 }
 
 /// The same solve with each column on its own host thread, swept sequentially in that thread
@@ -291,14 +296,15 @@ inline CgResult eisenstatConjugateGradient(const ResistanceOperator& A,
 /// Iterations and residual are the largest over the columns; converged if every one is.
 inline CgResult eisenstatByColumns(const ResistanceOperator& A, const SymmetricGaussSeidel& S,
                                    const View2<double>& b, const View2<double>& x, double tolerance,
-                                   int maxIterations, CgWorkspace& work) {
+                                   int maxIterations, CgWorkspace& work,
+                                   const ColumnScalars& scale = {}) {
   const int ncol = static_cast<int>(b.extent(1));
   detail::checkSplitSolve(S, ncol);
   work.resize(static_cast<int>(b.extent(0)), ncol, true);
   const CgVectors all = work.vectors();
   if (ncol == 1)  // in this thread
     return detail::eisenstatIterations(detail::InlineLoops{}, A, S, b, x, tolerance, maxIterations,
-                                       all);
+                                       all, scale);
   CgVectors vectors[kMaxColumns];
   View2<double> bc[kMaxColumns], xc[kMaxColumns];
   for (int c = 0; c < ncol; ++c)
@@ -307,9 +313,9 @@ inline CgResult eisenstatByColumns(const ResistanceOperator& A, const SymmetricG
   using Host = Kokkos::DefaultHostExecutionSpace;
   Kokkos::parallel_for("Eisenstat::columns",
                        Kokkos::RangePolicy<Host>(0, ncol, Kokkos::ChunkSize(1)), [&](const int c) {
-                         results[c] =
-                             detail::eisenstatIterations(detail::InlineLoops{}, A, S, bc[c], xc[c],
-                                                         tolerance, maxIterations, vectors[c]);
+                         results[c] = detail::eisenstatIterations(
+                             detail::InlineLoops{}, A, S, bc[c], xc[c], tolerance, maxIterations,
+                             vectors[c], scale.of(c));
                        });
   CgResult out{0, 0, true};
   for (int c = 0; c < ncol; ++c) out = worstOf(out, results[c]);

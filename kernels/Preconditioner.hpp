@@ -43,20 +43,22 @@ class Preconditioner {
   }
   ColumnSolve columnSolve() const { return columns_; }
 
-  /// A x = b by PCG with this preconditioner, updated from A (x: the initial guess).
+  /// A x = b by PCG with this preconditioner, updated from A (x: the initial guess). Column c
+  /// stops at |r_c| ≤ tolerance · scale.v[c], or · |b_c| where scale.v[c] is 0 (the default).
   CgResult solve(const ResistanceOperator& A, const View2<double>& b, const View2<double>& x,
-                 double tolerance, int maxIterations, CgWorkspace& work) const {
-    if (!split()) return conjugateGradient(A, *this, b, x, tolerance, maxIterations, work);
+                 double tolerance, int maxIterations, CgWorkspace& work,
+                 const ColumnScalars& scale = {}) const {
+    if (!split()) return conjugateGradient(A, *this, b, x, tolerance, maxIterations, work, scale);
     const int ncol = static_cast<int>(b.extent(1));
     if constexpr (kHostMemory)
       if (columns_ == ColumnSolve::Threads)  // also one column: its solve without launches
-        return eisenstatByColumns(A, sgs_, b, x, tolerance, maxIterations, work);
+        return eisenstatByColumns(A, sgs_, b, x, tolerance, maxIterations, work, scale);
     if (ncol == 1 || columns_ == ColumnSolve::Fused)
-      return eisenstatConjugateGradient(A, sgs_, b, x, tolerance, maxIterations, work);
+      return eisenstatConjugateGradient(A, sgs_, b, x, tolerance, maxIterations, work, scale);
     CgResult out{0, 0, true};
     for (int c = 0; c < ncol; ++c)
       out = worstOf(out, eisenstatConjugateGradient(A, sgs_, columnOf(b, c), columnOf(x, c),
-                                                    tolerance, maxIterations, work));
+                                                    tolerance, maxIterations, work, scale.of(c)));
     return out;
   }
 

@@ -207,9 +207,10 @@ int main(int argc, char** argv) {
       shares +=
           fmt::format("{}\"{}\": {:.4g}", p ? ", " : "", phaseName(static_cast<Phase>(p)), share);
     }
-    std::cout << fmt::format(" other {:.1f}%; {}{}, {} {}\n",
+    std::cout << fmt::format(" other {:.1f}%; {}{}, {} {}; {} solves continued for a new rate\n",
                              100 * (1 - r.phases.total() / r.seconds), r.preconditioner,
-                             r.split ? " (Eisenstat)" : "", r.classes, r.sweepOrder)
+                             r.split ? " (Eisenstat)" : "", r.classes, r.sweepOrder,
+                             r.phases.resolves)
               << std::flush;
     json += fmt::format(
         "  {{\"N\": {}, \"threads\": {}, \"backend\": \"{}\", \"method\": \"{}\", \"mu_r\": {}, "
@@ -218,11 +219,13 @@ int main(int argc, char** argv) {
         "\"seconds_per_strain\": {:.6g}, \"steps_per_strain\": {:.6g}, "
         "\"particle_steps_per_second\": {:.6g}, \"cg_iterations_per_step\": {:.6g}, "
         "\"cg_iterations_per_solve\": {:.6g}, \"cg_iterations_per_second\": {:.6g}, "
+        "\"continued_solves\": {}, "
         "\"peak_resident_bytes_per_particle\": {:.6g}, \"measured_strain\": {:.6g}, "
         "\"time_shares\": {{{}}}}}{}\n",
         r.N, threads, backendName(), o.method, o.muR, r.preconditioner, r.split, r.sweepOrder,
         r.classes, r.startStrain, perStrain, stepsPerStrain, particleSteps, cgPerStep, cgPerSolve,
-        cgPerSecond, r.bytes / r.N, r.strain, shares, k + 1 < results.size() ? "," : "");
+        cgPerSecond, r.phases.resolves, r.bytes / r.N, r.strain, shares,
+        k + 1 < results.size() ? "," : "");
   }
   json += "]\n";
   if (!o.json.empty()) std::ofstream(o.json) << json;

@@ -305,6 +305,55 @@ TEST(Preconditioner, EisenstatSplitMatchesPlainPcg) {
   }
 }
 
+// A column's residual unit (solve's scale) replaces |b_c| in its stopping test, in every path:
+// column 0 given 10³ |b_0| stops at |r_0| ≤ tol · 10³ |b_0| in fewer iterations than alone at
+// tol |b_0|; column 1 (unit 0) keeps its relative test.
+TEST(Preconditioner, ResidualUnitsSetEachColumnsStoppingTest) {
+  Fixture f(200, 0.33);
+  const View2<double> b = randomColumns(f.n, 2, 37);
+  auto hb = Kokkos::create_mirror_view_and_copy(HostSpace(), b);
+  double b0 = 0;
+  for (int k = 0; k < f.n; ++k) b0 += hb(k, 0) * hb(k, 0);
+  b0 = std::sqrt(b0);
+  const double tolerance = 1e-10, looser = 1e3;
+  ColumnScalars unit;
+  unit.v[0] = looser * b0;
+  struct Case {
+    bool split;
+    ColumnSolve columns;
+    const char* label;
+  };
+  const Case cases[4] = {{false, ColumnSolve::Fused, "plain PCG"},
+                         {true, ColumnSolve::Fused, "fused"},
+                         {true, ColumnSolve::Sequential, "sequential"},
+                         {true, ColumnSolve::Threads, "threads"}};
+  for (const Case& cs : cases) {
+    Preconditioner M(PreconditionerKind::Dilu);
+    M.setColumnSolve(cs.columns);
+    M.setSplit(cs.split);
+    ASSERT_EQ(M.update(f.op), 0);
+    CgWorkspace work;
+    const View2<double> x("x", f.n, 2), alone("alone", f.n, 1), scaled("scaled", f.n, 1);
+    const CgResult both = M.solve(f.op, b, x, tolerance, 2000, work, unit);
+    ASSERT_TRUE(both.converged) << cs.label;
+    const double rel0 = test::relativeResidual(f.op, x, b, 0);
+    EXPECT_LT(rel0, tolerance * looser) << cs.label;
+    EXPECT_LT(test::relativeResidual(f.op, x, b, 1), tolerance) << cs.label;
+    // Column 0 alone: its own norm, then the unit (the reported residual is |r|/unit)
+    const View2<double> b0only = columnOf(b, 0);
+    const CgResult strict = M.solve(f.op, b0only, alone, tolerance, 2000, work);
+    const CgResult loose = M.solve(f.op, b0only, scaled, tolerance, 2000, work, unit);
+    ASSERT_TRUE(strict.converged && loose.converged) << cs.label;
+    EXPECT_LE(loose.iterations + 5, strict.iterations) << cs.label << ": 3 decades less";
+    const double relLoose = test::relativeResidual(f.op, scaled, b0only, 0);
+    EXPECT_LT(relLoose, tolerance * looser) << cs.label;
+    EXPECT_GT(relLoose, tolerance) << cs.label << ": stopped before the relative test";
+    EXPECT_NEAR(loose.residual, relLoose / looser, 1e-6 * relLoose / looser) << cs.label;
+    std::printf("%s: column 0 at tol |b| %d iterations, at 10^3 tol |b| %d\n", cs.label,
+                strict.iterations, loose.iterations);
+  }
+}
+
 // One right-hand side per thread runs the iterations of the launched solve, column by column:
 // the same iterations and, up to the order of the parallel sums, the same x.
 TEST(Preconditioner, EisenstatThreadPerColumnEqualsLaunchedSolve) {

@@ -51,6 +51,61 @@ TEST(StressControl, EveryStepHoldsTheImposedStress) {
   }
 }
 
+namespace {
+/// |R W − b| / |b|, b = R_FE:E∞ at γ̇ + F_R + F_C, for the velocities W of the last evaluation,
+/// rebuilt with the kernels from the simulation's state: the residual of the system whose
+/// solution the particles move with.
+double velocityResidual(const Simulation& sim, const Params& p) {
+  const Configuration& c = sim.configuration();
+  const int N = static_cast<int>(c.radius.extent(0));
+  ResistanceOperator op;
+  op.radius = c.radius;
+  op.sixPiEta = 1;  // the simulation's internal unit
+  op.list = sim.neighborList();
+  PairGeometries geom;
+  computePairGeometry(c.box, c.x, c.radius, op.list, geom);
+  op.update(geom, p.physics.lub_cutoff, p.physics.lub_regularization);
+  View2<double> b("b", 6 * N, 1), RW("RW", 6 * N, 1);
+  op.affineForcing(geom, sim.rate(), b, 0);
+  PairForceModel model;
+  model.F0 = p.physics.F0, model.debyeLength = p.physics.debye_length;
+  model.xiMax = p.physics.lub_cutoff, model.contact = sim.contactLaw();
+  PartForces f("f", N);
+  computePairForces(model, c.radius, op.list, geom, sim.contacts(), f);
+  op.apply(sim.velocities(), RW);
+  auto hb = Kokkos::create_mirror_view_and_copy(HostSpace(), b);
+  auto hf = Kokkos::create_mirror_view_and_copy(HostSpace(), f);
+  auto hr = Kokkos::create_mirror_view_and_copy(HostSpace(), RW);
+  double num = 0, den = 0;
+  for (int i = 0; i < N; ++i)
+    for (int q = 0; q < 6; ++q) {
+      const double bq = hb(6 * i + q, 0) + (q < 3 ? hf(i, q) + hf(i, 3 + q) : hf(i, 3 + q));
+      num += (hr(6 * i + q, 0) - bq) * (hr(6 * i + q, 0) - bq), den += bq * bq;
+    }
+  return std::sqrt(num / den);
+}
+}  // namespace
+
+TEST(StressControl, VelocitiesMeetTheToleranceOfTheCombinedSystem) {
+  // The two columns share solver.tolerance of R W = γ̇ b_A + b_B; the rebuilt residual of W
+  // must meet it, and the reported residual must bound it.
+  for (double tolerance : {1e-8, 1e-6}) {
+    Params p = stressParams(100, 0.45, 10);
+    p.physics.mu_s = 1;
+    p.solver.tolerance = tolerance;
+    Simulation sim(p, generatePacking(p.system));
+    for (int n = 0; n < 40; ++n) sim.step();
+    for (int n = 0; n < 5; ++n) {
+      sim.step();
+      const StepInfo s = sim.evaluate();
+      const double actual = velocityResidual(sim, p);
+      EXPECT_LT(actual, tolerance) << n;
+      EXPECT_LE(actual, s.cgResidual * (1 + 1e-6) + 1e-14) << n << ": the reported bound";
+      EXPECT_GT(actual, 1e-4 * tolerance) << n << ": solved to the tolerance, not far beyond";
+    }
+  }
+}
+
 TEST(StressControl, RateIndependentPartAloneRelaxesToZeroShearStress) {
   // σ = 0: only repulsion drives the particles (and the box, which may shear back). As the
   // packing relaxes, the repulsive shear stress σ_B,xy (and with it γ̇ = −σ_B/σ_A) decays.

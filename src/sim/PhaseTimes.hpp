@@ -21,6 +21,9 @@ inline const char* phaseName(Phase p) {
 struct PhaseTimes {
   std::array<double, static_cast<int>(Phase::count)> seconds{};
   long solves = 0, iterations = 0;  ///< PCG solves and their iterations (all columns at once)
+  /// Stress control: solves continued because γ̇ moved past the tolerance shares' estimate
+  /// (their iterations are in `iterations`).
+  long resolves = 0;
 
   double total() const {
     double t = 0;

@@ -68,6 +68,46 @@ void accumulateDisplacement(const View2<double>& W, double dt, const View2<doubl
       });
 }
 
+/// |b_A|², b_A·b_B and |b_B|² of the stress-control columns b = (b_A, b_B).
+struct ColumnGram {
+  double aa = 0, ab = 0, bb = 0;
+
+  /// |γ̇ b_A + b_B|: the right-hand side of the velocities γ̇ U_A + U_B.
+  double combined(double rate) const {
+    return std::sqrt(std::max(0.0, rate * rate * aa + 2 * rate * ab + bb));
+  }
+};
+
+/// row(k, sums): the terms of ColumnGram at row k.
+struct ColumnGramRows {
+  View2<double> b;
+  KOKKOS_INLINE_FUNCTION void operator()(const int k, double* sums) const {
+    const double a = b(k, 0), c = b(k, 1);
+    sums[0] += a * a, sums[1] += a * c, sums[2] += c * c;
+  }
+};
+
+ColumnGram columnGram(const View2<double>& b, const HostSums& sums) {
+  reduceColumns("Simulation::columnGram", static_cast<int>(b.extent(0)), ColumnGramRows{b}, sums);
+  return {sums(0), sums(1), sums(2)};
+}
+
+/// The residual units of the stress-control columns (Preconditioner::solve's scale) at rate γ̇.
+/// The velocities are γ̇ U_A + U_B, so solver.tolerance bounds that system's residual:
+/// |γ̇ r_A + r_B| ≤ |γ̇| |r_A| + |r_B| ≤ tol |γ̇ b_A + b_B| when each column has half of it,
+/// |r_A| ≤ tol |b|/(2|γ̇|), |r_B| ≤ tol |b|/2 (A all of it when b_B = 0). b_B is the smaller
+/// part (contact and repulsive forces), so B stops earlier than at tol |b_B|. Zeros (each
+/// column its own |b_c|) where γ̇ is 0 or not finite.
+ColumnScalars columnUnits(const ColumnGram& g, double rate) {
+  ColumnScalars unit;
+  const double b = g.combined(rate), r = std::fabs(rate);
+  if (!(r > 0) || !std::isfinite(r) || !(b > 0)) return unit;
+  const double shareB = g.bb > 0 ? 0.5 : 0.0;
+  unit.v[0] = (1 - shareB) * b / r;
+  unit.v[1] = shareB * b;  // 0 with b_B = 0: x_B = 0
+  return unit;
+}
+
 /// W(:,0) = rate · U(:,0) + U(:,1): the stress-controlled velocities (MODEL.md §Stress control).
 void combineColumns(const View2<double>& U, double rate, const View2<double>& W) {
   Kokkos::parallel_for(
@@ -215,15 +255,37 @@ StepInfo Simulation::solve(double at, bool refactor) {
     // σ = γ̇ (σ_A + η0) + σ_B, so γ̇ = (σ − σ_B)/(σ_A + η0) holds the imposed stress exactly.
     op_.affineForcing(geom_, 1.0, rhs_, 0);
     setPairForces(forces_, rhs_, 1, false);
-    info.cgIterations = solveVelocities(parts_, at, info.cgResidual);
-    PhaseScope timed(timing_, Phase::Stress);
-    const StressParts a = computeStress(stressSum(parts_, 0, 1.0, false));
-    const StressParts b = computeStress(stressSum(parts_, 1, 0.0, true));
-    const double V = config_.box.volume();
-    const double sigmaA = a.part[kHydro].xy / V + 1 / kSixPi;
-    const double sigmaB = (b.part[kHydro].xy + b.part[kRepulsion].xy + b.part[kContact].xy) / V;
-    rate_ = (targetStress_ - sigmaB) / sigmaA;
-    info.rateIndependentStress = sigmaB / stressUnit_;
+    const ColumnGram g = columnGram(rhs_, gramSums_);
+    // The columns' tolerance shares need γ̇, which the solve yields: take the last evaluation's,
+    // and solve on from the result (rarely needed: γ̇ moves little per step) until the bound
+    // holds at the γ̇ found.
+    double estimate = rate_;
+    info.cgIterations = 0;
+    for (int pass = 1;; ++pass) {
+      const ColumnScalars unit = columnUnits(g, estimate);
+      double residual = 0;
+      info.cgIterations += solveVelocities(parts_, at, residual, unit, pass > 1);
+      PhaseScope timed(timing_, Phase::Stress);
+      const StressParts a = computeStress(stressSum(parts_, 0, 1.0, false));
+      const StressParts b = computeStress(stressSum(parts_, 1, 0.0, true));
+      const double V = config_.box.volume();
+      const double sigmaA = a.part[kHydro].xy / V + 1 / kSixPi;
+      const double sigmaB = (b.part[kHydro].xy + b.part[kRepulsion].xy + b.part[kContact].xy) / V;
+      rate_ = (targetStress_ - sigmaB) / sigmaA;
+      info.rateIndependentStress = sigmaB / stressUnit_;
+      // |r_c| ≤ residual · unit_c (the solve's units; its own |b_c| where unit is 0)
+      const double unitA = unit.v[0] > 0 ? unit.v[0] : std::sqrt(g.aa);
+      const double unitB = unit.v[1] > 0 ? unit.v[1] : std::sqrt(g.bb);
+      const double rhs = g.combined(rate_);
+      info.cgResidual = rhs > 0 ? residual * (std::fabs(rate_) * unitA + unitB) / rhs : 0;
+      if (!(info.cgResidual > params_.solver.tolerance)) break;  // also NaN: caught below
+      if (pass == kMaxSolvePasses)
+        throw SimulationError(fmt::format(
+            "strain {:.6f}, step {}: the stress-controlled velocities did not reach "
+            "solver.tolerance = {:g} in {} solves (relative residual at most {:.3e}, rate {:.6g})",
+            strain_, steps_, params_.solver.tolerance, pass, info.cgResidual, rate_));
+      estimate = rate_;
+    }
     combineColumns(parts_, rate_, W_);
   }
   const double worst = largestOverlap(geom_, op_.list.pairs);
@@ -273,11 +335,13 @@ void Simulation::warmStart(const View2<double>& x, double at) {
   solveHistory_ = 2;
 }
 
-int Simulation::solveVelocities(const View2<double>& x, double at, double& residual) {
+int Simulation::solveVelocities(const View2<double>& x, double at, double& residual,
+                                const ColumnScalars& unit, bool again) {
   PhaseScope timed(timing_, Phase::Solve);
-  warmStart(x, at);
-  const CgResult cg = precond_.solve(op_, rhs_, x, params_.solver.tolerance,
-                                     static_cast<int>(params_.solver.max_iterations), cgWork_);
+  warmStart(x, at);  // nothing again at the same time
+  const CgResult cg =
+      precond_.solve(op_, rhs_, x, params_.solver.tolerance,
+                     static_cast<int>(params_.solver.max_iterations), cgWork_, unit);
   if (!cg.converged)
     throw SimulationError(fmt::format(
         "strain {:.6f}, step {}: PCG did not reach solver.tolerance = {:g} in "
@@ -286,7 +350,8 @@ int Simulation::solveVelocities(const View2<double>& x, double at, double& resid
   residual = cg.residual;
   lastSolveTime_ = at;
   solveHistory_ = std::max(solveHistory_, 1);
-  if (timing_) ++timing_->solves, timing_->iterations += cg.iterations;
+  if (timing_)
+    (again ? ++timing_->resolves : ++timing_->solves), timing_->iterations += cg.iterations;
   return cg.iterations;
 }
 

@@ -112,8 +112,10 @@ class Simulation {
   /// measured, the same CG iterations per solve and no sequential factorization pass.
   StepInfo solve(double at, bool refactor = true);
   /// PCG on rhs_ into x at time `at`, warm-started from x (extrapolated, see warmStart);
-  /// throws when it does not converge.
-  int solveVelocities(const View2<double>& x, double at, double& residual);
+  /// throws when it does not converge. `unit`: the columns' residual units (Preconditioner::
+  /// solve's scale); `again`: the same solve continued (counted as a re-solve, not a solve).
+  int solveVelocities(const View2<double>& x, double at, double& residual,
+                      const ColumnScalars& unit = {}, bool again = false);
   /// solver.warm_start = "extrapolate": x ← x + (x − x_prev)(at − t_last)/(t_last − t_prev),
   /// the line through the last two solutions (x holds the last one).
   void warmStart(const View2<double>& x, double at);
@@ -145,7 +147,11 @@ class Simulation {
   ContactHistory contacts_;
   ContactStates contactsStart_;  ///< springs at the start of a midpoint step
   View2<double> W_, rhs_;
-  View2<double> displacement_;      ///< N × 3 non-affine displacement since the last clear
+  View2<double> displacement_;  ///< N × 3 non-affine displacement since the last clear
+  /// Stress control: solves per evaluation at most (the first with the last γ̇'s tolerance
+  /// shares, then on from the result with the new γ̇'s).
+  static constexpr int kMaxSolvePasses = 4;
+  HostSums gramSums_{"Simulation::gramSums", 3};
   View2<double> parts_;             ///< stress control: velocities of columns A (unit rate) and B
   View2<double> previousSolution_;  ///< the solution of the solve before the last
   double previousSolveTime_ = 0, lastSolveTime_ = 0;
