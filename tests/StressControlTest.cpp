@@ -34,8 +34,63 @@ double jsonNumber(const std::string& text, const std::string& key) {
 }
 }  // namespace
 
+namespace {
+/// The system of a simulation's last evaluation rebuilt with the kernels alone from its state
+/// (positions, neighbor list, springs, γ̇, velocities W): an independent check of the
+/// velocities it moves with and of the stress it reports.
+struct Rebuilt {
+  const Simulation& sim;
+  int N;
+  ResistanceOperator op;
+  PairGeometries geom;
+  PairForceModel model;
+
+  Rebuilt(const Simulation& s, const Params& p)
+      : sim(s), N(static_cast<int>(s.configuration().radius.extent(0))) {
+    const Configuration& c = sim.configuration();
+    op.radius = c.radius;
+    op.sixPiEta = 1;  // the simulation's internal unit
+    op.list = sim.neighborList();
+    computePairGeometry(c.box, c.x, c.radius, op.list, geom);
+    op.update(geom, p.physics.lub_cutoff, p.physics.lub_regularization);
+    model.F0 = p.physics.F0, model.debyeLength = p.physics.debye_length;
+    model.xiMax = p.physics.lub_cutoff, model.contact = sim.contactLaw();
+  }
+
+  /// |R W − b| / |b|, b = R_FE:E∞ at γ̇ + F_R + F_C.
+  double velocityResidual() const {
+    View2<double> b("b", 6 * N, 1), RW("RW", 6 * N, 1);
+    op.affineForcing(geom, sim.rate(), b, 0);
+    PartForces f("f", N);
+    computePairForces(model, op.radius, op.list, geom, sim.contacts(), f);
+    op.apply(sim.velocities(), RW);
+    auto hb = Kokkos::create_mirror_view_and_copy(HostSpace(), b);
+    auto hf = Kokkos::create_mirror_view_and_copy(HostSpace(), f);
+    auto hr = Kokkos::create_mirror_view_and_copy(HostSpace(), RW);
+    double num = 0, den = 0;
+    for (int i = 0; i < N; ++i)
+      for (int q = 0; q < 6; ++q) {
+        const double bq = hb(6 * i + q, 0) + (q < 3 ? hf(i, q) + hf(i, 3 + q) : hf(i, 3 + q));
+        num += (hr(6 * i + q, 0) - bq) * (hr(6 * i + q, 0) - bq), den += bq * bq;
+      }
+    return std::sqrt(num / den);
+  }
+
+  /// The stress of W at γ̇ from one pass over the pairs (the run's units).
+  StressReport stress() const {
+    StressSum sum;
+    sum.radius = op.radius, sum.list = op.list, sum.geom = geom, sum.lub = op.pairs;
+    sum.forces = model, sum.contacts = sim.contacts(), sum.W = sim.velocities();
+    sum.rate = sim.rate(), sum.sixPiEta = op.sixPiEta, sum.nonHydro = true;
+    return sim.report(computeStress(sum));
+  }
+};
+}  // namespace
+
 TEST(StressControl, EveryStepHoldsTheImposedStress) {
   // Frictional with repulsion, both integrators: σ_xy (solvent + particles) = σ after combining.
+  // The reported stress is γ̇ σ_A + σ_B by linearity; the stress of the velocities, from a pass
+  // of their own (Rebuilt), must hold σ too, and equal the reported one part by part.
   for (const char* method : {"euler", "midpoint"}) {
     Params p = stressParams(100, 0.45, 10);
     p.physics.mu_s = 1;
@@ -46,45 +101,24 @@ TEST(StressControl, EveryStepHoldsTheImposedStress) {
       const StepInfo s = sim.step();
       ASSERT_GT(s.rate, 0) << "flowing forward at σ = 10";
       ASSERT_NEAR(sim.shearStress(s.stress.total(), s.rate), 10.0, 1e-9) << method << n;
+      if (n % 10 != 9) continue;
+      const StepInfo e = sim.evaluate();  // at the step's end, where the state is rebuilt
+      const StressReport own = Rebuilt(sim, p).stress();
+      EXPECT_NEAR(sim.shearStress(own.total(), e.rate), 10.0, 1e-9) << method << n;
+      const std::pair<Sym3, Sym3> parts[3] = {{e.stress.hydro, own.hydro},
+                                              {e.stress.repulsion, own.repulsion},
+                                              {e.stress.contact, own.contact}};
+      for (const auto& [reported, passed] : parts) {
+        const double tol = 1e-9 * (1 + std::fabs(passed.xy));
+        EXPECT_NEAR(reported.xx, passed.xx, tol) << method << n;
+        EXPECT_NEAR(reported.yy, passed.yy, tol) << method << n;
+        EXPECT_NEAR(reported.xy, passed.xy, tol) << method << n;
+        EXPECT_NEAR(reported.yz, passed.yz, tol) << method << n;
+      }
     }
     EXPECT_GT(sim.strain(), 0);
   }
 }
-
-namespace {
-/// |R W − b| / |b|, b = R_FE:E∞ at γ̇ + F_R + F_C, for the velocities W of the last evaluation,
-/// rebuilt with the kernels from the simulation's state: the residual of the system whose
-/// solution the particles move with.
-double velocityResidual(const Simulation& sim, const Params& p) {
-  const Configuration& c = sim.configuration();
-  const int N = static_cast<int>(c.radius.extent(0));
-  ResistanceOperator op;
-  op.radius = c.radius;
-  op.sixPiEta = 1;  // the simulation's internal unit
-  op.list = sim.neighborList();
-  PairGeometries geom;
-  computePairGeometry(c.box, c.x, c.radius, op.list, geom);
-  op.update(geom, p.physics.lub_cutoff, p.physics.lub_regularization);
-  View2<double> b("b", 6 * N, 1), RW("RW", 6 * N, 1);
-  op.affineForcing(geom, sim.rate(), b, 0);
-  PairForceModel model;
-  model.F0 = p.physics.F0, model.debyeLength = p.physics.debye_length;
-  model.xiMax = p.physics.lub_cutoff, model.contact = sim.contactLaw();
-  PartForces f("f", N);
-  computePairForces(model, c.radius, op.list, geom, sim.contacts(), f);
-  op.apply(sim.velocities(), RW);
-  auto hb = Kokkos::create_mirror_view_and_copy(HostSpace(), b);
-  auto hf = Kokkos::create_mirror_view_and_copy(HostSpace(), f);
-  auto hr = Kokkos::create_mirror_view_and_copy(HostSpace(), RW);
-  double num = 0, den = 0;
-  for (int i = 0; i < N; ++i)
-    for (int q = 0; q < 6; ++q) {
-      const double bq = hb(6 * i + q, 0) + (q < 3 ? hf(i, q) + hf(i, 3 + q) : hf(i, 3 + q));
-      num += (hr(6 * i + q, 0) - bq) * (hr(6 * i + q, 0) - bq), den += bq * bq;
-    }
-  return std::sqrt(num / den);
-}
-}  // namespace
 
 TEST(StressControl, VelocitiesMeetTheToleranceOfTheCombinedSystem) {
   // The two columns share solver.tolerance of R W = γ̇ b_A + b_B; the rebuilt residual of W
@@ -98,7 +132,7 @@ TEST(StressControl, VelocitiesMeetTheToleranceOfTheCombinedSystem) {
     for (int n = 0; n < 5; ++n) {
       sim.step();
       const StepInfo s = sim.evaluate();
-      const double actual = velocityResidual(sim, p);
+      const double actual = Rebuilt(sim, p).velocityResidual();
       EXPECT_LT(actual, tolerance) << n;
       EXPECT_LE(actual, s.cgResidual * (1 + 1e-6) + 1e-14) << n << ": the reported bound";
       EXPECT_GT(actual, 1e-4 * tolerance) << n << ": solved to the tolerance, not far beyond";

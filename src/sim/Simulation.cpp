@@ -245,11 +245,14 @@ StepInfo Simulation::solve(double at, bool refactor) {
                     "positive definite",
                     strain_, bad));
   StepInfo info;
+  StressParts stress;  // sums of the velocities solved for
   if (!stressControl_) {
     // b = R_FE:E∞ + F_R + F_C
     op_.affineForcing(geom_, rate_, rhs_, 0);
     setPairForces(forces_, rhs_, 0, true);
     info.cgIterations = solveVelocities(W_, at, info.cgResidual);
+    PhaseScope timed(timing_, Phase::Stress);
+    stress = computeStress(stressSum(W_, 0, rate_, true));
   } else {
     // Column A: unit-rate forcing; column B: F_R + F_C at rest. σ_xy is linear in γ̇:
     // σ = γ̇ (σ_A + η0) + σ_B, so γ̇ = (σ − σ_B)/(σ_A + η0) holds the imposed stress exactly.
@@ -261,13 +264,14 @@ StepInfo Simulation::solve(double at, bool refactor) {
     // holds at the γ̇ found.
     double estimate = rate_;
     info.cgIterations = 0;
+    StressParts a, b;
     for (int pass = 1;; ++pass) {
       const ColumnScalars unit = columnUnits(g, estimate);
       double residual = 0;
       info.cgIterations += solveVelocities(parts_, at, residual, unit, pass > 1);
       PhaseScope timed(timing_, Phase::Stress);
-      const StressParts a = computeStress(stressSum(parts_, 0, 1.0, false));
-      const StressParts b = computeStress(stressSum(parts_, 1, 0.0, true));
+      a = computeStress(stressSum(parts_, 0, 1.0, false));
+      b = computeStress(stressSum(parts_, 1, 0.0, true));
       const double V = config_.box.volume();
       const double sigmaA = a.part[kHydro].xy / V + 1 / kSixPi;
       const double sigmaB = (b.part[kHydro].xy + b.part[kRepulsion].xy + b.part[kContact].xy) / V;
@@ -287,6 +291,11 @@ StepInfo Simulation::solve(double at, bool refactor) {
       estimate = rate_;
     }
     combineColumns(parts_, rate_, W_);
+    // The stress is linear in (W, γ̇) together, and its repulsive and contact parts do not
+    // depend on W: the stress of γ̇ U_A + U_B is γ̇ σ_A + σ_B, with no pass of its own.
+    stress = b;
+    stress.part[kHydro] = a.part[kHydro] * rate_;
+    stress.part[kHydro] += b.part[kHydro];
   }
   const double worst = largestOverlap(geom_, op_.list.pairs);
   info.maxOverlap = worst;
@@ -296,8 +305,7 @@ StepInfo Simulation::solve(double at, bool refactor) {
         "raise physics.kn or lower integrator.disp_max",
         strain_, steps_, worst, params_.run.overlap_abort, forceModel_.contact.kn));
   info.rate = rate_;
-  PhaseScope timed(timing_, Phase::Stress);
-  info.stress = report(computeStress(stressSum(W_, 0, rate_, true)));
+  info.stress = report(stress);
   return info;
 }
 
