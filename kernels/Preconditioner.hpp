@@ -62,6 +62,16 @@ class Preconditioner {
     return out;
   }
 
+  /// Gauss–Seidel/DILU: the factorization update(op, false) would keep (D̃⁻¹ and, split, D̃,
+  /// by sweep position; empty before the first update and for block Jacobi), and the domain
+  /// count of its order. For checkpoints: keepFactorization hands them to the next update.
+  const BlockMatrices& keptInverse() const { return sgs_.inverse; }
+  const BlockMatrices& keptPivots() const { return sgs_.pivot; }
+  int keptDomains() const { return sgs_.orderedDomains; }
+  void keepFactorization(const BlockMatrices& inverse, const BlockMatrices& pivot, int domains) {
+    sgs_.restoredInverse = inverse, sgs_.restoredPivot = pivot, sgs_.restoredDomains = domains;
+  }
+
   /// refactor false: Gauss–Seidel/DILU keep the last factorization's pivots D̃ (see
   /// SymmetricGaussSeidel::update); block Jacobi always refactors.
   int update(const ResistanceOperator& op, bool refactor = true) {

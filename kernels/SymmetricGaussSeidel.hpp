@@ -39,6 +39,10 @@ struct SymmetricGaussSeidel {
   View1<int> counts{"SGS::counts", 2};  ///< [0]: D_i not SPD, [1]: D̃_i replaced by D_i
   mutable View2<double> rc, zc;         ///< r and z by position
   int fallbacks = 0;                    ///< DILU pivots of the last update replaced by D_i
+  /// A factorization to keep (D̃⁻¹, D̃ by position; a checkpoint's): the next update with
+  /// refactor false keeps it if its order has `restoredDomains` domains and N rows.
+  BlockMatrices restoredInverse, restoredPivot;
+  int restoredDomains = -1;
 
   /// Factorizes; returns the number of diagonal blocks D_i that are not positive definite.
   /// With refactor false (and a factorization of this order to keep), L and D come from `a`
@@ -57,6 +61,16 @@ struct SymmetricGaussSeidel {
       classStarts = View1<int>("SGS::classStarts", order.start.extent(0));
       Kokkos::deep_copy(classStarts, order.start);
       listByPosition(N);
+    }
+    if (restoredInverse.extent(0) > 0) {  // once: kept only by the update that follows
+      if (!refactor && restoredDomains == orderedDomains &&
+          static_cast<int>(restoredInverse.extent(0)) == N &&
+          split == (restoredPivot.extent(0) > 0)) {
+        inverse = restoredInverse, pivot = restoredPivot, keep = true;
+        if (static_cast<int>(diag.extent(0)) != N) diag = BlockMatrices("SGS::diagonal", N);
+        if (split && static_cast<int>(shift.extent(0)) != N) shift = BlockMatrices("SGS::shift", N);
+      }
+      restoredInverse = restoredPivot = BlockMatrices();
     }
     gatherActivePairs(a.pairs, N);
     if (keep) {

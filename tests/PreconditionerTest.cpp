@@ -396,6 +396,50 @@ TEST(Preconditioner, EisenstatThreadPerColumnEqualsLaunchedSolve) {
 // An update that keeps the pivots (the midpoint corrector's): D̃ stays bit for bit, L and
 // D − 2D̃ come from the new operator, and the split PCG converges to the new system's true
 // residual (with a stale shift it would solve another system and never pass its check).
+// A factorization handed over (a checkpoint's) is kept by the next update without refactoring
+// only if its order has the same domain count; otherwise, or with refactor, it is recomputed.
+TEST(Preconditioner, HandedFactorizationIsKeptOnlyForItsOrder) {
+  Fixture f(200, 0.33);
+  Preconditioner fresh(PreconditionerKind::Dilu);
+  fresh.setDomains(1);
+  ASSERT_EQ(fresh.update(f.op), 0);
+  const auto copy = [](const BlockMatrices& m) {
+    BlockMatrices c("copy", m.extent(0));
+    Kokkos::deep_copy(c, m);
+    return c;
+  };
+  const BlockMatrices inverse = copy(fresh.keptInverse()), pivots = copy(fresh.keptPivots());
+  const auto same = [](const BlockMatrices& a, const BlockMatrices& b) {
+    const auto ha = Kokkos::create_mirror_view_and_copy(HostSpace(), a);
+    const auto hb = Kokkos::create_mirror_view_and_copy(HostSpace(), b);
+    for (size_t k = 0; k < ha.size(); ++k)
+      if (ha.data()[k] != hb.data()[k]) return false;
+    return ha.size() == hb.size();
+  };
+  struct Case {
+    int domains;  ///< of the handed order
+    bool refactor;
+    bool kept;
+  };
+  for (const Case cs : {Case{1, false, true}, Case{2, false, false}, Case{1, true, false}}) {
+    Preconditioner M(PreconditionerKind::Dilu);
+    M.setDomains(1);
+    M.keepFactorization(inverse, pivots, cs.domains);
+    ASSERT_EQ(M.update(f.op, cs.refactor), 0);
+    EXPECT_EQ(M.keptPivots().data() == pivots.data(), cs.kept) << cs.domains << cs.refactor;
+    EXPECT_EQ(M.keptInverse().data() == inverse.data(), cs.kept) << cs.domains << cs.refactor;
+    EXPECT_TRUE(same(M.keptPivots(), pivots)) << "the factorization of the same operator";
+    // And it solves: the true residual meets the tolerance.
+    const View2<double> b = randomColumns(f.n, 1, 41), x("x", f.n, 1);
+    CgWorkspace work;
+    ASSERT_TRUE(M.solve(f.op, b, x, 1e-10, 2000, work).converged);
+    EXPECT_LT(test::relativeResidual(f.op, x, b, 0), 1e-10);
+    // Handed over once: the next update with refactor false keeps its own factorization.
+    ASSERT_EQ(M.update(f.op, false), 0);
+    EXPECT_EQ(M.keptPivots().data() == pivots.data(), cs.kept);
+  }
+}
+
 TEST(Preconditioner, KeptPivotsSolveTheNewSystem) {
   Fixture f(200, 0.33);
   ResistanceOperator moved = f.op;  // same list, other coefficients (δ 1e-3 → 2e-3)

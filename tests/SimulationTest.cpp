@@ -252,3 +252,46 @@ TEST(Simulation, AutoStiffnessNeverSoftensBelowOneForceUnitAtTheTargetOverlap) {
   }
   EXPECT_TRUE(reached) << "the floor was active (k_n " << sim.kn() << ")";
 }
+
+TEST(Simulation, PivotsAreRefactoredEveryRefactorInterval) {
+  // solver.refactor_interval = 3: the DILU pivots D̃ change at the steps n with n % 3 == 0 and
+  // at each neighbor rebuild (a new sweep order), and are kept bit for bit in between; 1 (the
+  // old behaviour) changes them at every step.
+  for (const int interval : {3, 1}) {
+    Params p;
+    p.system.N = 100;
+    p.system.phi = 0.45;
+    p.shear.control = "stress";
+    p.shear.stress = 10;
+    p.physics.F0 = 1;
+    p.physics.mu_s = 1;
+    p.solver.refactor_interval = interval;
+    Simulation sim(p, generatePacking(p.system));
+    ASSERT_EQ(sim.preconditioner().kind(), PreconditionerKind::Dilu);
+    const auto pivots = [&] {
+      const auto h =
+          Kokkos::create_mirror_view_and_copy(HostSpace(), sim.preconditioner().keptPivots());
+      return std::vector<double>(h.data(), h.data() + h.size());
+    };
+    sim.step();
+    std::vector<double> last = pivots();
+    ASSERT_FALSE(last.empty());
+    const int* list = sim.neighborList().neighbors.data();
+    int kept = 0, refactored = 0;
+    for (int n = 1; n < 40; ++n) {
+      sim.step();
+      const std::vector<double> now = pivots();
+      const bool rebuilt = sim.neighborList().neighbors.data() != list;
+      list = sim.neighborList().neighbors.data();
+      const bool due = n % interval == 0 || rebuilt;
+      EXPECT_EQ(now != last, due) << "interval " << interval << " step " << n;
+      (due ? refactored : kept) += 1;
+      last = now;
+    }
+    if (interval == 1) {
+      EXPECT_EQ(kept, 0);
+    } else {
+      EXPECT_GE(kept, 20) << "most steps keep the pivots";
+    }
+  }
+}

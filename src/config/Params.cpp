@@ -164,7 +164,8 @@ const std::vector<KeySpec>& keySpecs() {
                 {0, 0.1, true, false}, "largest non-affine displacement per step [a]"),
 
       numberKey(&P::solver, &P::Solver::tolerance, "solver", "tolerance", {0, 1e-2, true, false},
-                "PCG relative residual"),
+                "PCG relative residual (stress control: of the combined velocities, shared "
+                "by the two right-hand sides)"),
       numberKey(&P::solver, &P::Solver::max_iterations, "solver", "max_iterations", {1, 1e7},
                 "PCG iteration cap"),
       wordKey(&P::solver, &P::Solver::preconditioner, "solver", "preconditioner",
@@ -186,6 +187,9 @@ const std::vector<KeySpec>& keySpecs() {
       wordKey(&P::solver, &P::Solver::warm_start, "solver", "warm_start",
               {"extrapolate", "previous"},
               "PCG initial guess: the line through the last two solutions, or the last one"),
+      numberKey(&P::solver, &P::Solver::refactor_interval, "solver", "refactor_interval", {1, 1e6},
+                "sgs/dilu: steps between factorizations of the pivots (also at each new sweep "
+                "order); the solves between keep them"),
 
       numberKey(&P::neighbor, &P::Neighbor::skin, "neighbor", "skin", {0, 10, true, false},
                 "Verlet skin [a]"),

@@ -100,6 +100,9 @@ struct Params {
     std::string pcg = "auto";
     /// PCG initial guess: "extrapolate" (the line through the last two solutions) or "previous"
     std::string warm_start = "extrapolate";
+    /// Gauss–Seidel/DILU: refactor the pivots D̃ at every this many steps (and at each new sweep
+    /// order); the solves between keep them (perf/NOTES.md: the same iterations up to 20)
+    std::int64_t refactor_interval = 10;
   } solver;
 
   struct Neighbor {

@@ -87,6 +87,9 @@ void writeCheckpoint(const std::string& path, const Checkpoint& c) {
     h5::writeArray(sim, "solve_times",
                    std::vector<double>(s.solveTimes.begin(), s.solveTimes.end()), {2});
     h5::writeArray(sim, "previous_solution", s.previousSolution, dims1(s.previousSolution.size()));
+    h5::writeArray(sim, "preconditioner_inverse", s.pivotInverse, dims1(s.pivotInverse.size()));
+    h5::writeArray(sim, "preconditioner_pivots", s.pivots, dims1(s.pivots.size()));
+    h5::writeScalar(sim, "preconditioner_domains", s.pivotDomains);
 
     const RunState& r = c.run;
     h5::Handle run = h5::createGroup(file, "run");
@@ -156,6 +159,11 @@ Checkpoint readCheckpoint(const std::string& path) {
       if (times.size() != 2) throw std::runtime_error("malformed solve_times");
       s.solveTimes = {times[0], times[1]};
       s.previousSolution = h5::readArray<double>(sim, "previous_solution");
+    }
+    if (h5::exists(sim, "preconditioner_inverse")) {  // absent before refactor_interval
+      s.pivotInverse = h5::readArray<double>(sim, "preconditioner_inverse");
+      s.pivots = h5::readArray<double>(sim, "preconditioner_pivots");
+      s.pivotDomains = h5::readScalar<int>(sim, "preconditioner_domains");
     }
 
     RunState& r = c.run;

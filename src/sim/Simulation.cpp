@@ -428,7 +428,8 @@ StepInfo Simulation::step() {
   refreshNeighbors();
   const Box start = config_.box;
   Kokkos::deep_copy(x0_, config_.x);
-  StepInfo info = solve(time_);
+  // Refactor every solver.refactor_interval steps (and at a new order, SymmetricGaussSeidel)
+  StepInfo info = solve(time_, steps_ % params_.solver.refactor_interval == 0);
   double wMax = 0;
   const double dt = stepSize(W_, wMax);
   auto requireFinite = [&](double speed) {
@@ -518,6 +519,27 @@ void fromHost(const std::vector<typename V::value_type>& data, const V& v, const
 }
 }  // namespace
 
+namespace {
+/// Blocks as (n, row, column) host values, whatever the View's layout.
+std::vector<double> blocksToHost(const BlockMatrices& m) {
+  const auto h = Kokkos::create_mirror_view_and_copy(HostSpace(), m);
+  std::vector<double> out(36 * h.extent(0));
+  for (size_t n = 0; n < h.extent(0); ++n)
+    for (int q = 0; q < 6; ++q)
+      for (int u = 0; u < 6; ++u) out[36 * n + 6 * q + u] = h(n, q, u);
+  return out;
+}
+BlockMatrices blocksFromHost(const std::vector<double>& v, const char* label) {
+  BlockMatrices m(std::string(label), v.size() / 36);
+  auto h = Kokkos::create_mirror_view(m);
+  for (size_t n = 0; n < h.extent(0); ++n)
+    for (int q = 0; q < 6; ++q)
+      for (int u = 0; u < 6; ++u) h(n, q, u) = v[36 * n + 6 * q + u];
+  Kokkos::deep_copy(m, h);
+  return m;
+}
+}  // namespace
+
 SimulationState Simulation::state() const {
   SimulationState s;
   s.box = config_.box;
@@ -550,6 +572,11 @@ SimulationState Simulation::state() const {
   s.solveHistory = solveHistory_;
   s.solveTimes = {previousSolveTime_, lastSolveTime_};
   if (solveHistory_ == 2) s.previousSolution = toHostVector(previousSolution_);
+  if (precond_.keptInverse().extent(0) > 0 && !needBuild_) {
+    s.pivotInverse = blocksToHost(precond_.keptInverse());
+    s.pivots = blocksToHost(precond_.keptPivots());
+    s.pivotDomains = precond_.keptDomains();
+  }
   return s;
 }
 
@@ -602,6 +629,11 @@ void Simulation::restore(const SimulationState& s) {
         View2<double>("Simulation::previousSolution", target.extent(0), target.extent(1));
     fromHost(s.previousSolution, previousSolution_, "previous solution");
   }
+  const size_t blocks = 36 * static_cast<size_t>(N);
+  if (!needBuild_ && s.pivotInverse.size() == blocks &&
+      (s.pivots.empty() || s.pivots.size() == blocks))
+    precond_.keepFactorization(blocksFromHost(s.pivotInverse, "SGS::inverse"),
+                               blocksFromHost(s.pivots, "SGS::pivot"), s.pivotDomains);
 }
 
 }  // namespace shearjam
