@@ -128,6 +128,15 @@ TEST(StressControl, VelocitiesMeetTheToleranceOfTheCombinedSystem) {
     p.physics.mu_s = 1;
     p.solver.tolerance = tolerance;
     Simulation sim(p, generatePacking(p.system));
+    // The first evaluation starts from the solvent's rate, far above the suspension's: the
+    // shares taken from it break the bound at the rate found, so the solve must go on.
+    PhaseTimes times;
+    sim.timePhases(&times);
+    const StepInfo first = sim.evaluate();
+    sim.timePhases(nullptr);
+    EXPECT_GE(times.resolves, 1) << "the first solve continued for the rate it found";
+    EXPECT_LT(Rebuilt(sim, p).velocityResidual(), tolerance) << "first evaluation";
+    EXPECT_LE(Rebuilt(sim, p).velocityResidual(), first.cgResidual * (1 + 1e-6) + 1e-14);
     for (int n = 0; n < 40; ++n) sim.step();
     for (int n = 0; n < 5; ++n) {
       sim.step();
