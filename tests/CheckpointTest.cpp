@@ -168,17 +168,29 @@ TEST(Checkpoint, SigtermAtARandomMomentThenRestartReproducesTheStraightRun) {
   const fs::path dir = test::scratchDir("checkpoint_sigterm");
   const std::string straight = (dir / "straight").string(), killed = (dir / "killed").string();
   const std::string common = kInput + kSmall + " --set run.strain=0.2";
-  const auto t0 = std::chrono::steady_clock::now();
-  ASSERT_EQ(shell("run " + common + " --out " + straight).status, 0);
-  const double seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  // SIGTERM somewhere in the middle 15–60% of the run (a random step); the seed is printed.
+  // The run in the background, its output in LOG; `then` runs once its first progress line
+  // (printed after the first step, with the SIGTERM handler in place) is there. Timing from the
+  // start instead would kill it during start-up when the steps are fast.
+  const auto background = [&](const std::string& out, const std::string& then) {
+    const std::string log = out + ".log";
+    return test::sh(fmt::format(
+        "{} run {} --out {} >{} 2>&1 & pid=$!; "
+        "until grep -q '^strain ' {} || ! kill -0 $pid 2>/dev/null; do sleep 0.005; done; {}; "
+        "cat {}",
+        SHEARJAM_BINARY, common, out, log, log, then, log));
+  };
+  const test::Outcome s =
+      background(straight,
+                 "t1=$(date +%s.%N); wait $pid; rc=$?; t2=$(date +%s.%N); "
+                 "echo \"rc=$rc stepping=$(awk \"BEGIN {{ print $t2 - $t1 }}\")\"");
+  ASSERT_NE(s.output.find("rc=0 "), std::string::npos) << s.output;
+  const double seconds = std::stod(s.output.substr(s.output.find("stepping=") + 9));
+  // SIGTERM somewhere in the middle 15–60% of the steps (a random step); the seed is printed.
   const unsigned seed = std::random_device{}();
   std::mt19937 rng(seed);
   const double delay = std::uniform_real_distribution<double>(0.15, 0.6)(rng) * seconds;
-  const test::Outcome k = test::sh(fmt::format(
-      "{} run {} --out {} 2>&1 & pid=$!; sleep {:.3f}; kill -TERM $pid; wait $pid; echo \"rc=$?\"",
-      SHEARJAM_BINARY, common, killed, delay));
+  const test::Outcome k = background(
+      killed, fmt::format("sleep {:.3f}; kill -TERM $pid; wait $pid; echo \"rc=$?\"", delay));
   ASSERT_NE(k.output.find("rc=143"), std::string::npos)
       << "seed " << seed << ", delay " << delay << " s: the run must stop on SIGTERM\n"
       << k.output;
