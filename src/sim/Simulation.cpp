@@ -517,9 +517,7 @@ void fromHost(const std::vector<typename V::value_type>& data, const V& v, const
   std::copy(data.begin(), data.end(), h.data());
   Kokkos::deep_copy(v, h);
 }
-}  // namespace
 
-namespace {
 /// Blocks as (n, row, column) host values, whatever the View's layout.
 std::vector<double> blocksToHost(const BlockMatrices& m) {
   const auto h = Kokkos::create_mirror_view_and_copy(HostSpace(), m);
