@@ -168,31 +168,23 @@ TEST(Checkpoint, SigtermAtARandomMomentThenRestartReproducesTheStraightRun) {
   const fs::path dir = test::scratchDir("checkpoint_sigterm");
   const std::string straight = (dir / "straight").string(), killed = (dir / "killed").string();
   const std::string common = kInput + kSmall + " --set run.strain=0.2";
-  // The run in the background, its output in LOG; `then` runs once its first progress line
-  // (printed after the first step, with the SIGTERM handler in place) is there. Timing from the
-  // start instead would kill it during start-up when the steps are fast.
-  const auto background = [&](const std::string& out, const std::string& then) {
-    const std::string log = out + ".log";
-    return test::sh(fmt::format(
-        "{} run {} --out {} >{} 2>&1 & pid=$!; "
-        "until grep -q '^strain ' {} || ! kill -0 $pid 2>/dev/null; do sleep 0.005; done; {}; "
-        "cat {}",
-        SHEARJAM_BINARY, common, out, log, log, then, log));
-  };
-  const test::Outcome s =
-      background(straight,
-                 "t1=$(date +%s.%N); wait $pid; rc=$?; t2=$(date +%s.%N); "
-                 "echo \"rc=$rc stepping=$(awk \"BEGIN {{ print $t2 - $t1 }}\")\"");
-  ASSERT_NE(s.output.find("rc=0 "), std::string::npos) << s.output;
-  const double seconds = std::stod(s.output.substr(s.output.find("stepping=") + 9));
-  // SIGTERM somewhere in the middle 15–60% of the steps (a random step); the seed is printed.
+  ASSERT_EQ(shell("run " + common + " --out " + straight).status, 0);
+  // SIGTERM at a random step: 0–40 ms after the run's first progress line (printed at its
+  // first output, 0.05 of its 0.2 strain, the handler long in place), well inside the rest
+  // (~230 ms here, more on a slower machine). Timed from the start instead, as a share of
+  // another run's duration, it could land in start-up or after the end.
   const unsigned seed = std::random_device{}();
   std::mt19937 rng(seed);
-  const double delay = std::uniform_real_distribution<double>(0.15, 0.6)(rng) * seconds;
-  const test::Outcome k = background(
-      killed, fmt::format("sleep {:.3f}; kill -TERM $pid; wait $pid; echo \"rc=$?\"", delay));
+  const double delay = std::uniform_real_distribution<double>(0, 0.04)(rng);
+  const std::string log = killed + ".log";
+  const test::Outcome k = test::sh(fmt::format(
+      "{} run {} --out {} >{} 2>&1 & pid=$!; "
+      "until grep -q '^strain ' {} || ! kill -0 $pid 2>/dev/null; do sleep 0.002; done; "
+      "sleep {:.3f}; kill -TERM $pid; wait $pid; echo \"rc=$?\"; cat {}",
+      SHEARJAM_BINARY, common, killed, log, log, delay, log));
   ASSERT_NE(k.output.find("rc=143"), std::string::npos)
-      << "seed " << seed << ", delay " << delay << " s: the run must stop on SIGTERM\n"
+      << "seed " << seed << ", " << delay << " s after the first progress line"
+      << ": the run must stop on SIGTERM\n"
       << k.output;
   ASSERT_NE(k.output.find("checkpoint written"), std::string::npos) << k.output;
   EXPECT_FALSE(fs::exists(fs::path(killed) / "summary.json"));
