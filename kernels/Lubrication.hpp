@@ -54,6 +54,37 @@ KOKKOS_INLINE_FUNCTION double resistanceCoefficient(Resistance f, double lambda)
   return r.scale * poly / denom;
 }
 
+/// The off-diagonal block R_ij of a pair: PairResistance without YC_ii, 8 doubles (a cache
+/// line), which is all that the Gauss–Seidel sweeps and the factorization read.
+struct PairCoupling {
+  Vec3 d;  ///< unit vector from i to j
+  double XA = 0, YA = 0, YBi = 0, YBj = 0, YCij = 0;
+
+  /// Row i's response to the partner's motion alone, crossBlock·(U_j, Ω_j) = apply(−U_j, 0, Ω_j),
+  /// without the Ω_i terms (the Gauss–Seidel sweeps' inner loop):
+  ///   F = −[XA dd + YA (I−dd)]·U_j − YB_j Ω_j×d,  T = −YB_i U_j×d + YC_ij (I−dd)·Ω_j.
+  KOKKOS_INLINE_FUNCTION void applyPartner(const Vec3& uj, const Vec3& wj, Vec3& f, Vec3& t) const {
+    const double un = dot(uj, d);
+    f = (YA - XA) * un * d - YA * uj - YBj * cross(wj, d);
+    t = YBi * cross(d, uj) + YCij * tangential(wj, d);
+  }
+
+  /// The (i, j) block of R: row i's response to (U_j, Ω_j), i.e. apply(−U_j, 0, Ω_j).
+  KOKKOS_INLINE_FUNCTION void crossBlock(double m[6][6]) const {
+    const double e[3] = {d.x, d.y, d.z};
+    // [d]× (cross-product matrix): [d]× v = d × v
+    const double dx[3][3] = {{0, -e[2], e[1]}, {e[2], 0, -e[0]}, {-e[1], e[0], 0}};
+    for (int q = 0; q < 3; ++q)
+      for (int s = 0; s < 3; ++s) {
+        const double dd = e[q] * e[s], id = (q == s ? 1.0 : 0.0) - dd;
+        m[q][s] = -(XA * dd + YA * id);  // F from U_j: −[XA dd + YA (I−dd)]
+        m[q][s + 3] = YBj * dx[q][s];    // F from Ω_j: −YB_j Ω_j×d = YB_j [d]× Ω_j
+        m[q + 3][s] = YBi * dx[q][s];    // T from U_j: −YB_i U_j×d = YB_i [d]× U_j
+        m[q + 3][s + 3] = YCij * id;     // T from Ω_j: YC_ij (I−dd)
+      }
+  }
+};
+
 /// The lubrication resistance of one pair as seen from particle i (row i of the pair's 12×12
 /// block), in physical units. With ΔU = U_i − U_j:
 ///   F_i^R =  [XA dd + YA (I−dd)]·ΔU − YB_i Ω_i×d − YB_j Ω_j×d
@@ -74,34 +105,13 @@ struct PairResistance {
     t = YBi * cross(dU, d) + YCii * tangential(wi, d) + YCij * tangential(wj, d);
   }
 
-  /// Row i's response to the partner's motion alone, crossBlock·(U_j, Ω_j) = apply(−U_j, 0, Ω_j),
-  /// without the Ω_i terms (the Gauss–Seidel sweeps' inner loop):
-  ///   F = −[XA dd + YA (I−dd)]·U_j − YB_j Ω_j×d,  T = −YB_i U_j×d + YC_ij (I−dd)·Ω_j.
-  KOKKOS_INLINE_FUNCTION void applyPartner(const Vec3& uj, const Vec3& wj, Vec3& f, Vec3& t) const {
-    const double un = dot(uj, d);
-    f = (YA - XA) * un * d - YA * uj - YBj * cross(wj, d);
-    t = YBi * cross(d, uj) + YCij * tangential(wj, d);
-  }
-
   /// False beyond ξ_max (every coefficient zero): kernels skip such neighbor entries.
   KOKKOS_INLINE_FUNCTION bool active() const {
     return XA != 0 || YA != 0 || YBi != 0 || YBj != 0 || YCii != 0 || YCij != 0;
   }
 
-  /// The (i, j) block of R: row i's response to (U_j, Ω_j), i.e. apply(−U_j, 0, Ω_j).
-  KOKKOS_INLINE_FUNCTION void crossBlock(double m[6][6]) const {
-    const double e[3] = {d.x, d.y, d.z};
-    // [d]× (cross-product matrix): [d]× v = d × v
-    const double dx[3][3] = {{0, -e[2], e[1]}, {e[2], 0, -e[0]}, {-e[1], e[0], 0}};
-    for (int q = 0; q < 3; ++q)
-      for (int s = 0; s < 3; ++s) {
-        const double dd = e[q] * e[s], id = (q == s ? 1.0 : 0.0) - dd;
-        m[q][s] = -(XA * dd + YA * id);  // F from U_j: −[XA dd + YA (I−dd)]
-        m[q][s + 3] = YBj * dx[q][s];    // F from Ω_j: −YB_j Ω_j×d = YB_j [d]× Ω_j
-        m[q + 3][s] = YBi * dx[q][s];    // T from U_j: −YB_i U_j×d = YB_i [d]× U_j
-        m[q + 3][s + 3] = YCij * id;     // T from Ω_j: YC_ij (I−dd)
-      }
-  }
+  /// The off-diagonal block R_ij alone (the sweeps' compact copy).
+  KOKKOS_INLINE_FUNCTION PairCoupling coupling() const { return {d, XA, YA, YBi, YBj, YCij}; }
 };
 
 /// Coefficients of the pair (i, j) at gap h (sixPiEta = 6πη0). Zero beyond ξ_max.

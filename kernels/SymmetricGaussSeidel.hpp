@@ -26,11 +26,20 @@ struct SymmetricGaussSeidel {
   /// The neighbor list by position (row n = particle items(n); partner = the neighbor's
   /// position, entry = its index in the list): the sweeps then stream through memory.
   View1<int> rowStart, partner, entry;
-  /// What the sweeps read, gathered at each update: row n's active pairs (PairResistance::
-  /// active) in [rowStart(n), rowEnd(n)), the partners before n first, up to lowerEnd(n):
-  /// a sweep visits only its own side, with no test per entry.
-  PairResistances pairs;
-  View1<int> sweepPartner, lowerEnd, rowEnd;
+  /// One side of every row's active pairs (PairResistance::active), compact in row order:
+  /// row n's in [start(n), start(n + 1)), partner = the neighbor's position. A sweep then
+  /// streams through its own side alone, with no test per entry.
+  struct Side {
+    View1<int> start, partner;
+    View1<PairCoupling> pairs;
+    bool descending = false;  ///< rows stored last first (the backward sweep's memory order)
+
+    /// Row n's segment is [start(m), start(m + 1)).
+    KOKKOS_INLINE_FUNCTION int slot(const int n) const {
+      return descending ? static_cast<int>(start.extent(0)) - 2 - n : n;
+    }
+  };
+  Side lower, upper;      ///< the partners before n (forward sweep), after n (backward); per update
   BlockMatrices inverse;  ///< D̃⁻¹ by position
   BlockMatrices diag;     ///< D by particle (work array of update)
   /// Also keep D̃ and D − 2D̃ by position, for the split (Eisenstat) PCG (EisenstatCg.hpp).
@@ -93,8 +102,7 @@ struct SymmetricGaussSeidel {
     if (!split) pivot = shift = BlockMatrices();
     a.diagonalBlocks(diag);
     Kokkos::deep_copy(counts, 0);
-    const FactorRow row{order.items, rowStart, lowerEnd,   sweepPartner, pairs, diag,
-                        inverse,     counts,   incomplete, pivot,        shift};
+    const FactorRow row{order.items, lower, diag, inverse, counts, incomplete, pivot, shift};
     forEachClass(true, "SGS::factor", row);
     auto h = Kokkos::create_mirror_view_and_copy(HostSpace(), counts);
     fallbacks = h(1);
@@ -159,23 +167,53 @@ struct SymmetricGaussSeidel {
         KOKKOS_LAMBDA(const int i, double* s) { back(i, z, s); }, sums);
   }
 
-  /// pairs, sweepPartner, lowerEnd, rowEnd from the operator's pairs (each row its own slots).
+  /// lower and upper from the operator's pairs: count each row's sides, scan, fill.
   void gatherActivePairs(const PairResistances& all, int N) {
-    auto start = rowStart, part = partner, from = entry, to = sweepPartner;
-    auto lower = lowerEnd, end = rowEnd;
-    auto byPosition = pairs;
+    auto start = rowStart, part = partner, from = entry;
+    auto lowerStart = lower.start, upperStart = upper.start;
+    Kokkos::parallel_for(
+        "SGS::countPairs", RangePolicy(0, N), KOKKOS_LAMBDA(const int n) {
+          int before = 0, after = 0;
+          for (int e = start(n); e < start(n + 1); ++e)
+            if (all(from(e)).active()) ++(part(e) < n ? before : after);
+          lowerStart(n + 1) = before, upperStart(N - n) = after;  // upper: descending
+          if (n == 0) lowerStart(0) = upperStart(0) = 0;
+        });
+    reserve(lower, prefixSum(lowerStart, N));
+    reserve(upper, prefixSum(upperStart, N));
+    const Side lo = lower, up = upper;
     Kokkos::parallel_for(
         "SGS::gatherPairs", RangePolicy(0, N), KOKKOS_LAMBDA(const int n) {
-          int k = start(n);
-          for (int side = 0; side < 2; ++side) {  // the partners before n, then those after
-            for (int e = start(n); e < start(n + 1); ++e) {
-              const PairResistance& pe = all(from(e));
-              if ((part(e) < n) == (side == 0) && pe.active())
-                byPosition(k) = pe, to(k++) = part(e);
-            }
-            (side == 0 ? lower(n) : end(n)) = k;
+          int kl = lo.start(n), ku = up.start(up.slot(n));
+          for (int e = start(n); e < start(n + 1); ++e) {
+            const PairResistance& pe = all(from(e));
+            if (!pe.active()) continue;
+            const Side& s = part(e) < n ? lo : up;
+            int& k = part(e) < n ? kl : ku;
+            s.pairs(k) = pe.coupling(), s.partner(k++) = part(e);
           }
         });
+  }
+
+  /// counts(1..N) → their running sums (counts(0) = 0); returns the total, counts(N).
+  static int prefixSum(const View1<int>& counts, int N) {
+    Kokkos::parallel_scan(
+        "SGS::prefixSum", RangePolicy(1, N + 1),
+        KOKKOS_LAMBDA(const int n, int& sum, const bool final) {
+          sum += counts(n);
+          if (final) counts(n) = sum;
+        });
+    int total = 0;
+    Kokkos::deep_copy(total, Kokkos::subview(counts, N));
+    return total;
+  }
+
+  /// Room for `entries` pairs on a side (a quarter more, so that the next updates fit).
+  static void reserve(Side& side, int entries) {
+    if (static_cast<int>(side.pairs.extent(0)) >= entries) return;
+    const int room = entries + entries / 4 + 16;
+    side.pairs = View1<PairCoupling>("SGS::sidePairs", room);
+    side.partner = View1<int>("SGS::sidePartner", room);
   }
 
   /// rowStart, partner and entry from the list and the order (host; once per order).
@@ -195,9 +233,8 @@ struct SymmetricGaussSeidel {
     rowStart = View1<int>("SGS::rowStart", N + 1);
     partner = View1<int>("SGS::partner", entries);
     entry = View1<int>("SGS::entry", entries);
-    pairs = PairResistances("SGS::pairs", entries);
-    sweepPartner = View1<int>("SGS::sweepPartner", entries);
-    lowerEnd = View1<int>("SGS::lowerEnd", N), rowEnd = View1<int>("SGS::rowEnd", N);
+    lower.start = View1<int>("SGS::lowerStart", N + 1);
+    upper.start = View1<int>("SGS::upperStart", N + 1), upper.descending = true;
     Kokkos::deep_copy(rowStart, start);
     Kokkos::deep_copy(partner, part);
     Kokkos::deep_copy(entry, ent);
@@ -233,8 +270,8 @@ struct SymmetricGaussSeidel {
 
   /// D̃ at position n (particle i = items(n)): D_i − Σ_{j before i} R_ij D̃_j⁻¹ R_ijᵀ.
   struct FactorRow {
-    View1<int> items, rowStart, lowerEnd, partner;
-    PairResistances p;  ///< by position
+    View1<int> items;
+    Side lower;  ///< the partners before each position
     BlockMatrices diag, inv;
     View1<int> counts;
     bool dilu;
@@ -245,10 +282,10 @@ struct SymmetricGaussSeidel {
       double m[6][6];
       for (int q = 0; q < 6; ++q)
         for (int s = 0; s < 6; ++s) m[q][s] = diag(i, q, s);
-      for (int e = rowStart(n); dilu && e < lowerEnd(n); ++e) {
-        const int nj = partner(e);
+      for (int e = lower.start(n); dilu && e < lower.start(n + 1); ++e) {
+        const int nj = lower.partner(e);
         double b[6][6], bd[6][6];
-        p(e).crossBlock(b);  // R_ij; R_ji = R_ijᵀ
+        lower.pairs(e).crossBlock(b);  // R_ij; R_ji = R_ijᵀ
         for (int q = 0; q < 6; ++q)
           for (int s = 0; s < 6; ++s) {
             double t = 0;
@@ -284,12 +321,10 @@ struct SymmetricGaussSeidel {
   ///   s_n = src_n [+ shift_n t_n]  (no src: 0; no shift: no term).
   /// With z given, src_n ← γ z_n + β src_n first (the CG direction update, fused).
   struct SweepRow {
-    View1<int> rowStart, lowerEnd, rowEnd, partner;
-    PairResistances p;  ///< by position
+    Side side;  ///< the partners before n (forward sweep) or after n (backward)
     BlockMatrices inv;
     View2<double> src, out;
-    int ncol;
-    bool lower;         ///< forward sweep: the partners before n
+    int ncol = 0;
     bool keep = false;  ///< add to out_n instead of replacing it
     BlockMatrices shift;
     View2<double> t;
@@ -311,10 +346,11 @@ struct SymmetricGaussSeidel {
       for (int col = 0; col < NC && shift.data(); ++col)
         for (int q = 0; q < 6; ++q)
           for (int u = 0; u < 6; ++u) s[col][q] += shift(n, q, u) * t(6 * n + u, col);
-      const int first = lower ? rowStart(n) : lowerEnd(n), last = lower ? lowerEnd(n) : rowEnd(n);
-      for (int e = first; e < last; ++e) {  // each pair read once for all columns
-        const int nj = partner(e);
-        const PairResistance& pk = p(e);
+      const int m = side.slot(n);
+      for (int e = side.start(m); e < side.start(m + 1);
+           ++e) {  // each pair read once for all columns
+        const int nj = side.partner(e);
+        const PairCoupling& pk = side.pairs(e);
         for (int col = 0; col < NC; ++col) {
           Vec3 fk, tk;  // R_nj out_j
           pk.applyPartner(load3(out, 6 * nj, col), load3(out, 6 * nj + 3, col), fk, tk);
@@ -335,23 +371,11 @@ struct SymmetricGaussSeidel {
   };
 
   /// out = D̃⁻¹ (src − Σ_{partners before (lower) / after} R out), vectors by position.
-  SweepRow sweepRow(const View2<double>& src, const View2<double>& out, bool lower) const {
-    return {rowStart,
-            lowerEnd,
-            rowEnd,
-            sweepPartner,
-            pairs,
-            inverse,
-            src,
-            out,
-            static_cast<int>(out.extent(1)),
-            lower,
-            false,
-            {},
-            {},
-            {},
-            {},
-            {}};
+  SweepRow sweepRow(const View2<double>& src, const View2<double>& out, bool lowerSide) const {
+    SweepRow row;
+    row.side = lowerSide ? lower : upper, row.inv = inverse;
+    row.src = src, row.out = out, row.ncol = static_cast<int>(out.extent(1));
+    return row;
   }
 };
 

@@ -115,12 +115,12 @@ TEST(Lubrication, CrossBlockAndApplyPartnerAreTheResponseToThePartner) {
     const PairResistance pij = pairResistance(ai, aj, d, h, 1.0, 0.5, 1e-3);
     const PairResistance pji = pairResistance(aj, ai, -d, h, 1.0, 0.5, 1e-3);
     double bij[6][6], bji[6][6];
-    pij.crossBlock(bij);
-    pji.crossBlock(bji);
+    pij.coupling().crossBlock(bij);
+    pji.coupling().crossBlock(bji);
     const Vec3 U{n(g), n(g), n(g)}, W{n(g), n(g), n(g)};
     Vec3 f, t, fp, tp;
     pij.apply(-U, Vec3{}, W, f, t);
-    pij.applyPartner(U, W, fp, tp);
+    pij.coupling().applyPartner(U, W, fp, tp);
     const double v[6] = {U.x, U.y, U.z, W.x, W.y, W.z}, ft[6] = {f.x, f.y, f.z, t.x, t.y, t.z};
     const double partner[6] = {fp.x, fp.y, fp.z, tp.x, tp.y, tp.z};
     for (int q = 0; q < 6; ++q) {
