@@ -29,17 +29,19 @@ struct SolverTraits {
                ? Space().concurrency()
                : 0;
   }
-  /// On host spaces a thread per column (its solve in that thread, no launches) on one thread
-  /// or when the threads' domains would hold fewer than kDomainParticles particles each, else
-  /// one column after the other on every thread's domain. Measured on 2 threads
-  /// (perf/NOTES.md): N = 500 44 s/strain against 92 fused; equal at N = 4000; N = 16000
-  /// sequential 4077 against 4393 fused and 5012 by threads. GPUs: fused (not measured there).
+  /// On host spaces a thread per column (its solve in that thread, no launches) when every
+  /// thread has a column of its own, or on one thread, or when the threads' domains would hold
+  /// fewer than kDomainParticles particles each; else one column after the other on every
+  /// thread's domain. Measured on 2 threads with 2 columns (perf/NOTES.md, sixth session):
+  /// threads against sequential 499 against 707 s/strain at N = 4000, 3403 against 3925 at
+  /// 16000, 4680 against 4822 at 32000; at N = 500, 44 s/strain against 92 fused. GPUs: fused
+  /// (not measured there).
   static constexpr int kDomainParticles = 2000;
-  static ColumnSolve columnSolve(int particles) {
+  static ColumnSolve columnSolve(int particles, int columns) {
     const int threads = sweepDomains();
     if (threads == 0) return ColumnSolve::Fused;
-    return threads == 1 || particles < kDomainParticles * threads ? ColumnSolve::Threads
-                                                                  : ColumnSolve::Sequential;
+    return threads <= columns || particles < kDomainParticles * threads ? ColumnSolve::Threads
+                                                                        : ColumnSolve::Sequential;
   }
 };
 

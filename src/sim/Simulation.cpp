@@ -173,14 +173,14 @@ Simulation::Simulation(const Params& p, Configuration c)
   if (params_.solver.sweep_order == "domains") precond_.setDomains(ExecSpace().concurrency());
   // "auto" keeps an explicit sweep order (threads would sweep one domain) with fused columns.
   const std::string& cs = params_.solver.columns;
+  const int columns = stressControl_ ? 2 : 1;
   const ColumnSolve automatic = params_.solver.sweep_order == "auto"
-                                    ? SolverTraits<ExecSpace>::columnSolve(N)
+                                    ? SolverTraits<ExecSpace>::columnSolve(N, columns)
                                     : ColumnSolve::Fused;
   precond_.setColumnSolve(cs == "fused"        ? ColumnSolve::Fused
                           : cs == "sequential" ? ColumnSolve::Sequential
                           : cs == "threads"    ? ColumnSolve::Threads
                                                : automatic);
-  const int columns = stressControl_ ? 2 : 1;
   if (params_.solver.pcg != "auto") precond_.setSplit(params_.solver.pcg == "eisenstat");
   forces_ = PartForces("Simulation::forces", N);
   W_ = View2<double>("Simulation::W", 6 * N, 1);
