@@ -68,7 +68,7 @@ void writeCheckpoint(const std::string& path, const Checkpoint& c) {
     h5::writeArray(sim, "radius", s.radius, dims1(N));
     h5::writeArray(sim, "box", std::vector<double>{s.box.Lx, s.box.Ly, s.box.Lz, s.box.offset},
                    {4});
-    h5::writeArray(sim, "clock", std::vector<double>{s.strain, s.time, s.rate}, {3});
+    h5::writeArray(sim, "clock", std::vector<double>{s.strain, s.time, s.rate, s.rateChange}, {4});
     h5::writeScalar(sim, "steps", s.steps);
     h5::writeArray(sim, "stiffness_control",
                    std::vector<double>{s.kn, s.strainAtAdaptation, s.overlapInWindow}, {3});
@@ -137,10 +137,12 @@ Checkpoint readCheckpoint(const std::string& path) {
     const auto clock = h5::readArray<double>(sim, "clock");
     const auto stiff = h5::readArray<double>(sim, "stiffness_control");
     const auto drift = h5::readArray<double>(sim, "neighbor_drift");
-    if (box.size() != 4 || clock.size() != 3 || stiff.size() != 3 || drift.size() != 2)
+    if (box.size() != 4 || (clock.size() != 3 && clock.size() != 4) || stiff.size() != 3 ||
+        drift.size() != 2)
       throw std::runtime_error("malformed simulation scalars");
     s.box.Lx = box[0], s.box.Ly = box[1], s.box.Lz = box[2], s.box.offset = box[3];
     s.strain = clock[0], s.time = clock[1], s.rate = clock[2];
+    s.rateChange = clock.size() == 4 ? clock[3] : -1;  // older checkpoints: no last change
     s.steps = h5::readScalar<long>(sim, "steps");
     s.kn = stiff[0], s.strainAtAdaptation = stiff[1], s.overlapInWindow = stiff[2];
     s.driftSinceBuild = drift[0], s.strainSinceBuild = drift[1];

@@ -92,20 +92,29 @@ ColumnGram columnGram(const View2<double>& b, const HostSums& sums) {
   return {sums(0), sums(1), sums(2)};
 }
 
-/// The residual units of the stress-control columns (Preconditioner::solve's scale) at rate γ̇.
-/// The velocities are γ̇ U_A + U_B, so solver.tolerance bounds that system's residual:
-/// |γ̇ r_A + r_B| ≤ |γ̇| |r_A| + |r_B| ≤ tol |γ̇ b_A + b_B| when each column has half of it,
-/// |r_A| ≤ tol |b|/(2|γ̇|), |r_B| ≤ tol |b|/2 (A all of it when b_B = 0). b_B is the smaller
-/// part (contact and repulsive forces), so B stops earlier than at tol |b_B|. Zeros (each
-/// column its own |b_c|) where γ̇ is 0 or not finite.
-ColumnScalars columnUnits(const ColumnGram& g, double rate) {
+/// The residual units of the stress-control columns (Preconditioner::solve's scale). The
+/// second column is solved as W₀ = γ̇₀ U_A + U_B (right-hand side γ̇₀ b_A + b_B) around a base
+/// rate γ̇₀, so the velocities are W = W₀ + (γ̇ − γ̇₀) U_A, and solver.tolerance bounds their
+/// residual: |r_W₀| + |γ̇ − γ̇₀| |r_A| ≤ tol |γ̇ b_A + b_B| when each term has half of it at the
+/// expected rate γ̇ ≈ `rate`, with |γ̇ − γ̇₀| ≤ `change`. Around the last rate, the change is
+/// small and column A stops early; γ̇₀ = 0 with change |γ̇| is the plain split (A, B). W₀ is
+/// the larger part when b_B = 0 and γ̇₀ = 0 (then A takes all). Zeros (each column its own
+/// |b_c|) where the change is 0 or not finite.
+ColumnScalars columnUnits(const ColumnGram& g, double rate, double base, double change) {
   ColumnScalars unit;
-  const double b = g.combined(rate), r = std::fabs(rate);
-  if (!(r > 0) || !std::isfinite(r) || !(b > 0)) return unit;
-  const double shareB = g.bb > 0 ? 0.5 : 0.0;
-  unit.v[0] = (1 - shareB) * b / r;
-  unit.v[1] = shareB * b;  // 0 with b_B = 0: x_B = 0
+  const double b = g.combined(rate);
+  if (!(change > 0) || !std::isfinite(change) || !(b > 0)) return unit;
+  const double shareW = g.combined(base) > 0 ? 0.5 : 0.0;
+  unit.v[0] = (1 - shareW) * b / change;
+  unit.v[1] = shareW * b;  // 0 with γ̇₀ b_A + b_B = 0: x = 0
   return unit;
+}
+
+/// U(:,1) += base · U(:,0): the second column from U_B to W₀ = γ̇₀ U_A + U_B and back (−γ̇₀).
+void shiftColumn(const View2<double>& U, double base) {
+  Kokkos::parallel_for(
+      "Simulation::shiftColumn", RangePolicy(0, static_cast<int>(U.extent(0))),
+      KOKKOS_LAMBDA(const int k) { U(k, 1) += base * U(k, 0); });
 }
 
 /// W(:,0) = rate · U(:,0) + U(:,1): the stress-controlled velocities (MODEL.md §Stress control).
@@ -250,6 +259,7 @@ StepInfo Simulation::solve(double at, bool refactor) {
     // b = R_FE:E∞ + F_R + F_C
     op_.affineForcing(geom_, rate_, rhs_, 0);
     setPairForces(forces_, rhs_, 0, true);
+    warmStart(W_, at);
     info.cgIterations = solveVelocities(W_, at, info.cgResidual);
     PhaseScope timed(timing_, Phase::Stress);
     stress = computeStress(stressSum(W_, 0, rate_, true));
@@ -259,16 +269,24 @@ StepInfo Simulation::solve(double at, bool refactor) {
     op_.affineForcing(geom_, 1.0, rhs_, 0);
     setPairForces(forces_, rhs_, 1, false);
     const ColumnGram g = columnGram(rhs_, gramSums_);
-    // The columns' tolerance shares need γ̇, which the solve yields: take the last evaluation's,
-    // and solve on from the result (rarely needed: γ̇ moves little per step) until the bound
-    // holds at the γ̇ found.
-    double estimate = rate_;
+    // The columns' tolerance shares need γ̇, which the solve yields. Column B is solved as W₀
+    // around the last rate, whose change per evaluation is small (a few 10⁻⁴ of it), so column
+    // A needs little accuracy: its residual counts with the change alone (columnUnits). The
+    // expected change is kRateChangeMargin times the last one; the first evaluation (no last
+    // change) splits (A, B) plainly. If the γ̇ found breaks the bound, the solve goes on from its
+    // result around the γ̇ found (7% of the evaluations at N = 500), until the bound holds.
+    const double before = rate_;
+    double base = rateChange_ >= 0 ? rate_ : 0.0;
+    double change = rateChange_ >= 0 ? kRateChangeMargin * rateChange_ : std::fabs(rate_);
     info.cgIterations = 0;
     StressParts a, b;
+    warmStart(parts_, at);
     for (int pass = 1;; ++pass) {
-      const ColumnScalars unit = columnUnits(g, estimate);
+      const ColumnScalars unit = columnUnits(g, rate_, base, change);
       double residual = 0;
+      shiftColumn(rhs_, base), shiftColumn(parts_, base);
       info.cgIterations += solveVelocities(parts_, at, residual, unit, pass > 1);
+      shiftColumn(rhs_, -base), shiftColumn(parts_, -base);
       PhaseScope timed(timing_, Phase::Stress);
       a = computeStress(stressSum(parts_, 0, 1.0, false));
       b = computeStress(stressSum(parts_, 1, 0.0, true));
@@ -279,17 +297,18 @@ StepInfo Simulation::solve(double at, bool refactor) {
       info.rateIndependentStress = sigmaB / stressUnit_;
       // |r_c| ≤ residual · unit_c (the solve's units; its own |b_c| where unit is 0)
       const double unitA = unit.v[0] > 0 ? unit.v[0] : std::sqrt(g.aa);
-      const double unitB = unit.v[1] > 0 ? unit.v[1] : std::sqrt(g.bb);
+      const double unitW = unit.v[1] > 0 ? unit.v[1] : g.combined(base);
       const double rhs = g.combined(rate_);
-      info.cgResidual = rhs > 0 ? residual * (std::fabs(rate_) * unitA + unitB) / rhs : 0;
+      info.cgResidual = rhs > 0 ? residual * (std::fabs(rate_ - base) * unitA + unitW) / rhs : 0;
       if (!(info.cgResidual > params_.solver.tolerance)) break;  // also NaN: caught below
       if (pass == kMaxSolvePasses)
         throw SimulationError(fmt::format(
             "strain {:.6f}, step {}: the stress-controlled velocities did not reach "
             "solver.tolerance = {:g} in {} solves (relative residual at most {:.3e}, rate {:.6g})",
             strain_, steps_, params_.solver.tolerance, pass, info.cgResidual, rate_));
-      estimate = rate_;
+      change = 2 * std::fabs(rate_ - base), base = rate_;
     }
+    rateChange_ = std::fabs(rate_ - before);
     combineColumns(parts_, rate_, W_);
     // The stress is linear in (W, γ̇) together, and its repulsive and contact parts do not
     // depend on W: the stress of γ̇ U_A + U_B is γ̇ σ_A + σ_B, with no pass of its own.
@@ -346,7 +365,6 @@ void Simulation::warmStart(const View2<double>& x, double at) {
 int Simulation::solveVelocities(const View2<double>& x, double at, double& residual,
                                 const ColumnScalars& unit, bool again) {
   PhaseScope timed(timing_, Phase::Solve);
-  warmStart(x, at);  // nothing again at the same time
   const CgResult cg =
       precond_.solve(op_, rhs_, x, params_.solver.tolerance,
                      static_cast<int>(params_.solver.max_iterations), cgWork_, unit);
@@ -548,6 +566,7 @@ SimulationState Simulation::state() const {
     for (int d = 0; d < 3; ++d) s.x[3 * i + d] = x(i, d);
   s.radius = toHostVector(config_.radius);
   s.strain = strain_, s.time = time_, s.rate = rate_, s.steps = steps_;
+  s.rateChange = rateChange_;
   s.kn = forceModel_.contact.kn;
   s.strainAtAdaptation = strainAtAdaptation_, s.overlapInWindow = overlapInWindow_;
   s.driftSinceBuild = driftSinceBuild_, s.strainSinceBuild = strainSinceBuild_;
@@ -590,6 +609,7 @@ void Simulation::restore(const SimulationState& s) {
   Kokkos::deep_copy(config_.x, x);
   fromHost(s.radius, config_.radius, "radius");
   strain_ = s.strain, time_ = s.time, rate_ = s.rate, steps_ = s.steps;
+  rateChange_ = s.rateChange;
   setStiffness(s.kn);
   strainAtAdaptation_ = s.strainAtAdaptation, overlapInWindow_ = s.overlapInWindow;
   driftSinceBuild_ = s.driftSinceBuild, strainSinceBuild_ = s.strainSinceBuild;

@@ -111,8 +111,8 @@ class Simulation {
   /// refactor false (the corrector) the preconditioner keeps the predictor's DILU pivots:
   /// measured, the same CG iterations per solve and no sequential factorization pass.
   StepInfo solve(double at, bool refactor = true);
-  /// PCG on rhs_ into x at time `at`, warm-started from x (extrapolated, see warmStart);
-  /// throws when it does not converge. `unit`: the columns' residual units (Preconditioner::
+  /// PCG on rhs_ into x (its initial guess: see warmStart) for time `at`; throws when it does
+  /// not converge. `unit`: the columns' residual units (Preconditioner::
   /// solve's scale); `again`: the same solve continued (counted as a re-solve, not a solve).
   int solveVelocities(const View2<double>& x, double at, double& residual,
                       const ColumnScalars& unit = {}, bool again = false);
@@ -126,7 +126,10 @@ class Simulation {
 
   Params params_;
   Configuration config_;
-  double rate_ = 1;      ///< γ̇ in internal units
+  double rate_ = 1;  ///< γ̇ in internal units
+  /// Stress control: |Δγ̇| of the last evaluation (the expected change of the next one's
+  /// solve around the last rate); −1 before the first.
+  double rateChange_ = -1;
   double rateUnit_ = 1;  ///< internal rate per reported unit
   bool stressControl_ = false;
   double targetStress_ = 0;  ///< imposed σ_xy, internal units
@@ -151,6 +154,11 @@ class Simulation {
   /// Stress control: solves per evaluation at most (the first with the last γ̇'s tolerance
   /// shares, then on from the result with the new γ̇'s).
   static constexpr int kMaxSolvePasses = 4;
+  /// The next evaluation's |Δγ̇| is expected below this many times the last one's. Measured at
+  /// N = 500 (perf/NOTES.md, sixth session): |Δγ̇|/γ̇ has median 0.9e−4 and 99th percentile
+  /// 1.2e−3; margins 2, 10, 30 continued 17%, 7% and 2% of the solves, for 34.0, 38.4 and 41.3
+  /// CG iterations per evaluation (both columns).
+  static constexpr double kRateChangeMargin = 10;
   HostSums gramSums_{"Simulation::gramSums", 3};
   View2<double> parts_;             ///< stress control: velocities of columns A (unit rate) and B
   View2<double> previousSolution_;  ///< the solution of the solve before the last

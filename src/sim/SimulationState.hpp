@@ -16,6 +16,7 @@ struct SimulationState {
   std::vector<double> x;       ///< N × 3, row-major
   std::vector<double> radius;  ///< N
   double strain = 0, time = 0, rate = 0;
+  double rateChange = -1;  ///< stress control: |Δγ̇| of the last evaluation; −1 before the first
   long steps = 0;
   double kn = 0;  ///< current k_n (k_t, k_r follow from the ratios)
   double strainAtAdaptation = 0, overlapInWindow = -1e300;
