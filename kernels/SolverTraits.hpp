@@ -29,19 +29,19 @@ struct SolverTraits {
                ? Space().concurrency()
                : 0;
   }
-  /// On host spaces a thread per column (its solve in that thread, no launches) when every
-  /// thread has a column of its own, or on one thread, or when the threads' domains would hold
-  /// fewer than kDomainParticles particles each; else one column after the other on every
-  /// thread's domain. Measured on 2 threads with 2 columns (perf/NOTES.md, sixth session):
-  /// threads against sequential 499 against 707 s/strain at N = 4000, 3403 against 3925 at
-  /// 16000, 4680 against 4822 at 32000; at N = 500, 44 s/strain against 92 fused. GPUs: fused
-  /// (not measured there).
+  /// On host spaces a thread per column (its solve in that thread, no launches) on one thread
+  /// or when the threads' domains would hold fewer than kDomainParticles particles each, else
+  /// one column after the other on every thread's domain. Measured on 2 threads
+  /// (perf/NOTES.md, sixth session), s/strain threads against sequential: N = 500 40 against
+  /// 104, N = 2000 271 against 425, N = 4000 517 against 364, N = 32000 4662 against 3454
+  /// (column A, solved around the last rate, takes a few iterations: a thread per column
+  /// leaves one thread idle). GPUs: fused (not measured there).
   static constexpr int kDomainParticles = 2000;
-  static ColumnSolve columnSolve(int particles, int columns) {
+  static ColumnSolve columnSolve(int particles) {
     const int threads = sweepDomains();
     if (threads == 0) return ColumnSolve::Fused;
-    return threads <= columns || particles < kDomainParticles * threads ? ColumnSolve::Threads
-                                                                        : ColumnSolve::Sequential;
+    return threads == 1 || particles < kDomainParticles * threads ? ColumnSolve::Threads
+                                                                  : ColumnSolve::Sequential;
   }
 };
 

@@ -97,9 +97,9 @@ ColumnGram columnGram(const View2<double>& b, const HostSums& sums) {
 /// rate γ̇₀, so the velocities are W = W₀ + (γ̇ − γ̇₀) U_A, and solver.tolerance bounds their
 /// residual: |r_W₀| + |γ̇ − γ̇₀| |r_A| ≤ tol |γ̇ b_A + b_B| when each term has half of it at the
 /// expected rate γ̇ ≈ `rate`, with |γ̇ − γ̇₀| ≤ `change`. Around the last rate, the change is
-/// small and column A stops early; γ̇₀ = 0 with change |γ̇| is the plain split (A, B). W₀ is
-/// the larger part when b_B = 0 and γ̇₀ = 0 (then A takes all). Zeros (each column its own
-/// |b_c|) where the change is 0 or not finite.
+/// small and column A stops early; γ̇₀ = 0 with change |γ̇| is the plain split (A, B). Where
+/// γ̇₀ b_A + b_B = 0 (no contact or repulsive forces at γ̇₀ = 0), W₀ = 0 and A takes all of it.
+/// Zeros (each column its own |b_c|) where the change is 0 or not finite.
 ColumnScalars columnUnits(const ColumnGram& g, double rate, double base, double change) {
   ColumnScalars unit;
   const double b = g.combined(rate);
@@ -182,14 +182,14 @@ Simulation::Simulation(const Params& p, Configuration c)
   if (params_.solver.sweep_order == "domains") precond_.setDomains(ExecSpace().concurrency());
   // "auto" keeps an explicit sweep order (threads would sweep one domain) with fused columns.
   const std::string& cs = params_.solver.columns;
-  const int columns = stressControl_ ? 2 : 1;
   const ColumnSolve automatic = params_.solver.sweep_order == "auto"
-                                    ? SolverTraits<ExecSpace>::columnSolve(N, columns)
+                                    ? SolverTraits<ExecSpace>::columnSolve(N)
                                     : ColumnSolve::Fused;
   precond_.setColumnSolve(cs == "fused"        ? ColumnSolve::Fused
                           : cs == "sequential" ? ColumnSolve::Sequential
                           : cs == "threads"    ? ColumnSolve::Threads
                                                : automatic);
+  const int columns = stressControl_ ? 2 : 1;
   if (params_.solver.pcg != "auto") precond_.setSplit(params_.solver.pcg == "eisenstat");
   forces_ = PartForces("Simulation::forces", N);
   W_ = View2<double>("Simulation::W", 6 * N, 1);
