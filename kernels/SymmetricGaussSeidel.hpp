@@ -346,9 +346,8 @@ struct SymmetricGaussSeidel {
       for (int col = 0; col < NC && shift.data(); ++col)
         for (int q = 0; q < 6; ++q)
           for (int u = 0; u < 6; ++u) s[col][q] += shift(n, q, u) * t(6 * n + u, col);
-      const int m = side.slot(n);
-      for (int e = side.start(m); e < side.start(m + 1);
-           ++e) {  // each pair read once for all columns
+      const int m = side.slot(n);  // each pair read once for all columns
+      for (int e = side.start(m); e < side.start(m + 1); ++e) {
         const int nj = side.partner(e);
         const PairCoupling& pk = side.pairs(e);
         for (int col = 0; col < NC; ++col) {
