@@ -112,18 +112,21 @@ TEST(Sweep, MpiAndSerialSweepsWriteTheSameTable) {
 
 TEST(Sweep, AKilledSweepResumesOnlyWhatIsMissing) {
   const fs::path dir = test::scratchDir("sweep_resume");
-  // Points long enough (~0.5 s each) that the kill below lands inside the second one.
+  // Points long enough (~0.25 s each here) that the kill below lands inside the second one.
   const fs::path sweep = writeSweep(dir, 0.12);
   const std::string run = kOneThread + SHEARJAM_BINARY + " sweep " + sweep.string() + " --out ";
   ASSERT_EQ(test::sh(run + (dir / "straight").string()).status, 0);
-  // Kill (SIGTERM) a little after the first point finished, while the second runs.
+  // Kill (SIGTERM) while the second point runs: at its first progress line (the third of the
+  // sweep: each point prints one at its first output, 0.01 of its 0.12 strain, and one at its
+  // end), with its handler in place and most of its steps ahead. A fixed delay after the first
+  // point's end could land in the second's start-up or after its end.
   const fs::path killed = dir / "killed";
-  const std::string first = (killed / "physics.mu_s=1,shear.stress=1" / "summary.json").string();
-  const test::Outcome k = test::sh(
-      fmt::format("{}{} 2>&1 & pid=$!; n=0; while [ ! -e '{}' ] && [ $n -lt 3000 ]; do sleep 0.02; "
-                  "n=$((n+1)); done; sleep 0.15; "
-                  "kill -TERM $pid; wait $pid; echo \"rc=$?\"",
-                  run, killed.string(), first));
+  const std::string log = (dir / "killed.log").string();
+  const test::Outcome k = test::sh(fmt::format(
+      "{}{} >{} 2>&1 & pid=$!; "
+      "until [ $(grep -c '^strain ' {}) -ge 3 ] || ! kill -0 $pid 2>/dev/null; do sleep 0.002; "
+      "done; kill -TERM $pid; wait $pid; echo \"rc=$?\"; cat {}",
+      run, killed.string(), log, log, log));
   ASSERT_NE(k.output.find("rc=143"), std::string::npos) << k.output;
   EXPECT_FALSE(fs::exists(killed / "sweep.csv")) << "the table is written at the end";
   const test::Outcome again = test::sh(run + killed.string());
