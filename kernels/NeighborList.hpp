@@ -3,6 +3,7 @@
 /// Lees–Edwards-aware cell list and full CSR neighbor list (count → scan → fill), deterministic:
 /// each row lists its neighbors in a fixed order whatever the thread count.
 #include "Box.hpp"
+#include "CountsToOffsets.hpp"
 #include "Spaces.hpp"
 
 namespace shearjam {
@@ -151,14 +152,7 @@ inline void buildNeighborList(const Box& box, const Positions& x, const View1<do
                                  [&](const int j) { count += within(i, j) ? 1 : 0; });
         offsets(i + 1) = count;
       });
-  Kokkos::parallel_scan(
-      "NeighborList::scan", RangePolicy(0, N + 1),
-      KOKKOS_LAMBDA(const int i, int& sum, const bool final) {
-        sum += offsets(i);
-        if (final) offsets(i) = sum;
-      });
-  auto last = Kokkos::subview(offsets, N);
-  Kokkos::deep_copy(list.pairs, last);
+  list.pairs = countsToOffsets(offsets, N);
   list.neighbors = View1<int>("NeighborList::neighbors", list.pairs);
   auto nbr = list.neighbors;
   Kokkos::parallel_for(

@@ -9,6 +9,7 @@
 /// per thread followed by the colored interface (SolverTraits). The sweeps work on copies of r
 /// and z in that order, so a class writes contiguous rows.
 #include "BlockJacobi.hpp"
+#include "CountsToOffsets.hpp"
 #include "SolverTraits.hpp"
 #include "SweepOrder.hpp"
 
@@ -167,7 +168,8 @@ struct SymmetricGaussSeidel {
         KOKKOS_LAMBDA(const int i, double* s) { back(i, z, s); }, sums);
   }
 
-  /// lower and upper from the operator's pairs: count each row's sides, scan, fill.
+  /// lower and upper from the operator's pairs: count each row's sides, scan, fill (the
+  /// starts' entry 0 stays 0 from their allocation).
   void gatherActivePairs(const PairResistances& all, int N) {
     auto start = rowStart, part = partner, from = entry;
     auto lowerStart = lower.start, upperStart = upper.start;
@@ -177,10 +179,9 @@ struct SymmetricGaussSeidel {
           for (int e = start(n); e < start(n + 1); ++e)
             if (all(from(e)).active()) ++(part(e) < n ? before : after);
           lowerStart(n + 1) = before, upperStart(N - n) = after;  // upper: descending
-          if (n == 0) lowerStart(0) = upperStart(0) = 0;
         });
-    reserve(lower, prefixSum(lowerStart, N));
-    reserve(upper, prefixSum(upperStart, N));
+    reserve(lower, countsToOffsets(lowerStart, N));
+    reserve(upper, countsToOffsets(upperStart, N));
     const Side lo = lower, up = upper;
     Kokkos::parallel_for(
         "SGS::gatherPairs", RangePolicy(0, N), KOKKOS_LAMBDA(const int n) {
@@ -193,19 +194,6 @@ struct SymmetricGaussSeidel {
             s.pairs(k) = pe.coupling(), s.partner(k++) = part(e);
           }
         });
-  }
-
-  /// counts(1..N) → their running sums (counts(0) = 0); returns the total, counts(N).
-  static int prefixSum(const View1<int>& counts, int N) {
-    Kokkos::parallel_scan(
-        "SGS::prefixSum", RangePolicy(1, N + 1),
-        KOKKOS_LAMBDA(const int n, int& sum, const bool final) {
-          sum += counts(n);
-          if (final) counts(n) = sum;
-        });
-    int total = 0;
-    Kokkos::deep_copy(total, Kokkos::subview(counts, N));
-    return total;
   }
 
   /// Room for `entries` pairs on a side (a quarter more, so that the next updates fit).
