@@ -12,8 +12,12 @@
 /// Every vector but b is kept in sweep order; the sums run in that order, which comes from
 /// the neighbor list alone (a restart reproduces it).
 /// The iterations are written once (eisenstatIterations) over a loop executor: launched
-/// kernels over every column at once, or, on host threads, one right-hand side per thread
-/// swept in the calling thread (eisenstatByColumns: no barrier inside a solve).
+/// kernels over every column at once; on host threads, one right-hand side per thread swept in
+/// the calling thread (eisenstatByColumns: no barrier inside a solve); or every thread on each
+/// right-hand side in turn, in one launch, over a pipelined order (eisenstatByTeam: two
+/// barriers per iteration).
+#include <vector>
+
 #include "ConjugateGradient.hpp"
 #include "SymmetricGaussSeidel.hpp"
 
@@ -143,7 +147,7 @@ struct LaunchedLoops {
 };
 
 /// The same loops run in order in the calling thread (host memory only): one solve per
-/// thread. Ascending positions visit the classes in order, so a sweep is the same sweep.
+/// thread. Sweeps go in rank order, so a sweep is the same sweep.
 struct InlineLoops {
   template <class F>
   void forEach(const char*, int n, const F& f) const {
@@ -155,12 +159,58 @@ struct InlineLoops {
     for (int i = 0; i < n; ++i) row(i, out);
   }
   template <class F>
-  void sweep(const SymmetricGaussSeidel& S, bool ascending, const char*, const F& f) const {
+  void sweep(const SymmetricGaussSeidel& S, bool ascending, const char* label, const F& f) const {
+    if (S.order.pipelined) return S.pipeline.sweep(ascending, label, f);  // one thread: by rank
     const int N = static_cast<int>(S.order.items.extent(0));
     if (ascending)
       for (int n = 0; n < N; ++n) f(n);
     else
       for (int n = N - 1; n >= 0; --n) f(n);
+  }
+};
+
+/// The loops run by one team of host threads, thread d on pipelined domain d (host memory
+/// only). Every loop runs over N rows by position, or 6N entries by position or particle, and
+/// thread d takes domain d's share, the rows its sweeps write: sweeps and sums need no barrier
+/// before them. A sum adds each thread's partial sum, in thread order, in every thread (the
+/// same values everywhere, so every thread takes the same branches); it is the one barrier of
+/// a sum, its partials alternating between two buffers so that the next sum cannot overwrite
+/// them early. forEach ends with a barrier (its rows may be read by any thread next).
+struct TeamLoops {
+  const SweepPipeline::Member& member;
+  const SweepPipeline& pipeline;
+  int N;             ///< rows (particles)
+  double* partials;  ///< 2 × threads × kMaxColumns, shared by the team
+  mutable long long sweeps = 0;
+  mutable int sums = 0;
+
+  std::pair<int, int> share(int n) const {
+    const int d = member.team_rank(), per = n / N;
+    return {pipeline.first(d) * per, pipeline.first(d + 1) * per};
+  }
+  template <class F>
+  void forEach(const char*, int n, const F& f) const {
+    const auto [begin, end] = share(n);
+    for (int i = begin; i < end; ++i) f(i);
+    member.team_barrier();
+  }
+  template <class Row>
+  void sum(const char*, int n, const Row& row, double* out, int count) const {
+    const int T = member.team_size();
+    double* buffer = partials + (sums++ % 2) * T * kMaxColumns;
+    double mine[kMaxColumns] = {};  // local: no store per row to the shared buffer
+    const auto [begin, end] = share(n);
+    for (int i = begin; i < end; ++i) row(i, mine);
+    for (int k = 0; k < count; ++k) buffer[member.team_rank() * kMaxColumns + k] = mine[k];
+    member.team_barrier();
+    for (int k = 0; k < count; ++k) {
+      out[k] = 0;
+      for (int t = 0; t < T; ++t) out[k] += buffer[t * kMaxColumns + k];
+    }
+  }
+  template <class F>
+  void sweep(const SymmetricGaussSeidel&, bool ascending, const char*, const F& f) const {
+    pipeline.sweepDomain(member.team_rank(), ++sweeps, ascending, f);
   }
 };
 
@@ -198,16 +248,20 @@ CgResult eisenstatIterations(const Loops& loops, const ResistanceOperator& A,
               ncol);
     for (int c = 0; c < ncol; ++c) rnorm[c] = math::sqrt(sums[c]);
   };
-  const auto stepRows = [&](bool step, const ColumnScalars& alpha) {
-    loops.sum("Eisenstat::step", N,
-              StepRows{S.pivot, work.r, work.t, work.v, work.rh, work.z, alpha, step, ncol}, sums,
-              ncol);
-  };
+  // The iteration's kernels, built once: host threads that copy Views in every iteration
+  // contend for their shared reference counts.
+  StepRows step{S.pivot, work.r, work.t, work.v, work.rh, work.z, ColumnScalars{}, false, ncol};
+  SymmetricGaussSeidel::SweepRow back = S.sweepRow(work.p, work.t, false);  // t = (D̃+Lᵀ)⁻¹ p
+  back.z = work.z;
+  SymmetricGaussSeidel::SweepRow forward =
+      S.sweepRow(work.p, work.v, true);  // v = (D̃+L)⁻¹ (p + (D − 2D̃) t)
+  forward.shift = S.shift, forward.t = work.t;
+  const CurvatureRows curvature{work.p, work.t, work.v, ncol};
 
   trueResidual(false);
   permute(true);
   loops.sweep(S, true, "Eisenstat::setup", S.sweepRow(work.v, work.rh, true));  // r̂ = X r
-  stepRows(false, ColumnScalars{});
+  loops.sum("Eisenstat::step", N, step, sums, ncol);
   for (int c = 0; c < ncol; ++c)
     rz[c] = sums[c], ratio[c] = rz[c] > 0 ? rnorm[c] / math::sqrt(rz[c]) : 0;
   loops.forEach("Eisenstat::direction", n, CopyRows{work.z, work.p, ncol});
@@ -247,17 +301,14 @@ CgResult eisenstatIterations(const Loops& loops, const ResistanceOperator& A,
       return result;
     }
 
-    SymmetricGaussSeidel::SweepRow back = S.sweepRow(work.p, work.t, false);  // t = (D̃+Lᵀ)⁻¹ p
-    back.z = work.z, back.gamma = gamma, back.beta = beta;
+    back.gamma = gamma, back.beta = beta;
     loops.sweep(S, false, "Eisenstat::backward", back);
-    SymmetricGaussSeidel::SweepRow forward =
-        S.sweepRow(work.p, work.v, true);  // v = (D̃+L)⁻¹ (p + (D − 2D̃) t)
-    forward.shift = S.shift, forward.t = work.t;
     loops.sweep(S, true, "Eisenstat::forward", forward);
-    loops.sum("Eisenstat::curvature", N, CurvatureRows{work.p, work.t, work.v, ncol}, sums, ncol);
-    ColumnScalars alpha;
+    loops.sum("Eisenstat::curvature", N, curvature, sums, ncol);
+    ColumnScalars& alpha = step.alpha;
     for (int c = 0; c < ncol; ++c) alpha.v[c] = active[c] && sums[c] > 0 ? rz[c] / sums[c] : 0;
-    stepRows(true, alpha);
+    step.step = true;
+    loops.sum("Eisenstat::step", N, step, sums, ncol);
     for (int c = 0; c < ncol; ++c) {
       const bool moved = alpha.v[c] != 0;  // a column that did not step keeps its direction
       gamma.v[c] = moved ? 1 : 0;
@@ -317,6 +368,45 @@ inline CgResult eisenstatByColumns(const ResistanceOperator& A, const SymmetricG
                              detail::InlineLoops{}, A, S, bc[c], xc[c], tolerance, maxIterations,
                              vectors[c], scale.of(c));
                        });
+  CgResult out{0, 0, true};
+  for (int c = 0; c < ncol; ++c) out = worstOf(out, results[c]);
+  return out;
+}
+
+/// The same solve by every host thread at once, one per domain of S's pipelined order
+/// (SweepPipeline.hpp), on each column in turn, all in one launch: the iterations of the
+/// sequential sweep in rank order. Host memory spaces only; without a team to run (one domain,
+/// or more domains than threads) the columns are solved in turn in the calling thread.
+/// Iterations and residual are the largest over the columns; converged if every one is.
+inline CgResult eisenstatByTeam(const ResistanceOperator& A, const SymmetricGaussSeidel& S,
+                                const View2<double>& b, const View2<double>& x, double tolerance,
+                                int maxIterations, CgWorkspace& work,
+                                const ColumnScalars& scale = {}) {
+  const int ncol = static_cast<int>(b.extent(1)), N = static_cast<int>(b.extent(0)) / 6;
+  detail::checkSplitSolve(S, ncol);
+  work.resize(static_cast<int>(b.extent(0)), ncol, true);
+  const CgVectors all = work.vectors();
+  CgResult results[kMaxColumns];
+  const auto solveColumns = [&](const auto& loops, bool keep) {  // keep: this thread's results
+    for (int c = 0; c < ncol; ++c) {
+      const CgResult r =
+          detail::eisenstatIterations(loops, A, S, columnOf(b, c), columnOf(x, c), tolerance,
+                                      maxIterations, all.column(c), scale.of(c));
+      if (keep) results[c] = r;
+    }
+  };
+  if (!S.order.pipelined || !S.pipeline.concurrent()) {
+    solveColumns(detail::InlineLoops{}, true);
+  } else {
+    const int T = S.pipeline.domains();
+    std::vector<double> partials(2 * T * kMaxColumns);
+    Kokkos::parallel_for(
+        "Eisenstat::team", SweepPipeline::HostTeam(1, T), [&](const SweepPipeline::Member& m) {
+          S.pipeline.reset(m.team_rank());
+          m.team_barrier();
+          solveColumns(detail::TeamLoops{m, S.pipeline, N, partials.data()}, m.team_rank() == 0);
+        });
+  }
   CgResult out{0, 0, true};
   for (int c = 0; c < ncol; ++c) out = worstOf(out, results[c]);
   return out;

@@ -28,6 +28,11 @@ class Preconditioner {
   int domains() const { return kind_ == PreconditionerKind::BlockJacobi ? 0 : sgs_.order.domains; }
   /// Sweeps by colors (0) or by this many domains; the default is SolverTraits'.
   void setDomains(int domains) { sgs_.domains = domains; }
+  /// Domains pipelined (no colored interface; host memory only) or with a colored interface.
+  void setPipelined(bool on) { sgs_.pipelined = on && kHostMemory; }
+  bool pipelined() const {
+    return kind_ != PreconditionerKind::BlockJacobi && sgs_.order.pipelined;
+  }
   /// DILU pivots of the last update that were not positive definite and fell back to D_i.
   int fallbacks() const { return kind_ == PreconditionerKind::Dilu ? sgs_.fallbacks : 0; }
 
@@ -35,11 +40,15 @@ class Preconditioner {
   void setSplit(bool on) { sgs_.split = on; }
   bool split() const { return kind_ != PreconditionerKind::BlockJacobi && sgs_.split; }
 
-  /// How split solves treat several right-hand sides (SolverTraits.hpp). Threads needs host
-  /// memory (elsewhere it falls back to Sequential) and sweeps one domain; update() next.
+  /// How split solves treat several right-hand sides (SolverTraits.hpp). Threads and Team
+  /// need host memory (elsewhere they fall back to Sequential); Threads sweeps one domain, Team
+  /// a pipelined domain per host thread; update() next.
   void setColumnSolve(ColumnSolve mode) {
-    columns_ = mode == ColumnSolve::Threads && !kHostMemory ? ColumnSolve::Sequential : mode;
-    if (columns_ == ColumnSolve::Threads) sgs_.domains = 1;
+    const bool hostOnly = mode == ColumnSolve::Threads || mode == ColumnSolve::Team;
+    columns_ = hostOnly && !kHostMemory ? ColumnSolve::Sequential : mode;
+    if (columns_ == ColumnSolve::Threads) sgs_.domains = 1, sgs_.pipelined = false;
+    if (columns_ == ColumnSolve::Team)
+      sgs_.domains = Kokkos::DefaultHostExecutionSpace().concurrency(), sgs_.pipelined = true;
   }
   ColumnSolve columnSolve() const { return columns_; }
 
@@ -50,9 +59,12 @@ class Preconditioner {
                  const ColumnScalars& scale = {}) const {
     if (!split()) return conjugateGradient(A, *this, b, x, tolerance, maxIterations, work, scale);
     const int ncol = static_cast<int>(b.extent(1));
-    if constexpr (kHostMemory)
-      if (columns_ == ColumnSolve::Threads)  // also one column: its solve without launches
+    if constexpr (kHostMemory) {  // also one column: its solve without launches
+      if (columns_ == ColumnSolve::Threads)
         return eisenstatByColumns(A, sgs_, b, x, tolerance, maxIterations, work, scale);
+      if (columns_ == ColumnSolve::Team)
+        return eisenstatByTeam(A, sgs_, b, x, tolerance, maxIterations, work, scale);
+    }
     if (ncol == 1 || columns_ == ColumnSolve::Fused)
       return eisenstatConjugateGradient(A, sgs_, b, x, tolerance, maxIterations, work, scale);
     CgResult out{0, 0, true};
@@ -63,13 +75,14 @@ class Preconditioner {
   }
 
   /// Gauss–Seidel/DILU: the factorization update(op, false) would keep (D̃⁻¹ and, split, D̃,
-  /// by sweep position; empty before the first update and for block Jacobi), and the domain
-  /// count of its order. For checkpoints: keepFactorization hands them to the next update.
+  /// by sweep position; empty before the first update and for block Jacobi), and the layout
+  /// of its order (SymmetricGaussSeidel::layout). For checkpoints: keepFactorization hands them
+  /// to the next update.
   const BlockMatrices& keptInverse() const { return sgs_.inverse; }
   const BlockMatrices& keptPivots() const { return sgs_.pivot; }
-  int keptDomains() const { return sgs_.orderedDomains; }
-  void keepFactorization(const BlockMatrices& inverse, const BlockMatrices& pivot, int domains) {
-    sgs_.restoredInverse = inverse, sgs_.restoredPivot = pivot, sgs_.restoredDomains = domains;
+  int keptLayout() const { return sgs_.orderedLayout; }
+  void keepFactorization(const BlockMatrices& inverse, const BlockMatrices& pivot, int layout) {
+    sgs_.restoredInverse = inverse, sgs_.restoredPivot = pivot, sgs_.restoredLayout = layout;
   }
 
   /// refactor false: Gauss–Seidel/DILU keep the last factorization's pivots D̃ (see
@@ -95,7 +108,8 @@ class Preconditioner {
   static const char* name(ColumnSolve c) {
     return c == ColumnSolve::Fused        ? "fused"
            : c == ColumnSolve::Sequential ? "sequential"
-                                          : "threads";
+           : c == ColumnSolve::Threads    ? "threads"
+                                          : "team";
   }
   static const char* name(PreconditionerKind k) {
     switch (k) {

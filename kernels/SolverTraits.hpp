@@ -13,8 +13,10 @@ enum class PreconditionerKind { BlockJacobi, SymmetricGaussSeidel, Dilu };
 ///  - Sequential: one solve per column, each on the whole space, each stopping at its own
 ///    convergence (a fused solve sweeps converged columns until the last one converges);
 ///  - Threads: one column per host thread, swept in that thread over one domain (no barrier
-///    inside a solve; host memory only).
-enum class ColumnSolve { Fused, Sequential, Threads };
+///    inside a solve; host memory only);
+///  - Team: every host thread on each column in turn, one per pipelined domain, all in one
+///    launch (host memory only).
+enum class ColumnSolve { Fused, Sequential, Threads, Team };
 
 template <class Space>
 struct SolverTraits {

@@ -5,13 +5,15 @@
 /// with D̃ either the diagonal blocks D (symmetric Gauss–Seidel) or the diagonal of the
 /// zero-fill incomplete block factorization (DILU): D̃_i = D_i − Σ_{j∈L(i)} R_ij D̃_j⁻¹ R_ji.
 /// M is SPD whenever every D̃_i is, so a D̃_i that is not falls back to D_i.
-/// The order (SweepOrder.hpp) is a coloring on GPUs, and on host threads one domain interior
-/// per thread followed by the colored interface (SolverTraits). The sweeps work on copies of r
-/// and z in that order, so a class writes contiguous rows.
+/// The order (SweepOrder.hpp) is a coloring on GPUs, and on host threads one domain per thread,
+/// either pipelined (SweepPipeline.hpp) or an interior followed by the colored interface
+/// (SolverTraits). The sweeps work on copies of r and z in that order, so a class writes
+/// contiguous rows.
 #include "BlockJacobi.hpp"
 #include "CountsToOffsets.hpp"
 #include "SolverTraits.hpp"
 #include "SweepOrder.hpp"
+#include "SweepPipeline.hpp"
 
 namespace shearjam {
 
@@ -20,10 +22,12 @@ struct SymmetricGaussSeidel {
   ResistanceOperator op;   ///< the operator of the last update (Views: shallow)
   /// Colors, or this many domains (SolverTraits: the host's threads; 0 = colors).
   int domains = SolverTraits<ExecSpace>::sweepDomains();
+  bool pipelined = false;  ///< domains without an interface, swept at once (host threads)
   SweepOrder order;
   View1<int> classStarts;    ///< order.start on the device
+  SweepPipeline pipeline;    ///< the waits of a pipelined order
   NeighborList orderedList;  ///< the list the order belongs to (held, so it is never reused)
-  int orderedDomains = -1;   ///< the `domains` the order was built for
+  int orderedLayout = -1;    ///< layout() when the order was built
   /// The neighbor list by position (row n = particle items(n); partner = the neighbor's
   /// position, entry = its index in the list): the sweeps then stream through memory.
   View1<int> rowStart, partner, entry;
@@ -50,9 +54,14 @@ struct SymmetricGaussSeidel {
   mutable View2<double> rc, zc;         ///< r and z by position
   int fallbacks = 0;                    ///< DILU pivots of the last update replaced by D_i
   /// A factorization to keep (D̃⁻¹, D̃ by position; a checkpoint's): the next update with
-  /// refactor false keeps it if its order has `restoredDomains` domains and N rows.
+  /// refactor false keeps it if its order has layout() `restoredLayout` and N rows.
   BlockMatrices restoredInverse, restoredPivot;
-  int restoredDomains = -1;
+  int restoredLayout = -1;
+
+  /// The order's kind in one number (checkpoints keep it with the factorization): 0 colors,
+  /// D domains with a colored interface, −D pipelined domains (D ≥ 2: one domain is the same
+  /// order either way).
+  int layout() const { return domains > 1 && pipelined ? -domains : domains; }
 
   /// Factorizes; returns the number of diagonal blocks D_i that are not positive definite.
   /// With refactor false (and a factorization of this order to keep), L and D come from `a`
@@ -63,17 +72,20 @@ struct SymmetricGaussSeidel {
     const int N = static_cast<int>(a.radius.extent(0));
     bool keep = !refactor && static_cast<int>(inverse.extent(0)) == N &&
                 split == (pivot.extent(0) > 0);  // pivots of this size and form to keep
-    if (orderedList.neighbors.data() != a.list.neighbors.data() || orderedDomains != domains) {
+    if (orderedList.neighbors.data() != a.list.neighbors.data() || orderedLayout != layout()) {
       keep = false;  // a new order: the pivots belong to the old one
-      order = domains > 0 ? domainOrdering(a.list, N, domains) : greedyColoring(a.list, N);
+      order = layout() < 0  ? pipelinedOrdering(a.list, N, domains)
+              : domains > 0 ? domainOrdering(a.list, N, domains)
+                            : greedyColoring(a.list, N);
+      pipeline = order.pipelined ? SweepPipeline(order, a.list) : SweepPipeline();
       orderedList = a.list;
-      orderedDomains = domains;
+      orderedLayout = layout();
       classStarts = View1<int>("SGS::classStarts", order.start.extent(0));
       Kokkos::deep_copy(classStarts, order.start);
       listByPosition(N);
     }
     if (restoredInverse.extent(0) > 0) {  // once: kept only by the update that follows
-      if (!refactor && restoredDomains == orderedDomains &&
+      if (!refactor && restoredLayout == orderedLayout &&
           static_cast<int>(restoredInverse.extent(0)) == N &&
           split == (restoredPivot.extent(0) > 0)) {
         inverse = restoredInverse, pivot = restoredPivot, keep = true;
@@ -168,16 +180,16 @@ struct SymmetricGaussSeidel {
         KOKKOS_LAMBDA(const int i, double* s) { back(i, z, s); }, sums);
   }
 
-  /// lower and upper from the operator's pairs: count each row's sides, scan, fill (the
-  /// starts' entry 0 stays 0 from their allocation).
+  /// lower and upper from the operator's pairs (lower: smaller rank): count each row's sides,
+  /// scan, fill (the starts' entry 0 stays 0 from their allocation).
   void gatherActivePairs(const PairResistances& all, int N) {
-    auto start = rowStart, part = partner, from = entry;
+    auto start = rowStart, part = partner, from = entry, rank = order.rank;
     auto lowerStart = lower.start, upperStart = upper.start;
     Kokkos::parallel_for(
         "SGS::countPairs", RangePolicy(0, N), KOKKOS_LAMBDA(const int n) {
           int before = 0, after = 0;
           for (int e = start(n); e < start(n + 1); ++e)
-            if (all(from(e)).active()) ++(part(e) < n ? before : after);
+            if (all(from(e)).active()) ++(rank(part(e)) < rank(n) ? before : after);
           lowerStart(n + 1) = before, upperStart(N - n) = after;  // upper: descending
         });
     reserve(lower, countsToOffsets(lowerStart, N));
@@ -189,8 +201,9 @@ struct SymmetricGaussSeidel {
           for (int e = start(n); e < start(n + 1); ++e) {
             const PairResistance& pe = all(from(e));
             if (!pe.active()) continue;
-            const Side& s = part(e) < n ? lo : up;
-            int& k = part(e) < n ? kl : ku;
+            const bool lowerSide = rank(part(e)) < rank(n);
+            const Side& s = lowerSide ? lo : up;
+            int& k = lowerSide ? kl : ku;
             s.pairs(k) = pe.coupling(), s.partner(k++) = part(e);
           }
         });
@@ -230,9 +243,16 @@ struct SymmetricGaussSeidel {
 
   /// Runs f(n) for every position n in sweep order (descending: the reverse). The domain
   /// interiors: one launch, a domain per thread, sequential inside. Colors: one launch per
-  /// color, parallel inside.
+  /// color, parallel inside. Pipelined domains: one launch (SweepPipeline).
   template <class F>
   void forEachClass(bool ascending, const char* label, const F& f) const {
+    if (order.pipelined) {
+      if constexpr (Kokkos::SpaceAccessibility<HostSpace, MemSpace>::accessible)
+        pipeline.sweep(ascending, label, f);
+      else
+        Kokkos::abort("SymmetricGaussSeidel: pipelined sweeps need host memory");
+      return;
+    }
     const int C = order.count(), D = order.domains;
     if (ascending) forEachInterior(true, label, f);
     for (int k = 0; k < C - D; ++k) {

@@ -30,6 +30,9 @@ struct Reference {
   Preconditioner precond[3] = {Preconditioner(PreconditionerKind::BlockJacobi),
                                Preconditioner(PreconditionerKind::SymmetricGaussSeidel),
                                Preconditioner(PreconditionerKind::Dilu)};
+  /// DILU split solves by column mode: a thread per column (one domain), every thread on each
+  /// column (pipelined domains), one column after the other (domains and a colored interface).
+  Preconditioner byColumns[3];
   CgWorkspace work;
   View2<double> b, x;
   PartForces forces;
@@ -45,6 +48,8 @@ struct Reference {
     computePairGeometry(c.box, c.x, c.radius, op.list, geom);
     op.update(geom, params.physics.lub_cutoff, params.physics.lub_regularization);
     for (auto& m : precond) m.update(op);
+    const ColumnSolve modes[3] = {ColumnSolve::Threads, ColumnSolve::Team, ColumnSolve::Sequential};
+    for (int k = 0; k < 3; ++k) byColumns[k].setColumnSolve(modes[k]), byColumns[k].update(op);
     b = View2<double>("bench::b", 6 * N, 1);
     x = View2<double>("bench::x", 6 * N, 1);
     op.affineForcing(geom, 1.0, b, 0);
@@ -195,6 +200,27 @@ void BM_PcgSolve(benchmark::State& state) {
   state.SetLabel(std::string(Preconditioner::name(m.kind())) + (split ? " Eisenstat" : ""));
 }
 
+void BM_SplitSolve(benchmark::State& state) {
+  // One DILU split solve of R x = b from x = 0 to the run's tolerance by column mode range(1):
+  // 0 threads (one column per thread: here one, in the calling thread), 1 team, 2 sequential.
+  Reference& r = reference(static_cast<int>(state.range(0)));
+  const Preconditioner& m = r.byColumns[state.range(1)];
+  int iterations = 0;
+  for (auto _ : state) {
+    Kokkos::deep_copy(r.x, 0.0);
+    iterations = m.solve(r.op, r.b, r.x, r.params.solver.tolerance,
+                         static_cast<int>(r.params.solver.max_iterations), r.work)
+                     .iterations;
+  }
+  counters(state, r);
+  state.counters["cg_iterations"] = iterations;
+  state.counters["us_per_iteration"] =
+      benchmark::Counter(static_cast<double>(iterations) * state.iterations() * 1e-6,
+                         benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  state.counters["classes"] = m.classes();
+  state.SetLabel(Preconditioner::name(m.columnSolve()));
+}
+
 void BM_Stress(benchmark::State& state) {
   Reference& r = reference(static_cast<int>(state.range(0)));
   StressSum sum;
@@ -235,6 +261,7 @@ BENCHMARK(BM_PcgSolve)
     ->ArgsProduct({{500, 2000}, {0, 1, 2}, {0}})
     ->ArgsProduct({{500, 2000}, {1, 2}, {1}})
     ->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_SplitSolve)->ArgsProduct({{500, 2000}, {0, 1, 2}})->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Stress)->Arg(500)->Arg(2000)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_Step)->Arg(500)->Arg(2000)->Unit(benchmark::kMillisecond);
 

@@ -45,8 +45,9 @@ bool nonzero(const Block& b) {
 }  // namespace
 
 namespace {
-/// Checks that `order` is a permutation with consistent positions, and that no two particles
-/// of one color class are neighbors. Returns the number of colored classes.
+/// Checks that `order` is a permutation with consistent positions, that no two particles of
+/// one color class are neighbors, and that domain interiors do not touch (unless pipelined).
+/// Returns the number of colored classes.
 int checkOrder(const SweepOrder& order, const NeighborList& list, int N) {
   auto items = Kokkos::create_mirror_view_and_copy(HostSpace(), order.items);
   auto position = Kokkos::create_mirror_view_and_copy(HostSpace(), order.position);
@@ -68,8 +69,8 @@ int checkOrder(const SweepOrder& order, const NeighborList& list, int N) {
       if (ci >= order.domains) {
         EXPECT_NE(ci, cj) << "neighbors " << i << ", " << nbr(k);
       }
-      // Two different interiors never touch.
-      if (ci < order.domains && cj < order.domains) {
+      // Two different interiors never touch (pipelined domains do: they have no interface).
+      if (ci < order.domains && cj < order.domains && !order.pipelined) {
         EXPECT_EQ(ci, cj);
       }
     }
@@ -102,6 +103,41 @@ TEST(SweepOrder, DomainInteriorsPrecedeAColoredInterface) {
   const int interior = three.start(3);
   std::printf("3 domains of %d particles: %d interior\n", N, interior);
   EXPECT_GT(interior, 0);
+}
+
+// A pipelined order: every particle once, the domains all the classes (no interface), and the
+// ranks the positions sorted by ((k + ½)/size(d), d), checked here pair by pair.
+TEST(SweepOrder, PipelinedRanksInterleaveTheDomainsByProgress) {
+  Fixture f(150, 0.33);
+  const int N = f.n / 6;
+  const SweepOrder order = pipelinedOrdering(f.op.list, N, 3);
+  EXPECT_TRUE(order.pipelined);
+  EXPECT_EQ(order.domains, 3);
+  EXPECT_EQ(order.count(), 3);
+  EXPECT_EQ(checkOrder(order, f.op.list, N), 0);
+  auto rank = Kokkos::create_mirror_view_and_copy(HostSpace(), order.rank);
+  std::vector<int> seen(N, 0), domainOf(N);
+  for (int d = 0; d < 3; ++d) {
+    EXPECT_GT(order.start(d + 1) - order.start(d), N / 6) << "domain " << d;
+    for (int n = order.start(d); n < order.start(d + 1); ++n) domainOf[n] = d;
+  }
+  for (int n = 0; n < N; ++n) ++seen[rank(n)];
+  for (int r = 0; r < N; ++r) ASSERT_EQ(seen[r], 1) << "rank " << r;
+  const auto when = [&](int n) {  // (k + ½)/size(d)
+    const int d = domainOf[n];
+    return (n - order.start(d) + 0.5) / (order.start(d + 1) - order.start(d));
+  };
+  for (int m = 0; m < N; ++m)
+    for (int n = 0; n < N; ++n) {
+      if (m == n) continue;
+      const bool earlier = when(m) < when(n) - 1e-12 ||
+                           (std::fabs(when(m) - when(n)) <= 1e-12 && domainOf[m] < domainOf[n]);
+      ASSERT_EQ(rank(m) < rank(n), earlier) << "positions " << m << ", " << n;
+    }
+  // One domain: the breadth-first order, ranks = positions.
+  const SweepOrder one = pipelinedOrdering(f.op.list, N, 1);
+  auto rank1 = Kokkos::create_mirror_view_and_copy(HostSpace(), one.rank);
+  for (int n = 0; n < N; ++n) ASSERT_EQ(rank1(n), n);
 }
 
 TEST(Lubrication, CrossBlockAndApplyPartnerAreTheResponseToThePartner) {
@@ -143,29 +179,39 @@ TEST(Preconditioner, SweepsInvertTheDenseFactorizationInEveryOrder) {
   struct Case {
     PreconditionerKind kind;
     int domains;  // 0: colors
+    bool pipelined;
   };
-  const Case cases[5] = {{PreconditionerKind::SymmetricGaussSeidel, 0},
-                         {PreconditionerKind::Dilu, 0},
-                         {PreconditionerKind::SymmetricGaussSeidel, 3},
-                         {PreconditionerKind::Dilu, 1},
-                         {PreconditionerKind::Dilu, 3}};
+  // Pipelined: 2 domains run on a team of 2 threads where there are 2, else in rank order.
+  const Case cases[7] = {{PreconditionerKind::SymmetricGaussSeidel, 0, false},
+                         {PreconditionerKind::Dilu, 0, false},
+                         {PreconditionerKind::SymmetricGaussSeidel, 3, false},
+                         {PreconditionerKind::Dilu, 1, false},
+                         {PreconditionerKind::Dilu, 3, false},
+                         {PreconditionerKind::SymmetricGaussSeidel, 2, true},
+                         {PreconditionerKind::Dilu, 2, true}};
   for (const Case& cs : cases) {
     const PreconditionerKind kind = cs.kind;
     Preconditioner M(kind);
     M.setDomains(cs.domains);
+    M.setPipelined(cs.pipelined);
     ASSERT_EQ(M.update(f.op), 0);
     EXPECT_EQ(M.fallbacks(), 0);
-    const SweepOrder order =
-        cs.domains > 0 ? domainOrdering(f.op.list, N, cs.domains) : greedyColoring(f.op.list, N);
+    EXPECT_EQ(M.pipelined(), cs.pipelined);
+    const SweepOrder order = cs.pipelined     ? pipelinedOrdering(f.op.list, N, cs.domains)
+                             : cs.domains > 0 ? domainOrdering(f.op.list, N, cs.domains)
+                                              : greedyColoring(f.op.list, N);
     ASSERT_EQ(M.classes(), order.count());
     ASSERT_EQ(M.domains(), cs.domains);
     auto position = Kokkos::create_mirror_view_and_copy(HostSpace(), order.position);
+    auto rank = Kokkos::create_mirror_view_and_copy(HostSpace(), order.rank);
+    // L: the blocks R_ij with j before i in the sweep order (by rank); U = Lᵀ.
+    auto before = [&](int j, int i) { return rank(position(j)) < rank(position(i)); };
+    std::vector<int> byRank(N);
     auto items = Kokkos::create_mirror_view_and_copy(HostSpace(), order.items);
-    // L: the blocks R_ij with j before i in the sweep order; U = Lᵀ.
-    auto before = [&](int j, int i) { return position(j) < position(i); };
+    for (int m = 0; m < N; ++m) byRank[rank(m)] = items(m);
     std::vector<Block> Dt(N), Dinv(N);
     for (int m = 0; m < N; ++m) {
-      const int i = items(m);  // sweep order
+      const int i = byRank[m];  // sweep order
       Dt[i] = blockOf(R, n, i, i);
       for (int j = 0; j < N && kind == PreconditionerKind::Dilu; ++j) {
         const Block Rij = blockOf(R, n, i, j);
@@ -207,8 +253,8 @@ TEST(Preconditioner, SweepsInvertTheDenseFactorizationInEveryOrder) {
           if (before(j, i)) mult(blockOf(R, n, i, j), &v[6 * j], out);
         for (int q = 0; q < 6; ++q)
           ASSERT_NEAR(out[q], hr(6 * i + q, c), 1e-9 * (1 + std::fabs(hr(6 * i + q, c))))
-              << Preconditioner::name(kind) << " domains " << cs.domains << " row " << 6 * i + q
-              << " column " << c;
+              << Preconditioner::name(kind) << " domains " << cs.domains
+              << (cs.pipelined ? " pipelined" : "") << " row " << 6 * i + q << " column " << c;
       }
     }
   }
@@ -252,21 +298,27 @@ TEST(Preconditioner, EisenstatSplitMatchesPlainPcg) {
     PreconditionerKind kind;
     int domains;
     ColumnSolve columns;
+    bool pipelined;
   };
-  const Case cases[6] = {{PreconditionerKind::SymmetricGaussSeidel, 0, ColumnSolve::Fused},
-                         {PreconditionerKind::Dilu, 0, ColumnSolve::Fused},
-                         {PreconditionerKind::Dilu, 1, ColumnSolve::Fused},
-                         {PreconditionerKind::Dilu, 3, ColumnSolve::Fused},
-                         {PreconditionerKind::Dilu, 3, ColumnSolve::Sequential},
-                         {PreconditionerKind::Dilu, 1, ColumnSolve::Threads}};
-  const char* columnNames[3] = {"", " sequential", " threads"};
+  // Team: a pipelined domain per thread (one thread: one domain, in the calling thread).
+  const Case cases[9] = {{PreconditionerKind::SymmetricGaussSeidel, 0, ColumnSolve::Fused, false},
+                         {PreconditionerKind::Dilu, 0, ColumnSolve::Fused, false},
+                         {PreconditionerKind::Dilu, 1, ColumnSolve::Fused, false},
+                         {PreconditionerKind::Dilu, 3, ColumnSolve::Fused, false},
+                         {PreconditionerKind::Dilu, 3, ColumnSolve::Sequential, false},
+                         {PreconditionerKind::Dilu, 1, ColumnSolve::Threads, false},
+                         {PreconditionerKind::Dilu, 2, ColumnSolve::Fused, true},
+                         {PreconditionerKind::Dilu, 3, ColumnSolve::Sequential, true},
+                         {PreconditionerKind::Dilu, 0, ColumnSolve::Team, true}};
+  const char* columnNames[4] = {"", " sequential", " threads", " team"};
   const double tolerance = 1e-10;
   for (const Case& cs : cases) {
     const std::string label = std::string(Preconditioner::name(cs.kind)) + " domains " +
-                              std::to_string(cs.domains) +
+                              std::to_string(cs.domains) + (cs.pipelined ? " pipelined" : "") +
                               columnNames[static_cast<int>(cs.columns)];
     Preconditioner M(cs.kind);
     M.setDomains(cs.domains);
+    M.setPipelined(cs.pipelined);
     M.setColumnSolve(cs.columns);
     ASSERT_EQ(M.columnSolve(), cs.columns);
     M.setSplit(true);
@@ -391,6 +443,93 @@ TEST(Preconditioner, EisenstatThreadPerColumnEqualsLaunchedSolve) {
     auto h1 = Kokkos::create_mirror_view_and_copy(HostSpace(), x1);
     for (int k = 0; k < f.n; ++k) ASSERT_NEAR(h1(k, 0), hl(k, 0), 1e-12 * norm) << "column " << c;
   }
+}
+
+// Pipelined sweeps, run by a team of threads (one per domain, where there are that many), give
+// the sequential sweeps in rank order bit for bit: the factorization and both sweeps, against
+// the same kernels called in rank order here. Several domain counts, each twice (the threads'
+// timing differs from run to run).
+TEST(Preconditioner, PipelinedSweepsAreTheSequentialSweepsInRankOrder) {
+  Fixture f(300, 0.33);
+  const int N = f.n / 6;
+  for (const int domains : {2, 3}) {
+    SymmetricGaussSeidel S;
+    S.split = true, S.domains = domains, S.pipelined = true;
+    ASSERT_EQ(S.update(f.op), 0);
+    ASSERT_TRUE(S.order.pipelined);
+    SymmetricGaussSeidel byRank = S;  // the same order and sides; its own factorization below
+    byRank.inverse = BlockMatrices("inverse", N), byRank.pivot = BlockMatrices("pivot", N);
+    byRank.shift = BlockMatrices("shift", N);
+    auto rank = Kokkos::create_mirror_view_and_copy(HostSpace(), S.order.rank);
+    std::vector<int> positions(N);
+    for (int n = 0; n < N; ++n) positions[rank(n)] = n;
+    const auto inRankOrder = [&](bool ascending, const auto& f) {
+      for (int r = 0; r < N; ++r) f(positions[ascending ? r : N - 1 - r]);
+    };
+    const View1<int> counts("counts", 2);
+    const SymmetricGaussSeidel::FactorRow factor{
+        S.order.items, S.lower, S.diag, byRank.inverse, counts, true, byRank.pivot, byRank.shift};
+    const auto same = [](const auto& a, const auto& b) {
+      const auto ha = Kokkos::create_mirror_view_and_copy(HostSpace(), a);
+      const auto hb = Kokkos::create_mirror_view_and_copy(HostSpace(), b);
+      for (size_t k = 0; k < ha.size(); ++k)
+        if (ha.data()[k] != hb.data()[k]) return false;
+      return ha.size() == hb.size();
+    };
+    inRankOrder(true, factor);
+    EXPECT_TRUE(same(S.inverse, byRank.inverse)) << domains << " domains: D̃⁻¹";
+    EXPECT_TRUE(same(S.pivot, byRank.pivot)) << domains << " domains: D̃";
+    const View2<double> r = randomColumns(f.n, 2, 43);
+    for (int run = 0; run < 2; ++run) {
+      const View2<double> z("z", f.n, 2), zRank("zRank", f.n, 2);
+      S.forEachClass(true, "forward", S.sweepRow(r, z, true));
+      inRankOrder(true, S.sweepRow(r, zRank, true));
+      EXPECT_TRUE(same(z, zRank)) << domains << " domains: forward sweep, run " << run;
+      SymmetricGaussSeidel::SweepRow back = S.sweepRow(View2<double>(), z, false);
+      back.keep = true;
+      S.forEachClass(false, "backward", back);
+      back.out = zRank;
+      inRankOrder(false, back);
+      EXPECT_TRUE(same(z, zRank)) << domains << " domains: backward sweep, run " << run;
+    }
+    std::printf("%d pipelined domains (%s)\n", domains,
+                S.pipeline.concurrent() ? "a thread each" : "in rank order");
+  }
+}
+
+// Every thread on each column (Team, pipelined domains, one launch) runs the iterations of
+// the launched solve over the same order: the same sweeps, the sums added in another order.
+TEST(Preconditioner, TeamSolveEqualsLaunchedSolveOverItsOrder) {
+  Fixture f(300, 0.33);
+  const View2<double> b = randomColumns(f.n, 2, 47);
+  Preconditioner team(PreconditionerKind::Dilu), launched(PreconditionerKind::Dilu);
+  team.setColumnSolve(ColumnSolve::Team);
+  launched.setDomains(Kokkos::DefaultHostExecutionSpace().concurrency());
+  launched.setPipelined(true);
+  launched.setColumnSolve(ColumnSolve::Sequential);
+  ASSERT_EQ(team.update(f.op), 0);
+  ASSERT_EQ(launched.update(f.op), 0);
+  ASSERT_EQ(team.domains(), launched.domains());
+  const double tolerance = 1e-10;
+  CgWorkspace wt, wl;
+  const View2<double> xt("xt", f.n, 2), xl("xl", f.n, 2);
+  const CgResult byTeam = team.solve(f.op, b, xt, tolerance, 2000, wt);
+  const CgResult byLaunches = launched.solve(f.op, b, xl, tolerance, 2000, wl);
+  ASSERT_TRUE(byTeam.converged);
+  ASSERT_TRUE(byLaunches.converged);
+  EXPECT_EQ(byTeam.iterations, byLaunches.iterations);
+  auto ht = Kokkos::create_mirror_view_and_copy(HostSpace(), xt);
+  auto hl = Kokkos::create_mirror_view_and_copy(HostSpace(), xl);
+  for (int c = 0; c < 2; ++c) {
+    EXPECT_LT(test::relativeResidual(f.op, xt, b, c), tolerance) << "column " << c;
+    double diff = 0, norm = 0;
+    for (int k = 0; k < f.n; ++k)
+      diff = std::max(diff, std::abs(ht(k, c) - hl(k, c))),
+      norm = std::max(norm, std::abs(hl(k, c)));
+    EXPECT_LT(diff, 1e-10 * norm) << "column " << c;
+  }
+  std::printf("team of %d: %d iterations, launched %d\n", team.domains(), byTeam.iterations,
+              byLaunches.iterations);
 }
 
 // An update that keeps the pivots (the midpoint corrector's): D̃ stays bit for bit, L and

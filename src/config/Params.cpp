@@ -172,10 +172,10 @@ const std::vector<KeySpec>& keySpecs() {
               {"auto", "block_jacobi", "sgs", "dilu"},
               "PCG preconditioner (auto: the one perf/NOTES.md measured best on this backend)"),
       wordKey(&P::solver, &P::Solver::sweep_order, "solver", "sweep_order",
-              {"auto", "colors", "domains"},
+              {"auto", "colors", "domains", "pipeline"},
               "sgs/dilu order (auto: domains, one per thread, on host backends; colors on GPUs)"),
       wordKey(&P::solver, &P::Solver::columns, "solver", "columns",
-              {"auto", "fused", "sequential", "threads"},
+              {"auto", "fused", "sequential", "threads", "team"},
               "split PCG right-hand sides: fused (all in every kernel), sequential (one after "
               "the other), threads (one per host thread, each swept over one domain, no "
               "launches, whatever sweep_order says); auto: threads on one thread or below 2000 "

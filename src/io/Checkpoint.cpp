@@ -89,7 +89,7 @@ void writeCheckpoint(const std::string& path, const Checkpoint& c) {
     h5::writeArray(sim, "previous_solution", s.previousSolution, dims1(s.previousSolution.size()));
     h5::writeArray(sim, "preconditioner_inverse", s.pivotInverse, dims1(s.pivotInverse.size()));
     h5::writeArray(sim, "preconditioner_pivots", s.pivots, dims1(s.pivots.size()));
-    h5::writeScalar(sim, "preconditioner_domains", s.pivotDomains);
+    h5::writeScalar(sim, "preconditioner_domains", s.pivotLayout);
 
     const RunState& r = c.run;
     h5::Handle run = h5::createGroup(file, "run");
@@ -165,7 +165,7 @@ Checkpoint readCheckpoint(const std::string& path) {
     if (h5::exists(sim, "preconditioner_inverse")) {  // absent before refactor_interval
       s.pivotInverse = h5::readArray<double>(sim, "preconditioner_inverse");
       s.pivots = h5::readArray<double>(sim, "preconditioner_pivots");
-      s.pivotDomains = h5::readScalar<int>(sim, "preconditioner_domains");
+      s.pivotLayout = h5::readScalar<int>(sim, "preconditioner_domains");
     }
 
     RunState& r = c.run;

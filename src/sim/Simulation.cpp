@@ -179,7 +179,9 @@ Simulation::Simulation(const Params& p, Configuration c)
   op_.radius = config_.radius;
   op_.sixPiEta = 1.0;
   if (params_.solver.sweep_order == "colors") precond_.setDomains(0);
-  if (params_.solver.sweep_order == "domains") precond_.setDomains(ExecSpace().concurrency());
+  if (params_.solver.sweep_order == "domains" || params_.solver.sweep_order == "pipeline")
+    precond_.setDomains(ExecSpace().concurrency());
+  precond_.setPipelined(params_.solver.sweep_order == "pipeline");
   // "auto" keeps an explicit sweep order (threads would sweep one domain) with fused columns.
   const std::string& cs = params_.solver.columns;
   const ColumnSolve automatic = params_.solver.sweep_order == "auto"
@@ -188,6 +190,7 @@ Simulation::Simulation(const Params& p, Configuration c)
   precond_.setColumnSolve(cs == "fused"        ? ColumnSolve::Fused
                           : cs == "sequential" ? ColumnSolve::Sequential
                           : cs == "threads"    ? ColumnSolve::Threads
+                          : cs == "team"       ? ColumnSolve::Team
                                                : automatic);
   const int columns = stressControl_ ? 2 : 1;
   if (params_.solver.pcg != "auto") precond_.setSplit(params_.solver.pcg == "eisenstat");
@@ -592,7 +595,7 @@ SimulationState Simulation::state() const {
   if (precond_.keptInverse().extent(0) > 0 && !needBuild_) {
     s.pivotInverse = blocksToHost(precond_.keptInverse());
     s.pivots = blocksToHost(precond_.keptPivots());
-    s.pivotDomains = precond_.keptDomains();
+    s.pivotLayout = precond_.keptLayout();
   }
   return s;
 }
@@ -651,7 +654,7 @@ void Simulation::restore(const SimulationState& s) {
   if (!needBuild_ && s.pivotInverse.size() == blocks &&
       (s.pivots.empty() || s.pivots.size() == blocks))
     precond_.keepFactorization(blocksFromHost(s.pivotInverse, "SGS::inverse"),
-                               blocksFromHost(s.pivots, "SGS::pivot"), s.pivotDomains);
+                               blocksFromHost(s.pivots, "SGS::pivot"), s.pivotLayout);
 }
 
 }  // namespace shearjam

@@ -34,10 +34,10 @@ struct SimulationState {
   std::array<double, 2> solveTimes{};
   std::vector<double> previousSolution;
   /// The Gauss–Seidel/DILU factorization the next steps keep (solver.refactor_interval): D̃⁻¹
-  /// and D̃ (empty unless split), N × 36 each as (position, row, column), and the domain count
-  /// of their sweep order; empty (and -1) when there is none.
+  /// and D̃ (empty unless split), N × 36 each as (position, row, column), and the layout of
+  /// their sweep order (SymmetricGaussSeidel::layout); empty (and -1) when there is none.
   std::vector<double> pivotInverse, pivots;
-  int pivotDomains = -1;
+  int pivotLayout = -1;
 
   int particles() const { return static_cast<int>(radius.size()); }
 };

@@ -40,7 +40,7 @@ SimulationState tiled(const SimulationState& s, int k) {
   t.W = tileColumns(s.W, N, 6, copies), t.parts = tileColumns(s.parts, N, 6, copies);
   t.previousSolution = tileColumns(s.previousSolution, N, 6, copies);
   t.displacement = tileColumns(s.displacement, N, 1, copies);
-  t.pivotInverse.clear(), t.pivots.clear(), t.pivotDomains = -1;  // the tiled order is new
+  t.pivotInverse.clear(), t.pivots.clear(), t.pivotLayout = -1;  // the tiled order is new
   t.rateChange = -1;  // springs reset: the rate moves, so its first solve splits plainly
   const auto copyOf = [&](int a, int b, int c) { return N * (a + k * (b + k * c)); };
   for (int c = 0; c < k; ++c)
