@@ -23,9 +23,9 @@ struct SolverTraits {
   static constexpr PreconditionerKind preconditioner = PreconditionerKind::Dilu;
   /// Gauss–Seidel/DILU PCG by Eisenstat's trick (EisenstatCg.hpp): no operator pass.
   static constexpr bool split = true;
-  /// Gauss–Seidel sweep order: on host threads one domain interior per thread, swept
-  /// sequentially, then the colored interface (a fully multicolor sweep at N ~ 10³ ran slower
-  /// on 2 threads than on 1); on GPUs 0, i.e. everything colored.
+  /// Gauss–Seidel sweep order: on host threads one domain per thread (swept sequentially,
+  /// then the colored interface; or pipelined: ColumnSolve::Team), on GPUs 0, i.e. everything
+  /// colored.
   static int sweepDomains() {
     return Kokkos::SpaceAccessibility<Kokkos::HostSpace, typename Space::memory_space>::accessible
                ? Space().concurrency()
@@ -33,17 +33,19 @@ struct SolverTraits {
   }
   /// On host spaces a thread per column (its solve in that thread, no launches) on one thread
   /// or when the threads' domains would hold fewer than kDomainParticles particles each, else
-  /// one column after the other on every thread's domain. Measured on 2 threads
-  /// (perf/NOTES.md, sixth session), s/strain threads against sequential: N = 500 40 against
-  /// 104, N = 2000 271 against 425, N = 4000 517 against 364, N = 32000 4662 against 3454
-  /// (column A, solved around the last rate, takes a few iterations: a thread per column
-  /// leaves one thread idle). GPUs: fused (not measured there).
+  /// every thread on each column over pipelined domains (Team). Measured on 2 threads
+  /// (perf/NOTES.md, seventh session), s/strain, threads against team against sequential
+  /// columns over domains with a colored interface: N = 500 41–44 against 50–52, N = 2000 274
+  /// against 328 against 531, N = 4000 448–455 against 373–385 against 510–563, N = 32000 –
+  /// against 3548–3762 against 3846–4076 (column A, solved around the last rate, takes a few
+  /// iterations: a thread per column leaves one thread idle; at small N the pipelined domains
+  /// pass most rows between the cores). GPUs: fused (not measured there).
   static constexpr int kDomainParticles = 2000;
   static ColumnSolve columnSolve(int particles) {
     const int threads = sweepDomains();
     if (threads == 0) return ColumnSolve::Fused;
     return threads == 1 || particles < kDomainParticles * threads ? ColumnSolve::Threads
-                                                                  : ColumnSolve::Sequential;
+                                                                  : ColumnSolve::Team;
   }
 };
 

@@ -51,6 +51,9 @@ void expectSameState(const SimulationState& a, const SimulationState& b) {
   EXPECT_EQ(a.solveHistory, b.solveHistory);
   EXPECT_EQ(a.solveTimes, b.solveTimes);
   EXPECT_EQ(a.previousSolution, b.previousSolution);
+  EXPECT_EQ(a.pivotInverse, b.pivotInverse);
+  EXPECT_EQ(a.pivots, b.pivots);
+  EXPECT_EQ(a.pivotLayout, b.pivotLayout);
 }
 
 /// Summary text without the wall-clock field.
@@ -69,9 +72,14 @@ const std::string kSmall =
 TEST(Checkpoint, RestartContinuesBitIdentically) {
   // 2n steps straight vs n steps, checkpoint file, new Simulation, n steps: every array equal.
   // Holds for any thread count as long as it is the same (our reductions are deterministic).
+  // "stress/team": every thread on each column over pipelined domains (the kept factorization
+  // belongs to that order).
   const fs::path dir = test::scratchDir("checkpoint_restart");
-  for (const char* control : {"stress", "rate"}) {
-    const Params p = frictionalParams(control);
+  for (const std::string variant : {"stress", "rate", "stress/team"}) {
+    const bool team = variant == "stress/team";
+    const char* control = team ? "stress" : variant.c_str();
+    Params p = frictionalParams(control);
+    if (team) p.solver.columns = "team";
     const int n = 60;
     Simulation straight(p, generatePacking(p.system));
     Simulation first(p, generatePacking(p.system));
@@ -79,7 +87,7 @@ TEST(Checkpoint, RestartContinuesBitIdentically) {
     Checkpoint c;
     c.input = toToml(p);
     c.sim = first.state();
-    const std::string path = (dir / (std::string(control) + ".h5")).string();
+    const std::string path = (dir / (team ? "team.h5" : variant + ".h5")).string();
     writeCheckpoint(path, c);
     const Checkpoint back = readCheckpoint(path);
     expectSameState(c.sim, back.sim);
@@ -87,16 +95,20 @@ TEST(Checkpoint, RestartContinuesBitIdentically) {
     second.restore(back.sim);
     for (int k = 0; k < n; ++k) {
       const StepInfo a = straight.step(), b = second.step();
-      ASSERT_EQ(a.dt, b.dt) << control << " step " << k;
-      ASSERT_EQ(a.stress.contact.xy, b.stress.contact.xy) << control << " step " << k;
+      ASSERT_EQ(a.dt, b.dt) << variant << " step " << k;
+      ASSERT_EQ(a.stress.contact.xy, b.stress.contact.xy) << variant << " step " << k;
     }
     const SimulationState a = straight.state(), b = second.state();
     expectSameState(a, b);
     int springs = 0;
     for (double v : a.xi) springs += v != 0;
-    EXPECT_GT(springs, 10) << control << ": the test must carry stretched springs";
-    EXPECT_NE(c.sim.kn, a.kn) << control << ": k_n adapted in the second half";
-    EXPECT_EQ(c.sim.solveHistory, 2) << control << ": the warm-start history is carried";
+    EXPECT_GT(springs, 10) << variant << ": the test must carry stretched springs";
+    EXPECT_NE(c.sim.kn, a.kn) << variant << ": k_n adapted in the second half";
+    EXPECT_EQ(c.sim.solveHistory, 2) << variant << ": the warm-start history is carried";
+    EXPECT_EQ(c.sim.pivotLayout, team && Kokkos::DefaultHostExecutionSpace().concurrency() > 1
+                                     ? -Kokkos::DefaultHostExecutionSpace().concurrency()
+                                     : 1)
+        << variant << ": the factorization's order";
   }
 }
 

@@ -173,14 +173,17 @@ const std::vector<KeySpec>& keySpecs() {
               "PCG preconditioner (auto: the one perf/NOTES.md measured best on this backend)"),
       wordKey(&P::solver, &P::Solver::sweep_order, "solver", "sweep_order",
               {"auto", "colors", "domains", "pipeline"},
-              "sgs/dilu order (auto: domains, one per thread, on host backends; colors on GPUs)"),
+              "sgs/dilu order (auto: the one columns asks for on host backends, colors on "
+              "GPUs; domains: one per thread, then a colored interface; pipeline: one per "
+              "thread, swept at once, each row waiting for its partners in the others)"),
       wordKey(&P::solver, &P::Solver::columns, "solver", "columns",
               {"auto", "fused", "sequential", "threads", "team"},
               "split PCG right-hand sides: fused (all in every kernel), sequential (one after "
               "the other), threads (one per host thread, each swept over one domain, no "
-              "launches, whatever sweep_order says); auto: threads on one thread or below 2000 "
-              "particles per thread, else sequential, on host backends; fused on GPUs and "
-              "with an explicit sweep_order"),
+              "launches, whatever sweep_order says), team (every host thread on each in turn, "
+              "one pipelined domain each, one launch per solve, whatever sweep_order says); "
+              "auto: threads on one thread or below 2000 particles per thread, else team, on "
+              "host backends; fused on GPUs and with an explicit sweep_order"),
       wordKey(&P::solver, &P::Solver::pcg, "solver", "pcg", {"auto", "eisenstat", "plain"},
               "sgs/dilu PCG form (auto, eisenstat: Eisenstat's trick, no operator pass per "
               "iteration; plain: textbook PCG)"),
