@@ -16,8 +16,6 @@
 /// the calling thread (eisenstatByColumns: no barrier inside a solve); or every thread on each
 /// right-hand side in turn, in one launch, over a pipelined order (eisenstatByTeam: two
 /// barriers per iteration).
-#include <vector>
-
 #include "ConjugateGradient.hpp"
 #include "SymmetricGaussSeidel.hpp"
 
@@ -399,7 +397,7 @@ inline CgResult eisenstatByTeam(const ResistanceOperator& A, const SymmetricGaus
     solveColumns(detail::InlineLoops{}, true);
   } else {
     const int T = S.pipeline.domains();
-    std::vector<double> partials(2 * T * kMaxColumns);
+    const HostSums partials("Eisenstat::partials", 2 * T * kMaxColumns);
     Kokkos::parallel_for(
         "Eisenstat::team", SweepPipeline::HostTeam(1, T), [&](const SweepPipeline::Member& m) {
           S.pipeline.reset(m.team_rank());

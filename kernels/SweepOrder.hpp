@@ -15,7 +15,6 @@
 /// rank(j) < rank(i) (positions). Computed on the host from the neighbor list alone (a restarted
 /// run, which restores the list, gets the same order).
 #include <algorithm>
-#include <vector>
 
 #include "NeighborList.hpp"
 
@@ -89,21 +88,21 @@ inline SweepOrder finishOrder(int domains, bool pipelined, const HostInts& items
   out.start = start;
   HostInts position("SweepOrder::position", N), rank("SweepOrder::rank", N);
   for (int n = 0; n < N; ++n) position(items(n)) = n;
-  std::vector<int> byRank(N), domainOf(N);
+  HostInts byRank("SweepOrder::byRank", N), domainOf("SweepOrder::domainOf", N);
   for (int c = 0; c < out.count(); ++c)
-    for (int n = start(c); n < start(c + 1); ++n) domainOf[n] = c;
-  for (int n = 0; n < N; ++n) byRank[n] = n;
+    for (int n = start(c); n < start(c + 1); ++n) domainOf(n) = c;
+  for (int n = 0; n < N; ++n) byRank(n) = n;
   if (pipelined) {
     const auto earlier = [&](int m, int n) {
-      const int dm = domainOf[m], dn = domainOf[n];
+      const int dm = domainOf(m), dn = domainOf(n);
       const long long km = m - start(dm), kn = n - start(dn);
       const long long lhs = (2 * km + 1) * (start(dn + 1) - start(dn));
       const long long rhs = (2 * kn + 1) * (start(dm + 1) - start(dm));
       return lhs < rhs || (lhs == rhs && dm < dn);
     };
-    std::sort(byRank.begin(), byRank.end(), earlier);
+    std::sort(byRank.data(), byRank.data() + N, earlier);
   }
-  for (int r = 0; r < N; ++r) rank(byRank[r]) = r;
+  for (int r = 0; r < N; ++r) rank(byRank(r)) = r;
   out.items = View1<int>("SweepOrder::items", N);
   out.position = View1<int>("SweepOrder::position", N);
   out.rank = View1<int>("SweepOrder::rank", N);

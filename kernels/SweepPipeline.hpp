@@ -13,7 +13,6 @@
 #include <atomic>
 #include <memory>
 #include <thread>
-#include <vector>
 
 #include "SweepOrder.hpp"
 
@@ -34,33 +33,40 @@ class SweepPipeline {
     const auto items = Kokkos::create_mirror_view_and_copy(HostSpace(), order.items);
     const auto position = Kokkos::create_mirror_view_and_copy(HostSpace(), order.position);
     const auto rank = Kokkos::create_mirror_view_and_copy(HostSpace(), order.rank);
-    std::vector<int> domainOf(N);
+    HostInts domainOf("SweepPipeline::domainOf", N);
     for (int d = 0; d < D; ++d)
-      for (int n = start_(d); n < start_(d + 1); ++n) domainOf[n] = d;
+      for (int n = start_(d); n < start_(d + 1); ++n) domainOf(n) = d;
     // Forward: domain d' must have swept its rows up to the latest earlier partner (count
-    // local + 1); backward, which runs from the end: down to the first later one.
-    std::vector<int> need[2];
-    for (auto& v : need) v.assign(D, 0);
-    for (int n = 0; n < N; ++n) {
-      const int i = items(n), d = domainOf[n];
-      for (int k = offsets(i); k < offsets(i + 1); ++k) {
-        const int m = position(nbr(k)), dm = domainOf[m];
-        if (dm == d) continue;
-        const int local = m - start_(dm), size = start_(dm + 1) - start_(dm);
-        if (rank(m) < rank(n))
-          need[0][dm] = std::max(need[0][dm], local + 1);
-        else
-          need[1][dm] = std::max(need[1][dm], size - local);
+    // local + 1); backward, which runs from the end: down to the first later one. Counted,
+    // then filled.
+    Kokkos::View<int**, Kokkos::LayoutRight, HostSpace> need("SweepPipeline::need", 2, D);
+    int count[2] = {0, 0};
+    for (const bool fill : {false, true}) {
+      for (int s = 0; s < 2 && fill; ++s)
+        waits_[s] = Waits("SweepPipeline::waits", count[s]), count[s] = 0;
+      for (int n = 0; n < N; ++n) {
+        const int i = items(n), d = domainOf(n);
+        for (int k = offsets(i); k < offsets(i + 1); ++k) {
+          const int m = position(nbr(k)), dm = domainOf(m);
+          if (dm == d) continue;
+          const int local = m - start_(dm), size = start_(dm + 1) - start_(dm);
+          if (rank(m) < rank(n))
+            need(0, dm) = std::max(need(0, dm), local + 1);
+          else
+            need(1, dm) = std::max(need(1, dm), size - local);
+        }
+        for (int s = 0; s < 2; ++s)
+          for (int dm = 0; dm < D; ++dm)
+            if (need(s, dm) > 0) {
+              if (fill) waits_[s](count[s]) = Wait{n, dm, need(s, dm)};
+              ++count[s], need(s, dm) = 0;
+            }
       }
-      for (int s = 0; s < 2; ++s)
-        for (int dm = 0; dm < D; ++dm)
-          if (need[s][dm] > 0) waits_[s].push_back({n, dm, need[s][dm]}), need[s][dm] = 0;
     }
-    byRank_.resize(N);
-    for (int n = 0; n < N; ++n) byRank_[rank(n)] = n;
+    byRank_ = HostInts("SweepPipeline::byRank", N);
+    for (int n = 0; n < N; ++n) byRank_(rank(n)) = n;
     progress_ = std::shared_ptr<Progress[]>(new Progress[D]);
-    seen_ = std::shared_ptr<Seen[]>(new Seen[D]);
-    for (int d = 0; d < D; ++d) seen_[d].rows.assign(D, 0);
+    seen_ = Seen("SweepPipeline::seen", D, (D + 7) / 8 * 8);  // rows of whole cache lines
     stride_ = N + 1;
   }
 
@@ -75,7 +81,7 @@ class SweepPipeline {
   /// Thread d's counter to 0 before a launch's first sweep (a barrier must follow).
   void reset(int d) const {
     progress_[d].rows.store(0, std::memory_order_relaxed);
-    std::fill(seen_[d].rows.begin(), seen_[d].rows.end(), 0);
+    for (int k = 0; k < domains(); ++k) seen_(d, k) = 0;
   }
 
   /// Thread d of a team of domains() threads: sweep number `sweep` (1, 2, … within the launch,
@@ -83,19 +89,18 @@ class SweepPipeline {
   /// reverse). Returns without a barrier: only domain d's rows are written.
   template <class F>
   void sweepDomain(int d, long long sweep, bool ascending, const F& f) const {
-    const std::vector<Wait>& waits = waits_[ascending ? 0 : 1];
+    const Waits& waits = waits_[ascending ? 0 : 1];
+    const Wait *const first = waits.data(), *const last = first + waits.extent(0);
     const int begin = start_(d), end = start_(d + 1);
     const long long base = sweep * stride_;
     // The waits of domain d's rows, in its sweep order: the first at or after its start.
-    auto w = ascending ? std::lower_bound(waits.begin(), waits.end(), begin, before)
-                       : std::lower_bound(waits.begin(), waits.end(), end, before);
+    const Wait* w = std::lower_bound(first, last, ascending ? begin : end, before);
     for (int k = 0; k < end - begin; ++k) {
       const int n = ascending ? begin + k : end - 1 - k;
       if (ascending)
-        for (; w != waits.end() && w->row == n; ++w) wait(d, w->domain, base + w->rows);
+        for (; w != last && w->row == n; ++w) wait(d, w->domain, base + w->rows);
       else
-        for (; w != waits.begin() && (w - 1)->row == n; --w)
-          wait(d, (w - 1)->domain, base + (w - 1)->rows);
+        for (; w != first && (w - 1)->row == n; --w) wait(d, (w - 1)->domain, base + (w - 1)->rows);
       f(n);
       progress_[d].rows.store(base + k + 1, std::memory_order_release);
     }
@@ -105,8 +110,8 @@ class SweepPipeline {
   template <class F>
   void sweep(bool ascending, const char* label, const F& f) const {
     if (!concurrent()) {
-      const int N = static_cast<int>(byRank_.size());
-      for (int r = 0; r < N; ++r) f(byRank_[ascending ? r : N - 1 - r]);
+      const int N = static_cast<int>(byRank_.extent(0));
+      for (int r = 0; r < N; ++r) f(byRank_(ascending ? r : N - 1 - r));
       return;
     }
     Kokkos::parallel_for(label, HostTeam(1, domains()), [&](const Member& m) {
@@ -126,15 +131,15 @@ class SweepPipeline {
   struct alignas(64) Progress {  // one cache line each: no false sharing between threads
     std::atomic<long long> rows{0};
   };
-  struct alignas(64) Seen {  // thread d's last reading of each counter (its own line)
-    std::vector<long long> rows;
-  };
+  using Waits = Kokkos::View<Wait*, HostSpace>;
+  /// seen(d, d'): thread d's last reading of domain d''s counter (a row of cache lines each)
+  using Seen = Kokkos::View<long long**, Kokkos::LayoutRight, HostSpace>;
 
   /// Thread d waits until `domain` has passed `target`. Counters only grow, so a reading that
   /// passed it stands: the shared line, which its owner writes at every row, is read only
   /// when the last reading falls short.
   void wait(int d, int domain, long long target) const {
-    long long& seen = seen_[d].rows[domain];
+    long long& seen = seen_(d, domain);
     for (int spins = 0; seen < target; ++spins) {
       seen = progress_[domain].rows.load(std::memory_order_acquire);
       if (spins > 1000) std::this_thread::yield();  // an oversubscribed host: let it run
@@ -142,10 +147,10 @@ class SweepPipeline {
   }
 
   HostInts start_;
-  std::vector<Wait> waits_[2];  ///< forward, backward; by row
-  std::vector<int> byRank_;     ///< the positions in rank order
+  Waits waits_[2];   ///< forward, backward; by row
+  HostInts byRank_;  ///< the positions in rank order
   std::shared_ptr<Progress[]> progress_;
-  std::shared_ptr<Seen[]> seen_;
+  Seen seen_;
   long long stride_ = 1;
 };
 
