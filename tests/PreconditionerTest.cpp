@@ -36,6 +36,15 @@ Block inverse(const Block& a) {
     for (int s = 0; s < 6; ++s) b[q][s] = m[q][s];
   return b;
 }
+/// Whether two Views hold the same values, bit for bit.
+template <class A, class B>
+bool bitwiseEqual(const A& a, const B& b) {
+  const auto ha = Kokkos::create_mirror_view_and_copy(HostSpace(), a);
+  const auto hb = Kokkos::create_mirror_view_and_copy(HostSpace(), b);
+  for (size_t k = 0; k < ha.size() && k < hb.size(); ++k)
+    if (ha.data()[k] != hb.data()[k]) return false;
+  return ha.size() == hb.size();
+}
 bool nonzero(const Block& b) {
   for (const auto& row : b)
     for (double v : row)
@@ -469,28 +478,21 @@ TEST(Preconditioner, PipelinedSweepsAreTheSequentialSweepsInRankOrder) {
     const View1<int> counts("counts", 2);
     const SymmetricGaussSeidel::FactorRow factor{
         S.order.items, S.lower, S.diag, byRank.inverse, counts, true, byRank.pivot, byRank.shift};
-    const auto same = [](const auto& a, const auto& b) {
-      const auto ha = Kokkos::create_mirror_view_and_copy(HostSpace(), a);
-      const auto hb = Kokkos::create_mirror_view_and_copy(HostSpace(), b);
-      for (size_t k = 0; k < ha.size(); ++k)
-        if (ha.data()[k] != hb.data()[k]) return false;
-      return ha.size() == hb.size();
-    };
     inRankOrder(true, factor);
-    EXPECT_TRUE(same(S.inverse, byRank.inverse)) << domains << " domains: D̃⁻¹";
-    EXPECT_TRUE(same(S.pivot, byRank.pivot)) << domains << " domains: D̃";
+    EXPECT_TRUE(bitwiseEqual(S.inverse, byRank.inverse)) << domains << " domains: D̃⁻¹";
+    EXPECT_TRUE(bitwiseEqual(S.pivot, byRank.pivot)) << domains << " domains: D̃";
     const View2<double> r = randomColumns(f.n, 2, 43);
     for (int run = 0; run < 2; ++run) {
       const View2<double> z("z", f.n, 2), zRank("zRank", f.n, 2);
       S.forEachClass(true, "forward", S.sweepRow(r, z, true));
       inRankOrder(true, S.sweepRow(r, zRank, true));
-      EXPECT_TRUE(same(z, zRank)) << domains << " domains: forward sweep, run " << run;
+      EXPECT_TRUE(bitwiseEqual(z, zRank)) << domains << " domains: forward sweep, run " << run;
       SymmetricGaussSeidel::SweepRow back = S.sweepRow(View2<double>(), z, false);
       back.keep = true;
       S.forEachClass(false, "backward", back);
       back.out = zRank;
       inRankOrder(false, back);
-      EXPECT_TRUE(same(z, zRank)) << domains << " domains: backward sweep, run " << run;
+      EXPECT_TRUE(bitwiseEqual(z, zRank)) << domains << " domains: backward sweep, run " << run;
     }
     std::printf("%d pipelined domains (%s)\n", domains,
                 S.pipeline.concurrent() ? "a thread each" : "in rank order");
@@ -548,13 +550,6 @@ TEST(Preconditioner, HandedFactorizationIsKeptOnlyForItsOrder) {
     return c;
   };
   const BlockMatrices inverse = copy(fresh.keptInverse()), pivots = copy(fresh.keptPivots());
-  const auto same = [](const BlockMatrices& a, const BlockMatrices& b) {
-    const auto ha = Kokkos::create_mirror_view_and_copy(HostSpace(), a);
-    const auto hb = Kokkos::create_mirror_view_and_copy(HostSpace(), b);
-    for (size_t k = 0; k < ha.size(); ++k)
-      if (ha.data()[k] != hb.data()[k]) return false;
-    return ha.size() == hb.size();
-  };
   struct Case {
     int domains;  ///< of the handed order
     bool refactor;
@@ -567,7 +562,7 @@ TEST(Preconditioner, HandedFactorizationIsKeptOnlyForItsOrder) {
     ASSERT_EQ(M.update(f.op, cs.refactor), 0);
     EXPECT_EQ(M.keptPivots().data() == pivots.data(), cs.kept) << cs.domains << cs.refactor;
     EXPECT_EQ(M.keptInverse().data() == inverse.data(), cs.kept) << cs.domains << cs.refactor;
-    EXPECT_TRUE(same(M.keptPivots(), pivots)) << "the factorization of the same operator";
+    EXPECT_TRUE(bitwiseEqual(M.keptPivots(), pivots)) << "the factorization of the same operator";
     // And it solves: the true residual meets the tolerance.
     const View2<double> b = randomColumns(f.n, 1, 41), x("x", f.n, 1);
     CgWorkspace work;
