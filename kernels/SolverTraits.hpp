@@ -36,8 +36,8 @@ struct SolverTraits {
   /// every thread on each column over pipelined domains (Team). Measured on 2 threads
   /// (perf/NOTES.md, seventh session), s/strain, threads against team against sequential
   /// columns over domains with a colored interface: N = 500 41–44 against 50–52, N = 2000 274
-  /// against 328 against 531, N = 4000 448–455 against 373–385 against 510–563, N = 32000 –
-  /// against 3548–3762 against 3846–4076 (column A, solved around the last rate, takes a few
+  /// against 328 against 531, N = 4000 448–455 against 289–392 against 437–563, N = 32000 –
+  /// against 2617–3762 against 3380–4193 (column A, solved around the last rate, takes a few
   /// iterations: a thread per column leaves one thread idle; at small N the pipelined domains
   /// pass most rows between the cores). GPUs: fused (not measured there).
   static constexpr int kDomainParticles = 2000;
