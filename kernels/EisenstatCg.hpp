@@ -246,9 +246,8 @@ CgResult eisenstatIterations(const Loops& loops, const ResistanceOperator& A,
               ncol);
     for (int c = 0; c < ncol; ++c) rnorm[c] = math::sqrt(sums[c]);
   };
-  // The iteration's kernels, built once (the backward sweep's anew each iteration: built once,
-  // a restart test failed in 3 of 25 runs, not yet understood): host threads that copy Views
-  // in every iteration contend for their shared reference counts.
+  // The iteration's kernels, built once: host threads that copy Views in every iteration
+  // contend for their shared reference counts.
   StepRows step{S.pivot, work.r, work.t, work.v, work.rh, work.z, ColumnScalars{}, false, ncol};
   SymmetricGaussSeidel::SweepRow back = S.sweepRow(work.p, work.t, false);  // t = (D̃+Lᵀ)⁻¹ p
   back.z = work.z;
@@ -300,8 +299,7 @@ CgResult eisenstatIterations(const Loops& loops, const ResistanceOperator& A,
       return result;
     }
 
-    back = S.sweepRow(work.p, work.t, false);
-    back.z = work.z, back.gamma = gamma, back.beta = beta;
+    back.gamma = gamma, back.beta = beta;
     loops.sweep(S, false, "Eisenstat::backward", back);
     loops.sweep(S, true, "Eisenstat::forward", forward);
     loops.sum("Eisenstat::curvature", N, curvature, sums, ncol);
