@@ -76,13 +76,16 @@ class Preconditioner {
 
   /// Gauss–Seidel/DILU: the factorization update(op, false) would keep (D̃⁻¹ and, split, D̃,
   /// by sweep position; empty before the first update and for block Jacobi), and the layout
-  /// of its order (SymmetricGaussSeidel::layout). For checkpoints: keepFactorization hands them
-  /// to the next update.
+  /// of its order (SymmetricGaussSeidel::layout). For checkpoints: keepFactorization hands them,
+  /// with the neighbor list their order was built from, to the next update, which keeps them
+  /// only for that list (a step that rebuilds the list first refactors).
   const BlockMatrices& keptInverse() const { return sgs_.inverse; }
   const BlockMatrices& keptPivots() const { return sgs_.pivot; }
   int keptLayout() const { return sgs_.orderedLayout; }
-  void keepFactorization(const BlockMatrices& inverse, const BlockMatrices& pivot, int layout) {
+  void keepFactorization(const BlockMatrices& inverse, const BlockMatrices& pivot, int layout,
+                         const NeighborList& list) {
     sgs_.restoredInverse = inverse, sgs_.restoredPivot = pivot, sgs_.restoredLayout = layout;
+    sgs_.restoredList = list;
   }
 
   /// refactor false: Gauss–Seidel/DILU keep the last factorization's pivots D̃ (see

@@ -54,8 +54,10 @@ struct SymmetricGaussSeidel {
   mutable View2<double> rc, zc;         ///< r and z by position
   int fallbacks = 0;                    ///< DILU pivots of the last update replaced by D_i
   /// A factorization to keep (D̃⁻¹, D̃ by position; a checkpoint's): the next update with
-  /// refactor false keeps it if its order has layout() `restoredLayout` and N rows.
+  /// refactor false keeps it if its order is built from `restoredList` (held: a rebuilt list
+  /// never has its storage) with layout() `restoredLayout` and N rows.
   BlockMatrices restoredInverse, restoredPivot;
+  NeighborList restoredList;
   int restoredLayout = -1;
 
   /// The order's kind in one number (checkpoints keep it with the factorization): 0 colors,
@@ -86,13 +88,14 @@ struct SymmetricGaussSeidel {
     }
     if (restoredInverse.extent(0) > 0) {  // once: kept only by the update that follows
       if (!refactor && restoredLayout == orderedLayout &&
+          a.list.neighbors.data() == restoredList.neighbors.data() &&
           static_cast<int>(restoredInverse.extent(0)) == N &&
           split == (restoredPivot.extent(0) > 0)) {
         inverse = restoredInverse, pivot = restoredPivot, keep = true;
         if (static_cast<int>(diag.extent(0)) != N) diag = BlockMatrices("SGS::diagonal", N);
         if (split && static_cast<int>(shift.extent(0)) != N) shift = BlockMatrices("SGS::shift", N);
       }
-      restoredInverse = restoredPivot = BlockMatrices();
+      restoredInverse = restoredPivot = BlockMatrices(), restoredList = NeighborList();
     }
     gatherActivePairs(a.pairs, N);
     if (keep) {

@@ -112,6 +112,38 @@ TEST(Checkpoint, RestartContinuesBitIdentically) {
   }
 }
 
+// A checkpoint taken right before a step that rebuilds the neighbor list: that step's new sweep
+// order must refactor, as the straight run does, not keep the checkpoint's factorization (which
+// belongs to the old order's positions: M stays SPD but is another one, and the PCG stalled).
+TEST(Checkpoint, RestartBeforeANeighborRebuildContinuesBitIdentically) {
+  const Params p = loadParams(kInput, {"system.N=120", "run.output_strain=0.05"});
+  Simulation straight(p, generatePacking(p.system));
+  SimulationState before;
+  int rebuilds = 0;
+  for (int k = 0; k < 400 && rebuilds < 3; ++k) {
+    const SimulationState s = straight.state();
+    const auto list = straight.neighborList().neighbors.data();
+    straight.step();
+    if (straight.neighborList().neighbors.data() == list || k % 10 == 9) continue;
+    ++rebuilds;  // a rebuild at a step that keeps the pivots (refactor_interval 10)
+    before = s;
+  }
+  ASSERT_GE(rebuilds, 1) << "the run must rebuild its neighbor list";
+  ASSERT_FALSE(before.pivotInverse.empty()) << "the checkpoint must carry a factorization";
+  Simulation restarted(p, configurationOf(before));
+  restarted.restore(before);
+  // The reference: the same state without the kept factorization (refactors at the rebuild).
+  SimulationState bare = before;
+  bare.pivotInverse.clear(), bare.pivots.clear(), bare.pivotLayout = -1;
+  Simulation refactored(p, configurationOf(bare));
+  refactored.restore(bare);
+  for (int k = 0; k < 5; ++k) {
+    const StepInfo a = refactored.step(), b = restarted.step();
+    ASSERT_EQ(a.dt, b.dt) << "step " << k;
+    ASSERT_EQ(a.cgIterations, b.cgIterations) << "step " << k;
+  }
+}
+
 TEST(Checkpoint, RoundTripsTheRunBookkeeping) {
   const fs::path dir = test::scratchDir("checkpoint_roundtrip");
   Checkpoint c;

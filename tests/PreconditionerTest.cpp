@@ -538,7 +538,7 @@ TEST(Preconditioner, TeamSolveEqualsLaunchedSolveOverItsOrder) {
 // D − 2D̃ come from the new operator, and the split PCG converges to the new system's true
 // residual (with a stale shift it would solve another system and never pass its check).
 // A factorization handed over (a checkpoint's) is kept by the next update without refactoring
-// only if its order has the same domain count; otherwise, or with refactor, it is recomputed.
+// only if its order has the same layout and list; otherwise, or with refactor, it is recomputed.
 TEST(Preconditioner, HandedFactorizationIsKeptOnlyForItsOrder) {
   Fixture f(200, 0.33);
   Preconditioner fresh(PreconditionerKind::Dilu);
@@ -554,11 +554,16 @@ TEST(Preconditioner, HandedFactorizationIsKeptOnlyForItsOrder) {
     int domains;  ///< of the handed order
     bool refactor;
     bool kept;
+    bool otherList;  ///< handed with another list (one rebuilt since: the same entries here)
   };
-  for (const Case cs : {Case{1, false, true}, Case{2, false, false}, Case{1, true, false}}) {
+  NeighborList rebuilt = f.op.list;
+  rebuilt.neighbors = View1<int>("rebuilt", f.op.list.neighbors.extent(0));
+  Kokkos::deep_copy(rebuilt.neighbors, f.op.list.neighbors);
+  for (const Case cs : {Case{1, false, true, false}, Case{2, false, false, false},
+                        Case{1, true, false, false}, Case{1, false, false, true}}) {
     Preconditioner M(PreconditionerKind::Dilu);
     M.setDomains(1);
-    M.keepFactorization(inverse, pivots, cs.domains);
+    M.keepFactorization(inverse, pivots, cs.domains, cs.otherList ? rebuilt : f.op.list);
     ASSERT_EQ(M.update(f.op, cs.refactor), 0);
     EXPECT_EQ(M.keptPivots().data() == pivots.data(), cs.kept) << cs.domains << cs.refactor;
     EXPECT_EQ(M.keptInverse().data() == inverse.data(), cs.kept) << cs.domains << cs.refactor;

@@ -654,7 +654,7 @@ void Simulation::restore(const SimulationState& s) {
   if (!needBuild_ && s.pivotInverse.size() == blocks &&
       (s.pivots.empty() || s.pivots.size() == blocks))
     precond_.keepFactorization(blocksFromHost(s.pivotInverse, "SGS::inverse"),
-                               blocksFromHost(s.pivots, "SGS::pivot"), s.pivotLayout);
+                               blocksFromHost(s.pivots, "SGS::pivot"), s.pivotLayout, op_.list);
 }
 
 }  // namespace shearjam
