@@ -21,6 +21,7 @@
 #include <string>
 #include <vector>
 
+#include "ParallelCeiling.hpp"
 #include "ReferenceCase.hpp"
 #include "app/Version.hpp"
 #include "io/Checkpoint.hpp"
@@ -103,6 +104,7 @@ struct Result {
   long steps = 0;
   double seconds = 0, strain = 0, startStrain = 0, warmupSeconds = 0, bytes = 0;
   PhaseTimes phases;
+  ParallelCeiling before, after;  ///< the host threads' ceiling around the timed window
 };
 
 void timeWindow(Simulation& sim, const Options& o, Result& r) {
@@ -111,10 +113,12 @@ void timeWindow(Simulation& sim, const Options& o, Result& r) {
   const double start = sim.strain();
   const long startSteps = sim.steps();
   Kokkos::fence();
+  r.before = measureParallelCeiling();
   const auto t0 = std::chrono::steady_clock::now();
   while (sim.strain() < start + o.measure) sim.step();
   Kokkos::fence();
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  r.after = measureParallelCeiling();
   sim.timePhases(nullptr);
   r.N = static_cast<int>(sim.configuration().radius.extent(0));
   r.steps = sim.steps() - startSteps;
@@ -212,6 +216,10 @@ int main(int argc, char** argv) {
                              r.split ? " (Eisenstat)" : "", r.classes, r.sweepOrder,
                              r.phases.resolves)
               << std::flush;
+    std::cout << fmt::format(
+        "        parallel ceiling on {} threads (before, after): {:.2f}, {:.2f}x balanced; {:.2f}, "
+        "{:.2f}x shared out\n",
+        threads, r.before.balanced, r.after.balanced, r.before.dynamic, r.after.dynamic);
     json += fmt::format(
         "  {{\"N\": {}, \"threads\": {}, \"backend\": \"{}\", \"method\": \"{}\", \"mu_r\": {}, "
         "\"preconditioner\": \"{}\", \"eisenstat\": {}, \"sweep_order\": \"{}\", \"classes\": {}, "
@@ -219,13 +227,14 @@ int main(int argc, char** argv) {
         "\"seconds_per_strain\": {:.6g}, \"steps_per_strain\": {:.6g}, "
         "\"particle_steps_per_second\": {:.6g}, \"cg_iterations_per_step\": {:.6g}, "
         "\"cg_iterations_per_solve\": {:.6g}, \"cg_iterations_per_second\": {:.6g}, "
-        "\"continued_solves\": {}, "
+        "\"continued_solves\": {}, \"parallel_ceiling_balanced\": [{:.4g}, {:.4g}], "
+        "\"parallel_ceiling_shared_out\": [{:.4g}, {:.4g}], "
         "\"peak_resident_bytes_per_particle\": {:.6g}, \"measured_strain\": {:.6g}, "
         "\"time_shares\": {{{}}}}}{}\n",
         r.N, threads, backendName(), o.method, o.muR, r.preconditioner, r.split, r.sweepOrder,
         r.classes, r.startStrain, perStrain, stepsPerStrain, particleSteps, cgPerStep, cgPerSolve,
-        cgPerSecond, r.phases.resolves, r.bytes / r.N, r.strain, shares,
-        k + 1 < results.size() ? "," : "");
+        cgPerSecond, r.phases.resolves, r.before.balanced, r.after.balanced, r.before.dynamic,
+        r.after.dynamic, r.bytes / r.N, r.strain, shares, k + 1 < results.size() ? "," : "");
   }
   json += "]\n";
   if (!o.json.empty()) std::ofstream(o.json) << json;

@@ -472,8 +472,8 @@ TEST(Preconditioner, PipelinedSweepsAreTheSequentialSweepsInRankOrder) {
     auto rank = Kokkos::create_mirror_view_and_copy(HostSpace(), S.order.rank);
     std::vector<int> positions(N);
     for (int n = 0; n < N; ++n) positions[rank(n)] = n;
-    const auto inRankOrder = [&](bool ascending, const auto& f) {
-      for (int r = 0; r < N; ++r) f(positions[ascending ? r : N - 1 - r]);
+    const auto inRankOrder = [&](bool ascending, const auto& visit) {
+      for (int r = 0; r < N; ++r) visit(positions[ascending ? r : N - 1 - r]);
     };
     const View1<int> counts("counts", 2);
     const SymmetricGaussSeidel::FactorRow factor{
