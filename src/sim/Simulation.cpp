@@ -95,16 +95,17 @@ ColumnGram columnGram(const View2<double>& b, const HostSums& sums) {
 /// The residual units of the stress-control columns (Preconditioner::solve's scale). The
 /// second column is solved as W₀ = γ̇₀ U_A + U_B (right-hand side γ̇₀ b_A + b_B) around a base
 /// rate γ̇₀, so the velocities are W = W₀ + (γ̇ − γ̇₀) U_A, and solver.tolerance bounds their
-/// residual: |r_W₀| + |γ̇ − γ̇₀| |r_A| ≤ tol |γ̇ b_A + b_B| when each term has half of it at the
-/// expected rate γ̇ ≈ `rate`, with |γ̇ − γ̇₀| ≤ `change`. Around the last rate, the change is
-/// small and column A stops early; γ̇₀ = 0 with change |γ̇| is the plain split (A, B). Where
-/// γ̇₀ b_A + b_B = 0 (no contact or repulsive forces at γ̇₀ = 0), W₀ = 0 and A takes all of it.
+/// residual: |r_W₀| + |γ̇ − γ̇₀| |r_A| ≤ tol |γ̇ b_A + b_B| when W₀ has the share `shareW` of it
+/// and A the rest, at the expected rate γ̇ ≈ `rate`, with |γ̇ − γ̇₀| ≤ `change`. Around the last rate,
+/// the change is small and column A stops early; γ̇₀ = 0 with change |γ̇| is the plain split (A, B).
+/// Where γ̇₀ b_A + b_B = 0 (no contact or repulsive forces at γ̇₀ = 0), W₀ = 0 and A takes all of it.
 /// Zeros (each column its own |b_c|) where the change is 0 or not finite.
-ColumnScalars columnUnits(const ColumnGram& g, double rate, double base, double change) {
+ColumnScalars columnUnits(const ColumnGram& g, double rate, double base, double change,
+                          double share) {
   ColumnScalars unit;
   const double b = g.combined(rate);
   if (!(change > 0) || !std::isfinite(change) || !(b > 0)) return unit;
-  const double shareW = g.combined(base) > 0 ? 0.5 : 0.0;
+  const double shareW = g.combined(base) > 0 ? share : 0.0;
   unit.v[0] = (1 - shareW) * b / change;
   unit.v[1] = shareW * b;  // 0 with γ̇₀ b_A + b_B = 0: x = 0
   return unit;
@@ -277,7 +278,7 @@ StepInfo Simulation::solve(double at, bool refactor) {
     // A needs little accuracy: its residual counts with the change alone (columnUnits). The
     // expected change is kRateChangeMargin times the last one; the first evaluation (no last
     // change) splits (A, B) plainly. If the γ̇ found breaks the bound, the solve goes on from its
-    // result around the γ̇ found (7% of the evaluations at N = 500), until the bound holds.
+    // result around the γ̇ found (2–6% of the evaluations at N = 500–2000), until the bound holds.
     const double before = rate_;
     double base = rateChange_ >= 0 ? rate_ : 0.0;
     double change = rateChange_ >= 0 ? kRateChangeMargin * rateChange_ : std::fabs(rate_);
@@ -285,7 +286,8 @@ StepInfo Simulation::solve(double at, bool refactor) {
     StressParts a, b;
     warmStart(parts_, at);
     for (int pass = 1;; ++pass) {
-      const ColumnScalars unit = columnUnits(g, rate_, base, change);
+      const ColumnScalars unit =
+          columnUnits(g, rate_, base, change, base != 0 ? kAroundRateShare : 0.5);
       double residual = 0;
       shiftColumn(rhs_, base), shiftColumn(parts_, base);
       info.cgIterations += solveVelocities(parts_, at, residual, unit, pass > 1);

@@ -159,6 +159,13 @@ class Simulation {
   /// 1.2e−3; margins 2, 10, 30 continued 17%, 7% and 2% of the solves, for 34.0, 38.4 and 41.3
   /// CG iterations per evaluation (both columns).
   static constexpr double kRateChangeMargin = 10;
+  /// W₀'s share of the tolerance when it is solved around the last rate (the rest is A's; the
+  /// plain split of a first evaluation gives each half). Column A then needs a few iterations
+  /// more, W₀ about 2 fewer, and fewer solves go on for a new rate. 0.5 → 0.9 (perf/NOTES.md,
+  /// eighth session): the larger column's iterations per solve 35.5 → 33.1 at N = 500 and
+  /// 37.0 → 34.6 at N = 2000; continued solves 4.9% → 2.4% and 7.6% → 5.8%; the same time at
+  /// N = 500 on 1 thread, 5–8% less on 2 (A's thread is idle anyway), and 3–18% less at 2000.
+  static constexpr double kAroundRateShare = 0.9;
   HostSums gramSums_{"Simulation::gramSums", 3};
   View2<double> parts_;             ///< stress control: velocities of columns A (unit rate) and B
   View2<double> previousSolution_;  ///< the solution of the solve before the last
