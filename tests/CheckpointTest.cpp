@@ -233,9 +233,12 @@ TEST(Checkpoint, SigtermAtARandomMomentThenRestartReproducesTheStraightRun) {
   ASSERT_NE(k.output.find("checkpoint written"), std::string::npos) << k.output;
   EXPECT_FALSE(fs::exists(fs::path(killed) / "summary.json"));
   const test::Outcome r = shell("run " + common + " --restart " + killed);
-  ASSERT_EQ(r.status, 0) << r.output;
+  // where it was killed (the killed run's log says at which strain its checkpoint was written)
+  const std::string killedAt = fmt::format(
+      "seed {}, {:.3f} s after the first progress line; killed run:\n{}", seed, delay, k.output);
+  ASSERT_EQ(r.status, 0) << r.output << killedAt;
   EXPECT_EQ(slurp(fs::path(straight) / "series.csv"), slurp(fs::path(killed) / "series.csv"))
-      << "seed " << seed;
+      << killedAt;
   EXPECT_EQ(withoutWallTime(slurp(fs::path(straight) / "summary.json")),
             withoutWallTime(slurp(fs::path(killed) / "summary.json")));
   const Checkpoint a = readCheckpoint((fs::path(straight) / "checkpoint.h5").string());
