@@ -9,7 +9,8 @@
 // --from times from a checkpoint of perf/reference.toml (strain >= 1: the steady state the issue
 // asks for) instead of a fresh packing warmed up by --warmup. --tile K times the checkpoint's
 // state tiled K × K × K (sim/Tiling.hpp: K³ N particles, contact springs reset), after --settle S
-// untimed strain. Threads: OMP_NUM_THREADS.
+// untimed strain. Threads: OMP_NUM_THREADS. Around each timed window it prints the host threads'
+// parallel ceiling (ParallelCeiling.hpp), the speed-up this machine allows at that moment.
 #include <fmt/format.h>
 
 #include <Kokkos_Core.hpp>
