@@ -95,10 +95,11 @@ ColumnGram columnGram(const View2<double>& b, const HostSums& sums) {
 /// The residual units of the stress-control columns (Preconditioner::solve's scale). The
 /// second column is solved as W₀ = γ̇₀ U_A + U_B (right-hand side γ̇₀ b_A + b_B) around a base
 /// rate γ̇₀, so the velocities are W = W₀ + (γ̇ − γ̇₀) U_A, and solver.tolerance bounds their
-/// residual: |r_W₀| + |γ̇ − γ̇₀| |r_A| ≤ tol |γ̇ b_A + b_B| when W₀ has the share `shareW` of it
-/// and A the rest, at the expected rate γ̇ ≈ `rate`, with |γ̇ − γ̇₀| ≤ `change`. Around the last rate,
-/// the change is small and column A stops early; γ̇₀ = 0 with change |γ̇| is the plain split (A, B).
-/// Where γ̇₀ b_A + b_B = 0 (no contact or repulsive forces at γ̇₀ = 0), W₀ = 0 and A takes all of it.
+/// residual: |r_W₀| + |γ̇ − γ̇₀| |r_A| ≤ tol |γ̇ b_A + b_B| when W₀ has the share `share` of
+/// it and A the rest, at the expected rate γ̇ ≈ `rate`, with |γ̇ − γ̇₀| ≤ `change`. Around the
+/// last rate, the change is small and column A stops early; γ̇₀ = 0 with change |γ̇| is the
+/// plain split (A, B). Where γ̇₀ b_A + b_B = 0 (no contact or repulsive forces at γ̇₀ = 0),
+/// W₀ = 0 and A takes all of it.
 /// Zeros (each column its own |b_c|) where the change is 0 or not finite.
 ColumnScalars columnUnits(const ColumnGram& g, double rate, double base, double change,
                           double share) {
