@@ -1,9 +1,9 @@
 #pragma once
 // What the host threads can give at once, to read a measured speed-up against: the same loops
-// timed on thread 0 alone, then on every thread at once, one bound by the FMA units and one by
-// the cache's latency. Virtual cores need not run at one speed: on this VM either core ran the
-// FMA loop up to 1.5× slower than the other for minutes, and the 1-thread N = 500 case up to 28%
-// slower (perf/NOTES.md, eighth session).
+// timed on thread 0 alone, then on every thread at once, one bound by the FMA units, one by the
+// cache's latency and one by memory bandwidth (reported apart, as rates). Virtual cores need not
+// run at one speed: on this VM either core ran the FMA loop up to 1.5× slower than the other for
+// minutes, and the 1-thread N = 500 case up to 28% slower (perf/NOTES.md, eighth session).
 #include <Kokkos_Core.hpp>
 #include <algorithm>
 #include <atomic>
@@ -17,6 +17,10 @@ namespace shearjam {
 struct ParallelCeiling {
   double balanced = 1;  ///< T · t_alone / max_i t_i: the best speed-up of work split in equal parts
   double dynamic = 1;   ///< Σ_i t_alone / t_i: the best speed-up of work the threads share out
+  /// The machine's speed at that moment, to compare windows by: thread 0 alone, and the memory
+  /// stream of every thread at once (which the ratios above leave out: one core may take most
+  /// of the bandwidth).
+  double gflops = 0, nsPerLoad = 0, streamAlone = 0, streamTogether = 0;  ///< GB/s for streams
 };
 
 namespace detail {
@@ -28,6 +32,7 @@ inline std::atomic<int> ceilingSink{0};
 
 /// Seconds for 64 independent chains of 4·10⁷ FMAs each (vectorized: 8 chains per register,
 /// enough to keep the FMA units busy), about 50 ms.
+constexpr double kFmaFlops = 2.0 * 64 * 4e7;
 inline double fmaSeconds() {
   const auto t0 = std::chrono::steady_clock::now();
   const double start = ceilingSeed.load(std::memory_order_relaxed);
@@ -52,51 +57,82 @@ inline std::vector<int> chaseCycle() {
 }
 
 /// Seconds for 10^7 dependent loads along the cycle (about 50 ms).
+constexpr double kChaseLoads = 1e7;
 inline double chaseSeconds(const std::vector<int>& next) {
   const auto t0 = std::chrono::steady_clock::now();
   int k = 0;
-  for (int n = 0; n < 10000000; ++n) k = next[k];
+  for (int n = 0; n < kChaseLoads; ++n) k = next[k];
   ceilingSink.store(k, std::memory_order_relaxed);
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+/// 64 MB to stream through, far beyond any cache (a multiple of 32 doubles).
+constexpr size_t kStreamDoubles = size_t(1) << 23;
+constexpr int kStreamPasses = 4;
+
+/// Seconds for kStreamPasses sums over the array (about 15–50 ms).
+inline double streamSeconds(const std::vector<double>& a) {
+  const auto t0 = std::chrono::steady_clock::now();
+  double sums[32] = {};  // independent chains (vectorized): the loads, not the adds, set the pace
+  for (int pass = 0; pass < kStreamPasses; ++pass)
+    for (size_t k = 0; k < a.size(); k += 32)
+      for (int u = 0; u < 32; ++u) sums[u] += a[k + u];
+  ceilingSink.store(sums[0] > 0, std::memory_order_relaxed);
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
 }  // namespace detail
 
-/// The lower over both loops of the median over `repeats` rounds, each timing thread 0 alone (the
-/// others idle) and then every host thread at once, each chasing a cycle of its own.
+/// The ratios: the lower over the FMA loop and the chase of the median over `repeats` rounds,
+/// each timing thread 0 alone (the others idle) and then every host thread at once, each on data
+/// of its own. The speeds: the medians of thread 0 alone, and of the streams all at once.
 inline ParallelCeiling measureParallelCeiling(int repeats = 3) {
   using Host = Kokkos::DefaultHostExecutionSpace;
+  enum Loop { Fma, Chase, Stream };
   const int T = Host().concurrency();
   std::vector<std::vector<int>> cycles(T);
+  std::vector<std::vector<double>> streams(T);
   std::vector<double> seconds(T);
-  const auto time = [&](bool chase, bool all) {  // one code for both, so that it compiles the same
+  const auto time = [&](Loop loop, bool all) {  // one code for both: it compiles the same
     Kokkos::parallel_for(
         "ParallelCeiling", Kokkos::RangePolicy<Host>(0, T, Kokkos::ChunkSize(1)), [&](const int i) {
-          if (cycles[i].empty()) cycles[i] = detail::chaseCycle();  // first touch
-          if (all || i == 0)
-            seconds[i] = chase ? detail::chaseSeconds(cycles[i]) : detail::fmaSeconds();
+          if (cycles[i].empty())  // first touch, by the thread that reads them
+            cycles[i] = detail::chaseCycle(), streams[i].assign(detail::kStreamDoubles, 1.0);
+          if (!all && i != 0) return;
+          seconds[i] = loop == Fma     ? detail::fmaSeconds()
+                       : loop == Chase ? detail::chaseSeconds(cycles[i])
+                                       : detail::streamSeconds(streams[i]);
         });
   };
-  const auto median = [](std::vector<double>& v) {
+  const auto median = [](std::vector<double> v) {
     std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
     return v[v.size() / 2];
   };
-  ParallelCeiling lower{1e300, 1e300};
-  for (const bool chase : {false, true}) {
-    std::vector<double> balanced, dynamic;
+  ParallelCeiling out{1e300, 1e300};
+  const double streamBytes = 8.0 * detail::kStreamDoubles * detail::kStreamPasses;
+  for (const Loop loop : {Fma, Chase, Stream}) {
+    std::vector<double> balanced, dynamic, alone, together;
     for (int r = 0; r < repeats; ++r) {
-      time(chase, false);
-      const double alone = seconds[0];
-      time(chase, true);
+      time(loop, false);
+      alone.push_back(seconds[0]);
+      time(loop, true);
       double slowest = 0, shared = 0;
-      for (double s : seconds) slowest = std::max(slowest, s), shared += alone / s;
-      balanced.push_back(T * alone / slowest);
+      for (double s : seconds) slowest = std::max(slowest, s), shared += alone.back() / s;
+      balanced.push_back(T * alone.back() / slowest);
       dynamic.push_back(shared);
+      together.push_back(T * streamBytes / slowest);
     }
-    lower.balanced = std::min(lower.balanced, median(balanced));
-    lower.dynamic = std::min(lower.dynamic, median(dynamic));
+    if (loop == Stream) {
+      out.streamAlone = streamBytes / median(alone) * 1e-9;
+      out.streamTogether = median(together) * 1e-9;
+      continue;
+    }
+    if (loop == Fma) out.gflops = detail::kFmaFlops / median(alone) * 1e-9;
+    if (loop == Chase) out.nsPerLoad = median(alone) / detail::kChaseLoads * 1e9;
+    out.balanced = std::min(out.balanced, median(balanced));
+    out.dynamic = std::min(out.dynamic, median(dynamic));
   }
-  return lower;
+  return out;
 }
 
 }  // namespace shearjam

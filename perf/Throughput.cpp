@@ -219,8 +219,11 @@ int main(int argc, char** argv) {
               << std::flush;
     std::cout << fmt::format(
         "        parallel ceiling on {} threads (before, after): {:.2f}, {:.2f}x balanced; {:.2f}, "
-        "{:.2f}x shared out\n",
-        threads, r.before.balanced, r.after.balanced, r.before.dynamic, r.after.dynamic);
+        "{:.2f}x shared out; thread 0 alone {:.0f}, {:.0f} GFLOP/s, {:.1f}, {:.1f} ns per cache "
+        "load, {:.1f}, {:.1f} GB/s stream ({:.1f}, {:.1f} GB/s on all threads)\n",
+        threads, r.before.balanced, r.after.balanced, r.before.dynamic, r.after.dynamic,
+        r.before.gflops, r.after.gflops, r.before.nsPerLoad, r.after.nsPerLoad,
+        r.before.streamAlone, r.after.streamAlone, r.before.streamTogether, r.after.streamTogether);
     json += fmt::format(
         "  {{\"N\": {}, \"threads\": {}, \"backend\": \"{}\", \"method\": \"{}\", \"mu_r\": {}, "
         "\"preconditioner\": \"{}\", \"eisenstat\": {}, \"sweep_order\": \"{}\", \"classes\": {}, "
@@ -229,13 +232,18 @@ int main(int argc, char** argv) {
         "\"particle_steps_per_second\": {:.6g}, \"cg_iterations_per_step\": {:.6g}, "
         "\"cg_iterations_per_solve\": {:.6g}, \"cg_iterations_per_second\": {:.6g}, "
         "\"continued_solves\": {}, \"parallel_ceiling_balanced\": [{:.4g}, {:.4g}], "
-        "\"parallel_ceiling_shared_out\": [{:.4g}, {:.4g}], "
+        "\"parallel_ceiling_shared_out\": [{:.4g}, {:.4g}], \"gflops_alone\": [{:.4g}, {:.4g}], "
+        "\"ns_per_cache_load_alone\": [{:.4g}, {:.4g}], \"stream_gb_per_s_alone\": [{:.4g}, "
+        "{:.4g}], "
+        "\"stream_gb_per_s_all_threads\": [{:.4g}, {:.4g}], "
         "\"peak_resident_bytes_per_particle\": {:.6g}, \"measured_strain\": {:.6g}, "
         "\"time_shares\": {{{}}}}}{}\n",
         r.N, threads, backendName(), o.method, o.muR, r.preconditioner, r.split, r.sweepOrder,
         r.classes, r.startStrain, perStrain, stepsPerStrain, particleSteps, cgPerStep, cgPerSolve,
         cgPerSecond, r.phases.resolves, r.before.balanced, r.after.balanced, r.before.dynamic,
-        r.after.dynamic, r.bytes / r.N, r.strain, shares, k + 1 < results.size() ? "," : "");
+        r.after.dynamic, r.before.gflops, r.after.gflops, r.before.nsPerLoad, r.after.nsPerLoad,
+        r.before.streamAlone, r.after.streamAlone, r.before.streamTogether, r.after.streamTogether,
+        r.bytes / r.N, r.strain, shares, k + 1 < results.size() ? "," : "");
   }
   json += "]\n";
   if (!o.json.empty()) std::ofstream(o.json) << json;
