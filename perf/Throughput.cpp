@@ -224,6 +224,9 @@ int main(int argc, char** argv) {
         threads, r.before.balanced, r.after.balanced, r.before.dynamic, r.after.dynamic,
         r.before.gflops, r.after.gflops, r.before.nsPerLoad, r.after.nsPerLoad,
         r.before.streamAlone, r.after.streamAlone, r.before.streamTogether, r.after.streamTogether);
+    const auto around = [&](double ParallelCeiling::*speed) {  // [before, after] the window
+      return fmt::format("[{:.4g}, {:.4g}]", r.before.*speed, r.after.*speed);
+    };
     json += fmt::format(
         "  {{\"N\": {}, \"threads\": {}, \"backend\": \"{}\", \"method\": \"{}\", \"mu_r\": {}, "
         "\"preconditioner\": \"{}\", \"eisenstat\": {}, \"sweep_order\": \"{}\", \"classes\": {}, "
@@ -231,19 +234,19 @@ int main(int argc, char** argv) {
         "\"seconds_per_strain\": {:.6g}, \"steps_per_strain\": {:.6g}, "
         "\"particle_steps_per_second\": {:.6g}, \"cg_iterations_per_step\": {:.6g}, "
         "\"cg_iterations_per_solve\": {:.6g}, \"cg_iterations_per_second\": {:.6g}, "
-        "\"continued_solves\": {}, \"parallel_ceiling_balanced\": [{:.4g}, {:.4g}], "
-        "\"parallel_ceiling_shared_out\": [{:.4g}, {:.4g}], \"gflops_alone\": [{:.4g}, {:.4g}], "
-        "\"ns_per_cache_load_alone\": [{:.4g}, {:.4g}], \"stream_gb_per_s_alone\": [{:.4g}, "
-        "{:.4g}], "
-        "\"stream_gb_per_s_all_threads\": [{:.4g}, {:.4g}], "
+        "\"continued_solves\": {}, \"parallel_ceiling_balanced\": {}, "
+        "\"parallel_ceiling_shared_out\": {}, \"gflops_alone\": {}, "
+        "\"ns_per_cache_load_alone\": {}, \"stream_gb_per_s_alone\": {}, "
+        "\"stream_gb_per_s_all_threads\": {}, "
         "\"peak_resident_bytes_per_particle\": {:.6g}, \"measured_strain\": {:.6g}, "
         "\"time_shares\": {{{}}}}}{}\n",
         r.N, threads, backendName(), o.method, o.muR, r.preconditioner, r.split, r.sweepOrder,
         r.classes, r.startStrain, perStrain, stepsPerStrain, particleSteps, cgPerStep, cgPerSolve,
-        cgPerSecond, r.phases.resolves, r.before.balanced, r.after.balanced, r.before.dynamic,
-        r.after.dynamic, r.before.gflops, r.after.gflops, r.before.nsPerLoad, r.after.nsPerLoad,
-        r.before.streamAlone, r.after.streamAlone, r.before.streamTogether, r.after.streamTogether,
-        r.bytes / r.N, r.strain, shares, k + 1 < results.size() ? "," : "");
+        cgPerSecond, r.phases.resolves, around(&ParallelCeiling::balanced),
+        around(&ParallelCeiling::dynamic), around(&ParallelCeiling::gflops),
+        around(&ParallelCeiling::nsPerLoad), around(&ParallelCeiling::streamAlone),
+        around(&ParallelCeiling::streamTogether), r.bytes / r.N, r.strain, shares,
+        k + 1 < results.size() ? "," : "");
   }
   json += "]\n";
   if (!o.json.empty()) std::ofstream(o.json) << json;
