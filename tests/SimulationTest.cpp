@@ -2,10 +2,12 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <vector>
 
 #include "Shell.hpp"
 #include "TestSystems.hpp"
@@ -129,6 +131,55 @@ TEST(Configuration, PackingIsSeededDenseAndNonOverlapping) {
   auto x1 = Kokkos::create_mirror_view_and_copy(HostSpace(), c.x);
   auto x2 = Kokkos::create_mirror_view_and_copy(HostSpace(), again.x);
   for (int i = 0; i < 500; ++i) ASSERT_EQ(x1(i, 1), x2(i, 1));
+}
+
+TEST(Configuration, SortedByCellIsAPermutationInCellOrderXFastest) {
+  // A packing in reverse order (generated packings come sorted already).
+  const Configuration g = randomPacking(300, 0.4, 5);
+  Configuration c = g;
+  c.x = Positions("x", 300), c.radius = View1<double>("a", 300);
+  c.box.shear(0.2);
+  {
+    const auto gx = Kokkos::create_mirror_view_and_copy(HostSpace(), g.x);
+    const auto ga = Kokkos::create_mirror_view_and_copy(HostSpace(), g.radius);
+    auto hx = Kokkos::create_mirror_view(c.x);
+    auto ha = Kokkos::create_mirror_view(c.radius);
+    for (int i = 0; i < 300; ++i) {
+      for (int d = 0; d < 3; ++d) hx(i, d) = gx(299 - i, d);
+      ha(i) = ga(299 - i);
+    }
+    Kokkos::deep_copy(c.x, hx);
+    Kokkos::deep_copy(c.radius, ha);
+  }
+  const double width = 2.8;
+  const Configuration s = sortedByCell(c, width);
+  EXPECT_EQ(s.box.Lx, c.box.Lx);
+  EXPECT_EQ(s.box.offset, c.box.offset);
+  const auto x0 = Kokkos::create_mirror_view_and_copy(HostSpace(), c.x);
+  const auto a0 = Kokkos::create_mirror_view_and_copy(HostSpace(), c.radius);
+  const auto x1 = Kokkos::create_mirror_view_and_copy(HostSpace(), s.x);
+  const auto a1 = Kokkos::create_mirror_view_and_copy(HostSpace(), s.radius);
+  // The same particles: each (x, y, z, a) once, compared as sorted tuples.
+  auto tuples = [](const auto& x, const auto& a) {
+    std::vector<std::array<double, 4>> t(a.extent(0));
+    for (size_t i = 0; i < t.size(); ++i) t[i] = {x(i, 0), x(i, 1), x(i, 2), a(i)};
+    std::sort(t.begin(), t.end());
+    return t;
+  };
+  ASSERT_EQ(tuples(x0, a0), tuples(x1, a1));
+  // Cell keys (z slowest, x fastest) never decrease along the new order.
+  const int n[3] = {static_cast<int>(c.box.Lx / width), static_cast<int>(c.box.Ly / width),
+                    static_cast<int>(c.box.Lz / width)};
+  const double L[3] = {c.box.Lx, c.box.Ly, c.box.Lz};
+  long last = -1;
+  for (int i = 0; i < 300; ++i) {
+    int cell[3];
+    for (int d = 0; d < 3; ++d)
+      cell[d] = std::min(n[d] - 1, static_cast<int>(x1(i, d) / L[d] * n[d]));
+    const long key = (static_cast<long>(cell[2]) * n[1] + cell[1]) * n[0] + cell[0];
+    ASSERT_GE(key, last) << "particle " << i;
+    last = key;
+  }
 }
 
 TEST(Configuration, LfDemTextRoundTripMapsGradientAxis) {

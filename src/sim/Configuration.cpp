@@ -2,8 +2,10 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <numeric>
 #include <random>
 #include <sstream>
 #include <stdexcept>
@@ -45,6 +47,9 @@ Configuration generatePacking(const Params::System& s, double tolerance) {
   for (int i = 0; i < N; ++i)
     for (int d = 0; d < 3; ++d) hx(i, d) = u(rng) * L;
   Kokkos::deep_copy(c.x, hx);
+  // Numbered cell by cell (the labels of a new packing are arbitrary): the pair kernels of the
+  // compression and of the run then read neighbors close in memory (perf/NOTES.md, ninth session).
+  c = sortedByCell(c, 2 * std::max(1.0, s.size_ratio));
 
   // Compress: radii grow from φ0 to φ in stages; each stage relaxes its overlaps.
   View1<double> scaled("Configuration::scaledRadius", N);
@@ -76,6 +81,36 @@ Configuration generatePacking(const Params::System& s, double tolerance) {
     }
   }
   return c;
+}
+
+Configuration sortedByCell(const Configuration& c, double width) {
+  const auto hx = Kokkos::create_mirror_view_and_copy(HostSpace(), c.x);
+  const auto ha = Kokkos::create_mirror_view_and_copy(HostSpace(), c.radius);
+  const int N = static_cast<int>(ha.extent(0));
+  const double L[3] = {c.box.Lx, c.box.Ly, c.box.Lz};
+  int n[3];
+  for (int d = 0; d < 3; ++d) n[d] = std::max(1, static_cast<int>(L[d] / width));
+  std::vector<long> key(N);
+  for (int i = 0; i < N; ++i) {
+    int cell[3];
+    for (int d = 0; d < 3; ++d)
+      cell[d] = std::clamp(static_cast<int>(hx(i, d) / L[d] * n[d]), 0, n[d] - 1);
+    key[i] = (static_cast<long>(cell[2]) * n[1] + cell[1]) * n[0] + cell[0];
+  }
+  std::vector<int> order(N);
+  std::iota(order.begin(), order.end(), 0);
+  std::stable_sort(order.begin(), order.end(), [&](int i, int j) { return key[i] < key[j]; });
+  Configuration s = allocate(N);
+  s.box = c.box, s.strain = c.strain;
+  auto sx = Kokkos::create_mirror_view(s.x);
+  auto sa = Kokkos::create_mirror_view(s.radius);
+  for (int m = 0; m < N; ++m) {
+    for (int d = 0; d < 3; ++d) sx(m, d) = hx(order[m], d);
+    sa(m) = ha(order[m]);
+  }
+  Kokkos::deep_copy(s.x, sx);
+  Kokkos::deep_copy(s.radius, sa);
+  return s;
 }
 
 Configuration readLfDemConfiguration(const std::string& path) {

@@ -21,6 +21,11 @@ struct Configuration {
 /// Compresses from φ ≤ 0.3 in stages, relaxing overlaps below tolerance (in a) at each stage.
 Configuration generatePacking(const Params::System& system, double tolerance = 1e-4);
 
+/// The same particles renumbered cell by cell, in cells about `width` wide, x (the flow
+/// direction) the fastest index, then y, then z; within a cell in their old order. Neighbors
+/// then sit close in memory, and stay close under shear, which moves particles along x.
+Configuration sortedByCell(const Configuration& c, double width);
+
 /// LF_DEM's text format: "# np1 np2 vf lx ly lz vf1 vf2 dispx dispy", a line of those values,
 /// then "x y z radius" per particle. LF_DEM's gradient axis is z, ours y: (x, y, z) → (x, z, y).
 Configuration readLfDemConfiguration(const std::string& path);
