@@ -4,10 +4,15 @@
 //     the matrix-free apply;
 //   - a half neighbor list (each pair once, both rows scatter-added) against the full list
 //     (each particle owns its row and writes only it);
-//   - a fresh packing's particles in their random order against the same particles sorted by
-//     cell (sortedByCell).
+//   - a fresh packing's particles at random labels against the same particles sorted by cell
+//     (sortedByCell), and sorted and then sheared.
 #include <KokkosSparse_CrsMatrix.hpp>
 #include <KokkosSparse_spmv.hpp>
+
+#include <algorithm>
+#include <numeric>
+#include <random>
+#include <vector>
 
 #include "BenchReference.hpp"
 
@@ -183,40 +188,69 @@ void BM_HalfListApply(benchmark::State& state) {
   state.counters["rel_diff"] = diff;
 }
 
-/// A fresh packing of the reference case at N, in generated order or sorted by cell.
+/// A fresh packing of the reference case at N in one of three particle orders.
+enum Order { kRandom, kSorted, kShearedAfterSorting };
+const char* const kOrderNames[] = {"random labels", "sorted by cell",
+                                   "sorted, then sheared affinely by strain 5"};
+
 struct Packed {
   Configuration c;
   ResistanceOperator op;
   PairGeometries geom;
 };
 
-/// Built once per (N, sorted), and released before Kokkos finalizes.
-std::map<std::pair<int, bool>, std::unique_ptr<Packed>> packings;
+/// The generated packing (sorted by cell since the ninth session) relabelled at random,
+/// sorted, or sorted and then moved affinely by strain 5 (x += 5 y in the Lees–Edwards box):
+/// shear carries particles along x, away from the neighbors they were numbered next to.
+Configuration ordered(const Configuration& generated, Order order, double width) {
+  const int N = static_cast<int>(generated.radius.extent(0));
+  std::vector<int> labels(N);
+  std::iota(labels.begin(), labels.end(), 0);
+  std::shuffle(labels.begin(), labels.end(), std::mt19937(7));
+  const Configuration random = permuted(generated, labels);
+  if (order == kRandom) return random;
+  Configuration c = sortedByCell(random, width);
+  if (order == kSorted) return c;
+  const double strain = 5;
+  c.box.shear(strain);
+  auto hx = Kokkos::create_mirror_view_and_copy(HostSpace(), c.x);
+  for (int i = 0; i < N; ++i) {
+    const Vec3 r = c.box.wrap(Vec3{hx(i, 0) + strain * hx(i, 1), hx(i, 1), hx(i, 2)});
+    hx(i, 0) = r.x, hx(i, 1) = r.y, hx(i, 2) = r.z;
+  }
+  Kokkos::deep_copy(c.x, hx);
+  return c;
+}
 
-Packed& packed(int N, bool sorted) {
-  auto& m = packings[{N, sorted}];  // std::map: the reference survives the insertions below
+/// Built once per (N, order), and released before Kokkos finalizes.
+std::map<std::pair<int, int>, std::unique_ptr<Packed>> packings;
+std::map<int, Configuration> generated;
+
+Packed& packed(int N, Order order) {
+  auto& m = packings[{N, order}];
   if (!m) {
-    if (packings.size() == 1) Kokkos::push_finalize_hook([] { packings.clear(); });
+    if (packings.size() == 1)
+      Kokkos::push_finalize_hook([] { packings.clear(), generated.clear(); });
     const Params params = referenceParams(N);
-    auto k = std::make_unique<Packed>();
-    k->c = sorted ? sortedByCell(packed(N, false).c, 2 * params.system.size_ratio)
-                  : generatePacking(params.system);
-    k->op.radius = k->c.radius, k->op.sixPiEta = 1;
-    buildNeighborList(k->c.box, k->c.x, k->c.radius, params.physics.lub_cutoff,
-                      params.neighbor.skin, k->op.list);
-    computePairGeometry(k->c.box, k->c.x, k->c.radius, k->op.list, k->geom);
-    k->op.update(k->geom, params.physics.lub_cutoff, params.physics.lub_regularization);
-    m = std::move(k);
+    if (!generated.count(N)) generated[N] = generatePacking(params.system);
+    m = std::make_unique<Packed>();
+    m->c = ordered(generated[N], order, 2 * params.system.size_ratio);
+    m->op.radius = m->c.radius, m->op.sixPiEta = 1;
+    buildNeighborList(m->c.box, m->c.x, m->c.radius, params.physics.lub_cutoff,
+                      params.neighbor.skin, m->op.list);
+    computePairGeometry(m->c.box, m->c.x, m->c.radius, m->op.list, m->geom);
+    m->op.update(m->geom, params.physics.lub_cutoff, params.physics.lub_regularization);
   }
   return *m;
 }
 
 void BM_ParticleOrder(benchmark::State& state) {
   // One pass of the per-pair kernels every step runs (pair geometry, lubrication coefficients,
-  // y = R x) on a fresh packing, in its generated (random) order (range(1) = 0) or sorted by
-  // cell (1). The neighbor list is built once (it is rebuilt every ~10 steps).
+  // y = R x) on a fresh packing in the particle order range(1) (Order). The neighbor list is
+  // built once (it is rebuilt every ~10 steps).
   const int N = static_cast<int>(state.range(0));
-  Packed& k = packed(N, state.range(1) == 1);
+  const Order order = static_cast<Order>(state.range(1));
+  Packed& k = packed(N, order);
   const Params params = referenceParams(N);
   View2<double> x("bench::x", 6 * N, 1), y("bench::y", 6 * N, 1);
   Kokkos::deep_copy(x, 1.0);
@@ -230,7 +264,7 @@ void BM_ParticleOrder(benchmark::State& state) {
   state.counters["entries"] = k.op.list.pairs;
   state.counters["particles/s"] =
       benchmark::Counter(N, benchmark::Counter::kIsIterationInvariantRate);
-  state.SetLabel(state.range(1) ? "sorted by cell" : "generated order");
+  state.SetLabel(kOrderNames[order]);
 }
 
 }  // namespace
@@ -239,4 +273,6 @@ BENCHMARK(BM_AssembleCrs)->Arg(500)->Arg(2000)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_CrsApply)->Arg(500)->Arg(2000)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_HalfListGeometry)->ArgsProduct({{500, 2000}, {0, 1}})->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_HalfListApply)->Arg(500)->Arg(2000)->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_ParticleOrder)->ArgsProduct({{16000, 128000}, {0, 1}})->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ParticleOrder)
+    ->ArgsProduct({{16000, 128000}, {kRandom, kSorted, kShearedAfterSorting}})
+    ->Unit(benchmark::kMillisecond);

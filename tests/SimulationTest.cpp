@@ -136,21 +136,10 @@ TEST(Configuration, PackingIsSeededDenseAndNonOverlapping) {
 TEST(Configuration, SortedByCellIsAPermutationInCellOrderXFastest) {
   // A packing in reverse order (generated packings come sorted already).
   const Configuration g = randomPacking(300, 0.4, 5);
-  Configuration c = g;
-  c.x = Positions("x", 300), c.radius = View1<double>("a", 300);
+  std::vector<int> reversed(300);
+  for (int i = 0; i < 300; ++i) reversed[i] = 299 - i;
+  Configuration c = permuted(g, reversed);
   c.box.shear(0.2);
-  {
-    const auto gx = Kokkos::create_mirror_view_and_copy(HostSpace(), g.x);
-    const auto ga = Kokkos::create_mirror_view_and_copy(HostSpace(), g.radius);
-    auto hx = Kokkos::create_mirror_view(c.x);
-    auto ha = Kokkos::create_mirror_view(c.radius);
-    for (int i = 0; i < 300; ++i) {
-      for (int d = 0; d < 3; ++d) hx(i, d) = gx(299 - i, d);
-      ha(i) = ga(299 - i);
-    }
-    Kokkos::deep_copy(c.x, hx);
-    Kokkos::deep_copy(c.radius, ha);
-  }
   const double width = 2.8;
   const Configuration s = sortedByCell(c, width);
   EXPECT_EQ(s.box.Lx, c.box.Lx);

@@ -85,8 +85,7 @@ Configuration generatePacking(const Params::System& s, double tolerance) {
 
 Configuration sortedByCell(const Configuration& c, double width) {
   const auto hx = Kokkos::create_mirror_view_and_copy(HostSpace(), c.x);
-  const auto ha = Kokkos::create_mirror_view_and_copy(HostSpace(), c.radius);
-  const int N = static_cast<int>(ha.extent(0));
+  const int N = static_cast<int>(hx.extent(0));
   const double L[3] = {c.box.Lx, c.box.Ly, c.box.Lz};
   int n[3];
   for (int d = 0; d < 3; ++d) n[d] = std::max(1, static_cast<int>(L[d] / width));
@@ -100,6 +99,13 @@ Configuration sortedByCell(const Configuration& c, double width) {
   std::vector<int> order(N);
   std::iota(order.begin(), order.end(), 0);
   std::stable_sort(order.begin(), order.end(), [&](int i, int j) { return key[i] < key[j]; });
+  return permuted(c, order);
+}
+
+Configuration permuted(const Configuration& c, const std::vector<int>& order) {
+  const auto hx = Kokkos::create_mirror_view_and_copy(HostSpace(), c.x);
+  const auto ha = Kokkos::create_mirror_view_and_copy(HostSpace(), c.radius);
+  const int N = static_cast<int>(order.size());
   Configuration s = allocate(N);
   s.box = c.box, s.strain = c.strain;
   auto sx = Kokkos::create_mirror_view(s.x);

@@ -2,6 +2,7 @@
 /// \file Configuration.hpp
 /// Initial configurations: generated random bidisperse packings, or LF_DEM text files.
 #include <string>
+#include <vector>
 
 #include "Box.hpp"
 #include "NeighborList.hpp"
@@ -25,6 +26,9 @@ Configuration generatePacking(const Params::System& system, double tolerance = 1
 /// direction) the fastest index, then y, then z; within a cell in their old order. Neighbors
 /// then sit close in memory, and stay close under shear, which moves particles along x.
 Configuration sortedByCell(const Configuration& c, double width);
+
+/// Particle m of the result is particle order[m] of c.
+Configuration permuted(const Configuration& c, const std::vector<int>& order);
 
 /// LF_DEM's text format: "# np1 np2 vf lx ly lz vf1 vf2 dispx dispy", a line of those values,
 /// then "x y z radius" per particle. LF_DEM's gradient axis is z, ours y: (x, y, z) → (x, z, y).
