@@ -1,7 +1,8 @@
 #pragma once
 // What the host threads can give at once, to read a measured speed-up against: the same loops
 // timed on thread 0 alone, then on every thread at once, one bound by the FMA units, one by the
-// cache's latency and one by memory bandwidth (reported apart, as rates). Virtual cores need not
+// cache's latency and one by memory bandwidth (reported apart, as rates), and the time a cache
+// line takes to pass from one thread to another. Virtual cores need not
 // run at one speed: on this VM either core ran the FMA loop up to 1.5× slower than the other for
 // minutes, and the 1-thread N = 500 case up to 28% slower (perf/NOTES.md, eighth session).
 #include <Kokkos_Core.hpp>
@@ -21,6 +22,9 @@ struct ParallelCeiling {
   /// stream of every thread at once (which the ratios above leave out: one core may take most
   /// of the bandwidth).
   double gflops = 0, nsPerLoad = 0, streamAlone = 0, streamTogether = 0;  ///< GB/s for streams
+  /// One-way ns for a cache line that thread 0 writes to reach thread 1 (0: one thread, or the
+  /// two never ran at once): what a pipelined sweep pays for each row it waits for.
+  double nsPerHandoff = 0;
 };
 
 namespace detail {
@@ -81,6 +85,23 @@ inline double streamSeconds(const std::vector<double>& a) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
+/// A line bounced between two threads: `side` 0 writes odd counts and waits for even ones,
+/// side 1 the reverse. Returns the seconds per one-way pass, or 0 when the partner does not
+/// answer within 0.2 s (the two were not running at once).
+constexpr int kHandoffs = 100000;
+inline double handoffSeconds(std::atomic<long>& line, int side) {
+  const auto t0 = std::chrono::steady_clock::now();
+  for (long n = side; n < 2 * kHandoffs; n += 2) {
+    for (long spins = 1; line.load(std::memory_order_acquire) != n; ++spins)
+      if (spins % 4096 == 0 &&
+          std::chrono::steady_clock::now() - t0 > std::chrono::milliseconds(200))
+        return 0;
+    line.store(n + 1, std::memory_order_release);
+  }
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() /
+         (2 * kHandoffs);
+}
+
 }  // namespace detail
 
 /// The ratios: the lower over the FMA loop and the chase of the median over `repeats` rounds,
@@ -132,6 +153,20 @@ inline ParallelCeiling measureParallelCeiling(int repeats = 3) {
     out.balanced = std::min(out.balanced, median(balanced));
     out.dynamic = std::min(out.dynamic, median(dynamic));
   }
+  if (T < 2) return out;
+  std::vector<double> handoffs;
+  for (int r = 0; r < repeats; ++r) {
+    alignas(64) std::atomic<long> line{0};
+    double pass = 0;
+    Kokkos::parallel_for("ParallelCeiling::handoff",
+                         Kokkos::RangePolicy<Host>(0, T, Kokkos::ChunkSize(1)), [&](const int i) {
+                           if (i > 1) return;
+                           const double s = detail::handoffSeconds(line, i);
+                           if (i == 0) pass = s;
+                         });
+    handoffs.push_back(pass);
+  }
+  out.nsPerHandoff = median(handoffs) * 1e9;
   return out;
 }
 

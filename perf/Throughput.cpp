@@ -220,10 +220,13 @@ int main(int argc, char** argv) {
     std::cout << fmt::format(
         "        parallel ceiling on {} threads (before, after): {:.2f}, {:.2f}x balanced; {:.2f}, "
         "{:.2f}x shared out; thread 0 alone {:.0f}, {:.0f} GFLOP/s, {:.1f}, {:.1f} ns per cache "
-        "load, {:.1f}, {:.1f} GB/s stream ({:.1f}, {:.1f} GB/s on all threads)\n",
+        "load, {:.1f}, {:.1f} GB/s stream ({:.1f}, {:.1f} GB/s on all threads), {:.0f}, {:.0f} ns "
+        "per "
+        "handoff between threads\n",
         threads, r.before.balanced, r.after.balanced, r.before.dynamic, r.after.dynamic,
         r.before.gflops, r.after.gflops, r.before.nsPerLoad, r.after.nsPerLoad,
-        r.before.streamAlone, r.after.streamAlone, r.before.streamTogether, r.after.streamTogether);
+        r.before.streamAlone, r.after.streamAlone, r.before.streamTogether, r.after.streamTogether,
+        r.before.nsPerHandoff, r.after.nsPerHandoff);
     const auto around = [&](double ParallelCeiling::*speed) {  // [before, after] the window
       return fmt::format("[{:.4g}, {:.4g}]", r.before.*speed, r.after.*speed);
     };
@@ -237,7 +240,7 @@ int main(int argc, char** argv) {
         "\"continued_solves\": {}, \"parallel_ceiling_balanced\": {}, "
         "\"parallel_ceiling_shared_out\": {}, \"gflops_alone\": {}, "
         "\"ns_per_cache_load_alone\": {}, \"stream_gb_per_s_alone\": {}, "
-        "\"stream_gb_per_s_all_threads\": {}, "
+        "\"stream_gb_per_s_all_threads\": {}, \"ns_per_handoff\": {}, "
         "\"peak_resident_bytes_per_particle\": {:.6g}, \"measured_strain\": {:.6g}, "
         "\"time_shares\": {{{}}}}}{}\n",
         r.N, threads, backendName(), o.method, o.muR, r.preconditioner, r.split, r.sweepOrder,
@@ -245,8 +248,8 @@ int main(int argc, char** argv) {
         cgPerSecond, r.phases.resolves, around(&ParallelCeiling::balanced),
         around(&ParallelCeiling::dynamic), around(&ParallelCeiling::gflops),
         around(&ParallelCeiling::nsPerLoad), around(&ParallelCeiling::streamAlone),
-        around(&ParallelCeiling::streamTogether), r.bytes / r.N, r.strain, shares,
-        k + 1 < results.size() ? "," : "");
+        around(&ParallelCeiling::streamTogether), around(&ParallelCeiling::nsPerHandoff),
+        r.bytes / r.N, r.strain, shares, k + 1 < results.size() ? "," : "");
   }
   json += "]\n";
   if (!o.json.empty()) std::ofstream(o.json) << json;
