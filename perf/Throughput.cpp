@@ -1,7 +1,7 @@
 // End-to-end throughput of the reference case (ReferenceCase.hpp): a start-up (or a steady-state
 // checkpoint), then a timed window; prints a table row per case and writes JSON.
 //   build/perf/shearjam_throughput [--N 500,2000] [--warmup 1.0] [--measure 0.2]
-//       [--from RUN/checkpoint.h5,...] [--mu-r 0] [--method midpoint|euler]
+//       [--from RUN/checkpoint.h5,...] [--mu-r 0 (fresh packings)] [--method midpoint|euler]
 //       [--preconditioner auto|block_jacobi|sgs|dilu] [--sweep-order auto|colors|domains]
 //       [--pcg auto|eisenstat|plain] [--warm-start extrapolate|previous]
 //       [--columns auto|fused|sequential|threads] [--tile K]
@@ -14,6 +14,7 @@
 #include <fmt/format.h>
 
 #include <Kokkos_Core.hpp>
+#include <algorithm>
 #include <chrono>
 #include <cstdlib>
 #include <fstream>
@@ -86,6 +87,10 @@ Options parse(int argc, char** argv) {
       std::cerr << "unknown option " << key << "\n";
       std::exit(1);
     }
+    if (key == "--mu-r" && std::find(argv, argv + argc, std::string("--from")) != argv + argc) {
+      std::cerr << "--mu-r is for fresh packings: with --from, mu_r is the checkpoint's\n";
+      std::exit(1);
+    }
   }
   return o;
 }
@@ -104,6 +109,7 @@ struct Result {
   bool split = false;
   long steps = 0;
   double seconds = 0, strain = 0, startStrain = 0, warmupSeconds = 0, bytes = 0;
+  double muR = 0;  ///< the run's rolling friction (a checkpoint's own with --from)
   PhaseTimes phases;
   ParallelCeiling before, after;  ///< the host threads' ceiling around the timed window
 };
@@ -150,6 +156,7 @@ Result fresh(int N, const Options& o) {
   const auto t0 = std::chrono::steady_clock::now();
   while (sim.strain() < o.warmup) sim.step();
   Result r;
+  r.muR = p.physics.mu_r;
   r.warmupSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   timeWindow(sim, o, r);
   return r;
@@ -167,6 +174,7 @@ Result fromCheckpoint(const std::string& path, const Options& o) {
   const double start = sim.strain();
   while (sim.strain() < start + o.settle) sim.step();
   Result r;
+  r.muR = p.physics.mu_r;
   timeWindow(sim, o, r);
   return r;
 }
@@ -179,9 +187,10 @@ int main(int argc, char** argv) {
   const Options o = parse(argc, argv);
   const int threads = hostConcurrency();
   std::cout << fmt::format(
-      "reference case: phi 0.50, sigma/sigma0 10, mu_s 1, mu_r {:g}, {}, preconditioner {}; {} "
+      "reference case: phi 0.50, sigma/sigma0 10, mu_s 1, mu_r {}, {}, preconditioner {}; {} "
       "on {} threads; {}, timed over strain {:g}\n",
-      o.muR, o.method, o.preconditioner, backendName(), threads,
+      o.from.empty() ? fmt::format("{:g}", o.muR) : "of each checkpoint", o.method,
+      o.preconditioner, backendName(), threads,
       o.from.empty() ? fmt::format("warm-up to strain {:g}", o.warmup) : "from checkpoints",
       o.measure);
   std::cout << fmt::format("{:>7} {:>9} {:>10} {:>8} {:>14} {:>8} {:>9} {:>10} {:>9}\n", "N",
@@ -243,7 +252,7 @@ int main(int argc, char** argv) {
         "\"stream_gb_per_s_all_threads\": {}, \"ns_per_handoff\": {}, "
         "\"peak_resident_bytes_per_particle\": {:.6g}, \"measured_strain\": {:.6g}, "
         "\"time_shares\": {{{}}}}}{}\n",
-        r.N, threads, backendName(), o.method, o.muR, r.preconditioner, r.split, r.sweepOrder,
+        r.N, threads, backendName(), o.method, r.muR, r.preconditioner, r.split, r.sweepOrder,
         r.classes, r.startStrain, perStrain, stepsPerStrain, particleSteps, cgPerStep, cgPerSolve,
         cgPerSecond, r.phases.resolves, around(&ParallelCeiling::balanced),
         around(&ParallelCeiling::dynamic), around(&ParallelCeiling::gflops),
