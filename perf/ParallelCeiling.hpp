@@ -2,9 +2,9 @@
 // What the host threads can give at once, to read a measured speed-up against: the same loops
 // timed on thread 0 alone, then on every thread at once, one bound by the FMA units, one by the
 // cache's latency and one by memory bandwidth (reported apart, as rates), and the time a cache
-// line takes to pass from one thread to another. Virtual cores need not
-// run at one speed: on this VM either core ran the FMA loop up to 1.5× slower than the other for
-// minutes, and the 1-thread N = 500 case up to 28% slower (perf/NOTES.md, eighth session).
+// line takes to pass from one thread to another. Virtual cores need not run at one speed: on
+// this VM either core ran the FMA loop up to 1.5× slower than the other for minutes, and the
+// 1-thread N = 500 case up to 28% slower (perf/NOTES.md, eighth session).
 #include <Kokkos_Core.hpp>
 #include <algorithm>
 #include <atomic>

@@ -229,9 +229,8 @@ int main(int argc, char** argv) {
     std::cout << fmt::format(
         "        parallel ceiling on {} threads (before, after): {:.2f}, {:.2f}x balanced; {:.2f}, "
         "{:.2f}x shared out; thread 0 alone {:.0f}, {:.0f} GFLOP/s, {:.1f}, {:.1f} ns per cache "
-        "load, {:.1f}, {:.1f} GB/s stream ({:.1f}, {:.1f} GB/s on all threads), {:.0f}, {:.0f} ns "
-        "per "
-        "handoff between threads\n",
+        "load, {:.1f}, {:.1f} GB/s stream ({:.1f}, {:.1f} GB/s on all threads), "
+        "{:.0f}, {:.0f} ns per handoff between threads\n",
         threads, r.before.balanced, r.after.balanced, r.before.dynamic, r.after.dynamic,
         r.before.gflops, r.after.gflops, r.before.nsPerLoad, r.after.nsPerLoad,
         r.before.streamAlone, r.after.streamAlone, r.before.streamTogether, r.after.streamTogether,
