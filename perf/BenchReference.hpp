@@ -63,6 +63,7 @@ struct Reference {
 inline std::map<int, std::unique_ptr<Reference>> cache;
 
 inline Reference& reference(int N) {
+  if (cache.empty()) Kokkos::push_finalize_hook([] { cache.clear(); });
   auto& r = cache[N];
   if (!r) r = std::make_unique<Reference>(N);
   return *r;
