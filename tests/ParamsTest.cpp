@@ -125,6 +125,9 @@ TEST(Params, CrossKeyChecks) {
             std::string::npos);
   EXPECT_NE(errorOf("[run]\nstrain = 1\ntransient_strain = 2\n").find("run.transient_strain"),
             std::string::npos);
+  EXPECT_NE(errorOf("[run]\nstrain = 3\nstrain_max = 2\n").find("run.strain_max = 2 must be 0"),
+            std::string::npos);
+  EXPECT_EQ(errorOf("[run]\nstrain = 3\nstrain_max = 3\n"), "");
 }
 
 TEST(Params, OverridesApplyInOrder) {

@@ -130,3 +130,42 @@ TEST(SteadyState, AutoTransientRunIsJudgedAndRestartsBitIdentically) {
   EXPECT_NE(a.find("\"steady_reason\": \""), std::string::npos) << a;
   EXPECT_NE(r.output.find("after a transient of strain"), std::string::npos) << r.output;
 }
+
+TEST(SteadyState, RunNotSteadyGoesOnToStrainMaxAndAnExtensionIsBitIdentical) {
+  // Strain 0.15 with 0.05 of transient leaves 10 rows, fewer than the 16 a steady window needs:
+  // with run.strain_max the run goes on, judged again every checkpoint_strain (0.1). A run that
+  // ended unsteady and is restarted with run.strain_max must stop where the straight run did.
+  namespace fs = std::filesystem;
+  const fs::path dir = test::scratchDir("steady_extend");
+  const std::string input = std::string(SHEARJAM_SOURCE_DIR) +
+                            "/inputs/quickstart.toml --set system.N=120 "
+                            "--set run.output_strain=0.01 --set run.checkpoint_strain=0.1 "
+                            "--set run.transient_strain=0.05 --set run.strain=0.15";
+  const std::string straight = (dir / "straight").string(), parts = (dir / "parts").string();
+  const test::Outcome s =
+      test::shell("run " + input + " --set run.strain_max=0.45 --out " + straight);
+  ASSERT_EQ(s.status, 0) << s.output;
+  EXPECT_NE(s.output.find("not steady at strain 0.15"), std::string::npos) << s.output;
+  EXPECT_NE(s.output.find("going on to 0.2500"), std::string::npos) << s.output;
+  ASSERT_EQ(test::shell("run " + input + " --out " + parts).status, 0);
+  const std::string first = test::slurp(fs::path(parts) / "summary.json");
+  EXPECT_NE(first.find("\"steady\": false"), std::string::npos) << first;
+  const test::Outcome r =
+      test::shell("run " + input + " --set run.strain_max=0.45 --restart " + parts);
+  ASSERT_EQ(r.status, 0) << r.output;
+  auto withoutWallTime = [](std::string t) {
+    const auto at = t.find("\"wall_seconds\"");
+    return t.erase(at, t.find('\n', at) - at);
+  };
+  const std::string a = test::slurp(fs::path(straight) / "summary.json");
+  EXPECT_EQ(withoutWallTime(a), withoutWallTime(test::slurp(fs::path(parts) / "summary.json")));
+  EXPECT_EQ(test::slurp(fs::path(straight) / "series.csv"),
+            test::slurp(fs::path(parts) / "series.csv"));
+  // It stopped on the check grid (0.25, 0.35 or 0.45): steady there, or at run.strain_max.
+  const double end = std::stod(a.substr(a.find("\"strain\": ") + 10));
+  const bool steady = a.find("\"steady\": true") != std::string::npos;
+  const double k = (end - 0.15) / 0.1;
+  EXPECT_NEAR(k, std::round(k), 0.01) << end;
+  EXPECT_GE(k, 0.99) << end;
+  EXPECT_TRUE(steady || end > 0.449) << a;
+}

@@ -140,3 +140,30 @@ TEST(Sweep, AKilledSweepResumesOnlyWhatIsMissing) {
   const test::Outcome done = test::sh(run + killed.string());
   EXPECT_EQ(count(done.output, "finished, kept"), 4) << done.output;
 }
+
+TEST(Sweep, RunStrainMaxGoesOnWithFinishedPointsThatAreNotSteady) {
+  // 0.04 strain at 0.01 per row: 3 rows after the transient, never steady (16 needed). Added
+  // to the sweep, run.strain_max takes each finished point on from its checkpoint, once.
+  const fs::path dir = test::scratchDir("sweep_extend");
+  const fs::path sweep = writeSweep(dir);
+  const std::string run = kOneThread + SHEARJAM_BINARY + " sweep ";
+  const std::string out = (dir / "out").string();
+  ASSERT_EQ(test::sh(run + sweep.string() + " --out " + out).status, 0);
+  std::string text = slurp(sweep);
+  const std::string set = "[set]\n";
+  text.insert(text.find(set) + set.size(), "\"run.strain_max\" = 0.07\n");
+  std::ofstream(dir / "longer.toml") << text;
+  const test::Outcome longer = test::sh(run + (dir / "longer.toml").string() + " --out " + out);
+  ASSERT_EQ(longer.status, 0) << longer.output;
+  EXPECT_EQ(count(longer.output, "not steady, going on towards run.strain_max = 0.07"), 4)
+      << longer.output;
+  for (const auto& point : fs::directory_iterator(out)) {
+    if (!point.is_directory()) continue;
+    const std::string summary = slurp(point.path() / "summary.json");
+    EXPECT_NEAR(std::stod(summary.substr(summary.find("\"strain\": ") + 10)), 0.07, 0.002)
+        << point.path();
+    EXPECT_NE(slurp(point.path() / "input.toml").find("strain_max = 0.07"), std::string::npos);
+  }
+  const test::Outcome again = test::sh(run + (dir / "longer.toml").string() + " --out " + out);
+  EXPECT_EQ(count(again.output, "finished, kept"), 4) << again.output;
+}

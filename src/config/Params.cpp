@@ -161,6 +161,9 @@ const std::vector<KeySpec>& keySpecs() {
                 "strain between time-series rows and frames"),
       numberKey(&P::run, &P::Run::checkpoint_strain, "run", "checkpoint_strain",
                 {0, 1e9, true, false}, "strain between checkpoints"),
+      numberKey(&P::run, &P::Run::strain_max, "run", "strain_max", {0, 1e9},
+                "a run not steady at run.strain goes on, checking at each checkpoint, until it "
+                "is or reaches this strain; 0 = stop at run.strain"),
       numberKey(&P::run, &P::Run::rattler_threshold, "run", "rattler_threshold", {0, 12},
                 "contacts a particle needs to count in Z; 0 = auto (4 frictionless, 2 frictional)"),
       numberKey(&P::run, &P::Run::overlap_abort, "run", "overlap_abort", {0, 2, true, false},
@@ -371,6 +374,9 @@ void validate(const Params& p, const std::string& origin) {
   if (p.run.transient_strain >= p.run.strain)
     throw fail(fmt::format("run.transient_strain = {:g} must be < run.strain = {:g}",
                            p.run.transient_strain, p.run.strain));
+  if (p.run.strain_max != 0 && p.run.strain_max < p.run.strain)
+    throw fail(fmt::format("run.strain_max = {:g} must be 0 (off) or >= run.strain = {:g}",
+                           p.run.strain_max, p.run.strain));
   if (p.run.output_strain > p.run.strain)
     throw fail(fmt::format("run.output_strain = {:g} must be <= run.strain = {:g}",
                            p.run.output_strain, p.run.strain));

@@ -81,6 +81,7 @@ struct Params {
     double transient_strain = 1.0;   ///< strain excluded from averages; < 0 = "auto"
     double output_strain = 0.05;     ///< strain between series rows / trajectory frames
     double checkpoint_strain = 0.5;  ///< strain between checkpoints
+    double strain_max = 0;           ///< go on past `strain` until steady, up to this; 0 = no
     double overlap_abort = 0.25;     ///< stop with a diagnostic when an overlap exceeds this [a]
     std::int64_t rattler_threshold = 0;  ///< contacts to count in Z; 0 = auto (4 or 2)
 

@@ -86,6 +86,7 @@ class Progress {
   void done() {
     if (tty_) std::cerr << '\n';
   }
+  void setTotal(double total) { total_ = total; }
 
  private:
   double total_, last_ = -1e9;
@@ -301,6 +302,7 @@ void requireSameInput(const Params& params, const std::string& checkpointInput,
   Params old = parseParams(checkpointInput, checkpointPath);
   old.run.strain = params.run.strain;  // may change: a restart can extend a run
   old.run.checkpoint_strain = params.run.checkpoint_strain;
+  old.run.strain_max = params.run.strain_max;
   std::istringstream a(toToml(old)), b(toToml(params));
   std::string lineA, lineB, section;
   while (std::getline(a, lineA) && std::getline(b, lineB)) {
@@ -309,7 +311,7 @@ void requireSameInput(const Params& params, const std::string& checkpointInput,
     const std::string key = lineB.substr(0, lineB.find(' '));
     throw InputError(fmt::format(
         "--restart {}: {}.{} differs from the checkpoint's run (checkpoint: \"{}\", now: \"{}\"); "
-        "a restart may change only run.strain and run.checkpoint_strain",
+        "a restart may change only run.strain, run.strain_max and run.checkpoint_strain",
         checkpointPath, section, key, lineA, lineB));
   }
 }
@@ -379,7 +381,17 @@ RunSummary runSimulation(const Params& params, const std::string& dir,
                                    ? static_cast<int>(params.run.rattler_threshold)
                                    : (params.physics.frictional() ? 2 : 4);
   const double unitTime = sim.rateUnit();  // reported time = internal time × rate unit
-  const double endStrain = st.startStrain + params.run.strain;
+  // A run not steady at run.strain goes on to run.strain_max, judged again at every
+  // checkpoint_strain after run.strain. The checks sit on that grid, whatever strain a restart
+  // starts from, so an extended run and its restarts stop at the same strain.
+  const double plannedEnd = st.startStrain + params.run.strain;
+  const double maxEnd = st.startStrain + std::max(params.run.strain_max, params.run.strain);
+  const double checkEvery = params.run.checkpoint_strain;
+  double endStrain = plannedEnd;
+  if (sim.strain() > plannedEnd + 0.01 * checkEvery)
+    endStrain = std::min(maxEnd, plannedEnd + checkEvery * std::ceil((sim.strain() - plannedEnd) /
+                                                                         checkEvery -
+                                                                     0.01));
   // "auto": every row is a sample; the summary picks the transient from them.
   const bool autoTransient = params.run.transientAuto();
   const double transientEnd = st.startStrain + (autoTransient ? 0.0 : params.run.transient_strain);
@@ -398,10 +410,21 @@ RunSummary runSimulation(const Params& params, const std::string& dir,
     trajectory->writeXdmf();
   };
 
-  Progress progress(params.run.strain);
+  Progress progress(endStrain - st.startStrain);
+  // At endStrain: true (and a later endStrain) when the run is to go on because it is not steady.
+  auto extend = [&] {
+    if (st.jammed || endStrain >= maxEnd - 1e-12) return false;
+    const RunSummary now = summarize(sim, st, params, 0);
+    if (now.steady) return false;
+    endStrain = std::min(maxEnd, endStrain + checkEvery);
+    progress.setTotal(endStrain - st.startStrain);
+    std::cerr << fmt::format("not steady at strain {:.4f} ({}): going on to {:.4f}\n",
+                             sim.strain(), now.steadyReason, endStrain);
+    return true;
+  };
   SignalGuard signals;
   try {
-    while (sim.strain() < endStrain - 1e-12 && !st.jammed) {
+    while (!st.jammed && (sim.strain() < endStrain - 1e-12 || extend())) {
       if (g_signal) {
         saveCheckpoint();
         progress.done();

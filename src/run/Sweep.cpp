@@ -7,6 +7,7 @@
 #include <fstream>
 #include <iostream>
 
+#include "io/Checkpoint.hpp"
 #include "io/TextFile.hpp"
 #include "run/Run.hpp"
 #include "sim/Simulation.hpp"
@@ -14,12 +15,35 @@
 namespace shearjam {
 namespace fs = std::filesystem;
 
+namespace {
+
+/// A finished point to go on with: not steady, not jammed, and short of run.strain_max.
+bool toExtend(const Params& params, const fs::path& point) {
+  if (params.run.strain_max <= params.run.strain || !fs::exists(point / "checkpoint.h5"))
+    return false;
+  std::string steady, jammed;
+  for (const auto& [key, value] : summaryFields((point / "summary.json").string())) {
+    if (key == "steady") steady = value;
+    if (key == "jammed") jammed = value;
+  }
+  if (steady != "0" || jammed == "1") return false;
+  const Checkpoint c = readCheckpoint((point / "checkpoint.h5").string());
+  return c.sim.strain < c.run.startStrain + params.run.strain_max -
+                            0.01 * params.run.checkpoint_strain;
+}
+
+}  // namespace
+
 PointStatus runPoint(const Params& params, const std::string& dir, bool force,
                      const std::string& label) {
   const fs::path point(dir);
   if (fs::exists(point / "summary.json") && !force) {
-    std::cerr << fmt::format("{} {}: finished, kept\n", label, dir);
-    return PointStatus::Kept;
+    if (!toExtend(params, point)) {
+      std::cerr << fmt::format("{} {}: finished, kept\n", label, dir);
+      return PointStatus::Kept;
+    }
+    std::cerr << fmt::format("{} {}: not steady, going on towards run.strain_max = {:g}\n",
+                             label, dir, params.run.strain_max);
   }
   if (fs::exists(point / "error.txt") && !force) {
     std::cerr << fmt::format("{} {}: failed earlier (see error.txt; --force reruns it)\n", label,
@@ -30,6 +54,8 @@ PointStatus runPoint(const Params& params, const std::string& dir, bool force,
   try {
     if (resume) {
       std::cerr << fmt::format("{} {}: resuming\n", label, dir);
+      // The resolved input it goes on with (only run.strain* and checkpoint_strain may differ).
+      writeFileAtomically(point / "input.toml", toToml(params));
       runSimulation(params, dir, (point / "checkpoint.h5").string());
       return PointStatus::Resumed;
     }

@@ -15,7 +15,8 @@ namespace shearjam {
 /// What became of a point.
 enum class PointStatus { Kept, Resumed, Ran, Failed };
 
-/// Runs `params` into `dir`: keeps a finished run (summary.json) unless `force`, resumes an
+/// Runs `params` into `dir`: keeps a finished run (summary.json) unless `force` (or, with
+/// run.strain_max, goes on with one that is not steady and has not reached it), resumes an
 /// interrupted one from its checkpoint, else starts afresh. A failed run (bad physics, blow-up)
 /// leaves error.txt and returns Failed, and stays failed until `force`; Interrupted
 /// (SIGINT/SIGTERM) propagates.
