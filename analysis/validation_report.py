@@ -87,6 +87,15 @@ def f1_tables(d):
     return out
 
 
+def pair_label(values, s):
+    """{mu_s, mu_r}: the sweep's varied values, else (set for the whole sweep) the input's."""
+    if all(values):
+        return ", ".join(values)
+    physics = s.get("input", {}).get("physics", {})
+    v = [physics.get(k.split(".")[1], "?") for k in PAIRS]
+    return ", ".join(f"{x:g}" if isinstance(x, float) else str(x) for x in v)
+
+
 def f2a_tables(d, title):
     table = sweeps.read(d)
     out = [f"## {title}\n",
@@ -96,7 +105,7 @@ def f2a_tables(d, title):
         for r in sorted(rows, key=lambda r: number(r, "shear.stress")):
             s, sigma = summary(r), number(r, "shear.stress")
             n = s.get("input", {}).get("system", {}).get("N", "–")
-            out.append(f"| {{{', '.join(values)}}} | {sigma:g} | {n} | "
+            out.append(f"| {{{pair_label(values, s)}}} | {sigma:g} | {n} | "
                        f"{fmt(number(r, 'eta_r'), number(r, 'eta_r_err'))} | "
                        f"{fmt(number(r, 'N1') / sigma, number(r, 'N1_err') / sigma)} | "
                        f"{fmt(number(r, 'N2') / sigma, number(r, 'N2_err') / sigma)} | "
