@@ -3,7 +3,8 @@
 """Issue 22's table: one sweep of step rules on the same case (inputs/step_control_*.toml).
 
 For every finished point: steps (and redone steps) per unit strain over the whole run and over
-the averaged window, and eta_r, N1, N2, Z, the frictional fraction with their block-averaged
+the averaged window, the CG iterations per unit strain (the work, whatever the steps' stage
+count), and eta_r, N1, N2, Z, the frictional fraction with their block-averaged
 errors, each against the baseline (integrator.step = "displacement") in units of the combined
 error. Prints a Markdown table; --out FILE also writes it.
 
@@ -35,9 +36,10 @@ def window_steps_per_strain(series_path, transient):
 
 def label(inp):
     g = inp["integrator"]
+    method = f"rkc {g['stages']} stages" if g["method"] == "rkc" else g["method"]
     if g["step"] == "displacement":
-        return f"displacement, disp_max {g['disp_max']:g}"
-    return f"error, tol {g['tolerance']:g}, disp_max {g['disp_max']:g}"
+        return f"{method}, displacement, disp_max {g['disp_max']:g}"
+    return f"{method}, error, tol {g['tolerance']:g}, disp_max {g['disp_max']:g}"
 
 
 def main():
@@ -55,6 +57,8 @@ def main():
         s["label"] = label(s["input"])
         s["per_strain"] = s["steps"] / s["strain"]
         s["rejected_per_strain"] = s.get("rejected_steps", 0) / s["strain"]
+        # The work: CG iterations of every solve (redone steps' included) per unit strain.
+        s["cg_per_strain"] = s["steps"] * s["cg_iterations_mean"] / s["strain"]
         s["window_per_strain"] = window_steps_per_strain(
             os.path.join(args.sweep, name, "series.csv"), s["transient_strain"])
         points.append(s)
@@ -64,12 +68,13 @@ def main():
     points.sort(key=lambda p: (p is not base, -p["per_strain"]))
 
     head = ["step rule", "steps/strain (all, window)", "redone/strain", "fewer steps",
-            "strain avg", "steady"] + OBSERVABLES
+            "CG iterations/strain", "less CG work", "strain avg", "steady"] + OBSERVABLES
     lines = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
     for p in points:
         cells = [p["label"], f"{p['per_strain']:.0f}, {p['window_per_strain']:.0f}",
                  f"{p['rejected_per_strain']:.0f}",
                  f"{base['window_per_strain'] / p['window_per_strain']:.2f}x",
+                 f"{p['cg_per_strain']:.3g}", f"{base['cg_per_strain'] / p['cg_per_strain']:.2f}x",
                  f"{p['strain_averaged']:.2f}", "yes" if p["steady"] else "no"]
         for o in OBSERVABLES:
             v, e = p[o], p[o + "_err"]

@@ -15,6 +15,7 @@ add_library(shearjam_core STATIC
   sim/Configuration.cpp
   sim/MemoryGuard.cpp
   sim/Simulation.cpp
+  sim/Chebyshev.cpp
   sim/Statistics.cpp
   sim/SteadyState.cpp
   run/Run.cpp

@@ -16,6 +16,7 @@ add_executable(shearjam_tests
   FlowCurveTest.cpp
   SimulationTest.cpp
   StepControlTest.cpp
+  ChebyshevTest.cpp
   StatisticsTest.cpp
   SteadyStateTest.cpp
   CheckpointTest.cpp

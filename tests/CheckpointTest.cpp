@@ -109,21 +109,25 @@ TEST(Checkpoint, RestartContinuesBitIdentically) {
   // Holds for any thread count as long as it is the same (our reductions are deterministic).
   // "stress/team": every thread on each column over pipelined domains (the kept factorization
   // belongs to that order). "rate/error", "stress/error": integrator.step = "error", whose
-  // proposed next step must carry over (a tolerance that rejects steps, to carry those too).
+  // proposed next step must carry over (a tolerance that rejects steps, to carry those too);
+  // "/rkc": the same with integrator.method = "rkc" (4 stages).
   const fs::path dir = test::scratchDir("checkpoint_restart");
-  for (const std::string variant :
-       {"stress", "rate", "stress/team", "rate/error", "stress/error"}) {
-    const bool team = variant == "stress/team";
-    const bool error = variant.size() > 6 && variant.substr(variant.size() - 6) == "/error";
+  for (const std::string variant : {"stress", "rate", "stress/team", "rate/error", "stress/error",
+                                    "rate/rkc", "stress/rkc"}) {
     const std::string control = variant.substr(0, variant.find('/'));
+    const std::string how = variant.find('/') == std::string::npos
+                                ? ""
+                                : variant.substr(variant.find('/') + 1);
     Params p = frictionalParams(control);
-    if (team) p.solver.columns = "team";
-    if (error) {
+    if (how == "team") p.solver.columns = "team";
+    if (how == "error" || how == "rkc") {
       p.integrator.step = "error";
       p.integrator.tolerance = 1e-5;
       p.integrator.disp_max = 0.05;
     }
-    const int n = 60;
+    if (how == "rkc") p.integrator.method = "rkc", p.integrator.stages = 4;
+    // rkc's steps are longer: fewer of them end while k_n "auto" still adapts.
+    const int n = how == "rkc" ? 20 : 60;
     Simulation straight(p, generatePacking(p.system));
     Simulation first(p, generatePacking(p.system));
     for (int k = 0; k < n; ++k) straight.step(), first.step();
@@ -150,11 +154,11 @@ TEST(Checkpoint, RestartContinuesBitIdentically) {
     EXPECT_GT(springs, 10) << variant << ": the test must carry stretched springs";
     EXPECT_NE(c.sim.kn, a.kn) << variant << ": k_n adapted in the second half";
     EXPECT_EQ(c.sim.solveHistory, 2) << variant << ": the warm-start history is carried";
-    if (error) {
+    if (how == "error" || how == "rkc") {
       EXPECT_GT(c.sim.nextStep, 0) << variant << ": the controller's proposal is carried";
       EXPECT_GT(a.rejectedSteps, 0) << variant << ": the test must redo steps";
     }
-    EXPECT_EQ(c.sim.pivotLayout, team && Kokkos::DefaultHostExecutionSpace().concurrency() > 1
+    EXPECT_EQ(c.sim.pivotLayout, how == "team" && Kokkos::DefaultHostExecutionSpace().concurrency() > 1
                                      ? -Kokkos::DefaultHostExecutionSpace().concurrency()
                                      : 1)
         << variant << ": the factorization's order";

@@ -97,6 +97,34 @@ TEST(StepControl, ConvergesToTheFineFixedDisplacementTrajectory) {
   EXPECT_GT(moved, 100 * errTight);
 }
 
+TEST(StepControl, RungeKuttaChebyshevConvergesToTheFineTrajectory) {
+  // The same comparison for integrator.method = "rkc" (6 stages): its steps are built from the
+  // same advance as the midpoint's, so at a falling tolerance it must approach the same fine
+  // trajectory, within steps × tol, in fewer steps than the fine run. Measured: 49 steps (9
+  // redone) at 1e-5, 7.4e-6 a from the fine trajectory; 447 (17) at 1e-7, 2.4e-7 a.
+  Params fine = frictionalRate();
+  fine.integrator.disp_max = 2e-5;
+  const double until = 0.02 / fine.shear.rate;
+  const Trajectory reference = runTo(fine, until);
+
+  Params loose = frictionalRate();
+  loose.integrator.method = "rkc";
+  loose.integrator.stages = 6;
+  loose.integrator.step = "error";
+  loose.integrator.disp_max = 0.05;
+  loose.integrator.tolerance = 1e-5;
+  Params tight = loose;
+  tight.integrator.tolerance = 1e-7;
+  const Trajectory a = runTo(loose, until), b = runTo(tight, until);
+  const double errLoose = largestDifference(a, reference),
+               errTight = largestDifference(b, reference);
+  EXPECT_LT(errTight, errLoose);
+  EXPECT_LT(errTight, b.steps * tight.integrator.tolerance);
+  EXPECT_LT(errLoose, a.steps * loose.integrator.tolerance);
+  EXPECT_LT(a.steps, b.steps);
+  EXPECT_LT(b.steps, reference.steps);
+}
+
 TEST(StepControl, RedoesAStepWhoseErrorExceedsTheTolerance) {
   // A bound of 0.05 a per step with a tolerance of 1e-8 a: the first step tried (the bound's)
   // is far too long, so it is redone smaller, and the controller's proposal then holds it.
@@ -127,6 +155,16 @@ TEST(StepControl, NeedsTheMidpointScheme) {
     EXPECT_NE(what.find("integrator.method"), std::string::npos) << what;
   }
   EXPECT_THROW(parseParams("[integrator]\nstep = \"smart\"\n", "in.toml"), InputError);
+  try {
+    parseParams("[integrator]\nmethod = \"rkc\"\n", "in.toml");
+    ADD_FAILURE() << "rkc accepted without step = \"error\"";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("integrator.step = \"error\""), std::string::npos)
+        << e.what();
+  }
+  EXPECT_THROW(parseParams("[integrator]\nmethod = \"rkc\"\nstep = \"error\"\nstages = 1\n",
+                           "in.toml"),
+               InputError);
   EXPECT_THROW(parseParams("[integrator]\nmethod = \"midpoint\"\nstep = \"error\"\ntolerance = 0\n",
                            "in.toml"),
                InputError);

@@ -169,8 +169,12 @@ const std::vector<KeySpec>& keySpecs() {
       numberKey(&P::run, &P::Run::overlap_abort, "run", "overlap_abort", {0, 2, true, false},
                 "stop with a diagnostic when an overlap exceeds this [a]"),
 
-      wordKey(&P::integrator, &P::Integrator::method, "integrator", "method", {"euler", "midpoint"},
+      wordKey(&P::integrator, &P::Integrator::method, "integrator", "method",
+              {"euler", "midpoint", "rkc"},
               "time stepping scheme"),
+      numberKey(&P::integrator, &P::Integrator::stages, "integrator", "stages", {2, 64},
+                "method = \"rkc\": stages (solves) per step; stable for |lambda dt| up to "
+                "~0.65 stages^2"),
       numberKey(&P::integrator, &P::Integrator::disp_max, "integrator", "disp_max",
                 {0, 0.1, true, false},
                 "largest non-affine displacement per step [a] (step = \"error\": its bound)"),
@@ -380,10 +384,14 @@ void validate(const Params& p, const std::string& origin) {
   if (p.run.output_strain > p.run.strain)
     throw fail(fmt::format("run.output_strain = {:g} must be <= run.strain = {:g}",
                            p.run.output_strain, p.run.strain));
-  if (p.integrator.errorControlled() && p.integrator.method != "midpoint")
+  if (p.integrator.method == "rkc" && !p.integrator.errorControlled())
     throw fail(
-        "integrator.step = \"error\" needs integrator.method = \"midpoint\" (the error is the "
-        "difference between its Euler predictor and its corrector)");
+        "integrator.method = \"rkc\" needs integrator.step = \"error\" (its long steps are "
+        "held by the error estimate, not by disp_max)");
+  if (p.integrator.errorControlled() && p.integrator.method == "euler")
+    throw fail(
+        "integrator.step = \"error\" needs integrator.method = \"midpoint\" or \"rkc\" (the "
+        "error is the difference between an Euler step and the method's)");
   if (p.run.overlap_abort <= p.physics.overlap_target)
     throw fail(fmt::format("run.overlap_abort = {:g} must exceed physics.overlap_target = {:g}",
                            p.run.overlap_abort, p.physics.overlap_target));

@@ -213,6 +213,10 @@ Simulation::Simulation(const Params& p, Configuration c)
   if (stressControl_) parts_ = View2<double>("Simulation::parts", 6 * N, 2);
   x0_ = Positions("Simulation::x0", N);
   displacement_ = View2<double>("Simulation::displacement", N, 3);
+  if (params_.integrator.method == "rkc") {
+    chebyshev_ = chebyshevStages(static_cast<int>(params_.integrator.stages));
+    for (auto& v : stageV_) v = View2<double>("Simulation::stageV", 6 * N, 1);
+  }
   const double aMax = largestRadius(config_.radius);
   largestRadius_ = aMax;
   cutoffMax_ = 2 * aMax * (1 + 0.5 * ph.lub_cutoff) + params_.neighbor.skin;
@@ -461,12 +465,13 @@ void Simulation::restoreStepStart(double rate, double rateChange) {
   solveHistory_ = std::min(solveHistory_, 1);
 }
 
-void Simulation::advance(const View2<double>& W, double dt, const ContactStates& from) {
+void Simulation::advance(const View2<double>& W, double rate, double dt,
+                         const ContactStates& from) {
   PhaseScope timed(timing_, Phase::Advance);
   Box after = config_.box;
-  after.shear(rate_ * dt);
-  advancePositions(after, x0_, W, rate_, dt, config_.x);
-  advanceContacts(op_.list, geom_, config_.radius, W, rate_, dt, from, contacts_.state);
+  after.shear(rate * dt);
+  advancePositions(after, x0_, W, rate, dt, config_.x);
+  advanceContacts(op_.list, geom_, config_.radius, W, rate, dt, from, contacts_.state);
   config_.box = after;
 }
 
@@ -490,19 +495,84 @@ double Simulation::stepSize(const View2<double>& W, double& wMax) const {
   return params_.integrator.disp_max / (speed > 0 ? speed : rateUnit_);
 }
 
-double Simulation::localError(double dt, double rateAtStart) {
+double Simulation::localError(const View2<double>& U, double rate, double dt,
+                              double rateAtStart) {
   PhaseScope timed(timing_, Phase::Advance);
-  // Euler's step x₀ + dt·U₀ against the midpoint's x₀ + dt·U½: dt·|U½ − U₀|, on every
-  // particle's non-affine position, on the affine motion across a contact (|Δγ̇| (a_i + a_j)),
-  // and, where friction acts, on the springs' stretches (the slips are linear in the velocities).
-  subtract(W_, W0_, dW_);
-  const double dRate = rate_ - rateAtStart;
+  // Euler's step x₀ + dt·U₀ against the method's x₀ + dt·U: dt·|U − U₀|, on every particle's
+  // non-affine position, on the affine motion across a contact (|Δγ̇| (a_i + a_j)), and, where
+  // friction acts, on the springs' stretches (the slips are linear in the velocities).
+  subtract(U, W0_, dW_);
+  const double dRate = rate - rateAtStart;
   double change = std::max(largestSpeed(dW_), std::fabs(dRate) * 2 * largestRadius_);
   const ContactLaw& c = forceModel_.contact;
   if (c.frictional())
     change = std::max(change, largestContactSlip(op_.list, geom_, config_.radius, dW_, dRate,
                                                  contacts_.state, c.muS > 0, c.muR > 0));
   return dt * change;
+}
+
+namespace {
+/// out = a·v + b·w + c·x + d·y
+void combine(const View2<double>& out, double a, const View2<double>& v, double b,
+             const View2<double>& w, double c, const View2<double>& x, double d,
+             const View2<double>& y) {
+  Kokkos::parallel_for(
+      "Simulation::combine", RangePolicy(0, static_cast<int>(out.extent(0))),
+      KOKKOS_LAMBDA(const int k) {
+        out(k, 0) = a * v(k, 0) + b * w(k, 0) + c * x(k, 0) + d * y(k, 0);
+      });
+}
+
+StressReport interpolate(const StressReport& a, const StressReport& b, double w) {
+  StressReport r;
+  r.hydro = a.hydro * (1 - w), r.hydro += b.hydro * w;
+  r.repulsion = a.repulsion * (1 - w), r.repulsion += b.repulsion * w;
+  r.contact = a.contact * (1 - w), r.contact += b.contact * w;
+  return r;
+}
+}  // namespace
+
+StepInfo Simulation::chebyshevStep(double dt, const Box& start, const ContactStates& from,
+                                     const StepInfo& first, int& iterations) {
+  // Y_j − Y₀ = dt·V_j: every stage is an advance from the step's start, and V_j obeys the
+  // stages' recursion with V₀ = 0, V₁ = μ̃₁ U₀ (W0_ holds U₀ = F(Y₀)); so do the rates.
+  const std::vector<ChebyshevStage>& st = chebyshev_;
+  const int s = static_cast<int>(st.size()) - 1;
+  View2<double>& before = stageV_[0];
+  View2<double>& last = stageV_[1];
+  View2<double>& next = stageV_[2];
+  const double rate0 = first.rate;
+  Kokkos::deep_copy(before, 0.0);
+  combine(last, st[1].muTilde, W0_, 0, W0_, 0, W0_, 0, W0_);
+  double rateBefore = 0, rateLast = st[1].muTilde * rate0;
+  // The step's stress: the stages' interpolated to t + dt/2 (as the midpoint's corrector).
+  StepInfo info = first, below = first;
+  double cBelow = 0;
+  bool bracketed = false;
+  for (int j = 2; j <= s; ++j) {
+    advance(last, rateLast, dt, from);                   // Y_{j−1}
+    const StepInfo at = solve(time_ + st[j - 1].c * dt, false);  // W_ = F(Y_{j−1})
+    config_.box = start;
+    iterations += at.cgIterations;
+    info.maxOverlap = std::max(info.maxOverlap, at.maxOverlap);
+    info.cgResidual = std::max(info.cgResidual, at.cgResidual);
+    if (!bracketed) {
+      const double w = (0.5 - cBelow) / (st[j - 1].c - cBelow);
+      info.stress = interpolate(below.stress, at.stress, w);
+      info.rateIndependentStress =
+          (1 - w) * below.rateIndependentStress + w * at.rateIndependentStress;
+      bracketed = st[j - 1].c >= 0.5;
+      below = at, cBelow = st[j - 1].c;
+    }
+    const ChebyshevStage& g = st[j];
+    combine(next, g.mu, last, g.nu, before, g.muTilde, W_, g.gammaTilde, W0_);
+    const double rateNext =
+        g.mu * rateLast + g.nu * rateBefore + g.muTilde * rate_ + g.gammaTilde * rate0;
+    std::swap(before, last), std::swap(last, next);  // (before, last) = (V_{j−1}, V_j)
+    rateBefore = rateLast, rateLast = rateNext;
+  }
+  stageRate_ = rateLast;
+  return info;
 }
 
 StepInfo Simulation::step() {
@@ -521,7 +591,11 @@ StepInfo Simulation::step() {
   };
   requireFinite(wMax);
   ContactStates from = contacts_.state;  // Euler: advance the springs in place
-  if (params_.integrator.method == "midpoint") {
+  // The step's velocities and rate: Euler's U₀, the midpoint's U½, or the Chebyshev stages'
+  // combination (x₀ + dt·U is the step's result in each).
+  const View2<double>* U = &W_;
+  double stepRate = rate_;
+  if (params_.integrator.method != "euler") {
     if (contactsStart_.extent(0) != contacts_.state.extent(0))
       contactsStart_ = ContactStates("Simulation::contactsStart", contacts_.state.extent(0));
     Kokkos::deep_copy(contactsStart_, contacts_.state);
@@ -532,16 +606,24 @@ StepInfo Simulation::step() {
       keepStepStart();
       if (nextStep_ > 0) dt = std::min(dt, nextStep_);
     }
+    const StepInfo first = info;
     int iterations = info.cgIterations;
     for (int rejected = 0;; ++rejected) {
-      advance(W_, 0.5 * dt, from);            // predictor to t + dt/2
-      info = solve(time_ + 0.5 * dt, false);  // corrector velocities (and the stress of the step)
-      iterations += info.cgIterations;
-      config_.box = start;
-      wMax = largestSpeed(W_);
+      if (chebyshev_.empty()) {
+        advance(W_, rate_, 0.5 * dt, from);     // predictor to t + dt/2
+        info = solve(time_ + 0.5 * dt, false);  // corrector velocities (and the step's stress)
+        iterations += info.cgIterations;
+        config_.box = start;
+        stepRate = rate_;
+      } else {
+        info = chebyshevStep(dt, start, from, first, iterations);
+        U = &stageV_[1];
+        stepRate = stageRate_;
+      }
+      wMax = largestSpeed(*U);
       requireFinite(wMax);
       if (!controlled) break;
-      const double error = localError(dt, rateAtStart);
+      const double error = localError(*U, stepRate, dt, rateAtStart);
       const double tol = params_.integrator.tolerance;
       // The estimate is Euler's local error, O(dt²): dt·(tol/error)^½ would meet the tolerance.
       const double factor = error > 0 ? kStepSafety * std::sqrt(tol / error) : kStepGrowth;
@@ -560,11 +642,12 @@ StepInfo Simulation::step() {
     }
     info.cgIterations = iterations;
   }
-  advance(W_, dt, from);
-  accumulateDisplacement(W_, dt, displacement_);
+  advance(*U, stepRate, dt, from);
+  accumulateDisplacement(*U, dt, displacement_);
   info.dt = dt;
+  info.rate = stepRate;
   time_ += dt;
-  strain_ += rate_ * dt;
+  strain_ += stepRate * dt;
   adaptStiffness(info.maxOverlap);
   strainSinceBuild_ += std::fabs(rate_) * dt;
   driftSinceBuild_ += wMax * dt;

@@ -12,6 +12,7 @@
 #include "Rattlers.hpp"
 #include "Stress.hpp"
 #include "config/Params.hpp"
+#include "sim/Chebyshev.hpp"
 #include "sim/Configuration.hpp"
 #include "sim/PhaseTimes.hpp"
 #include "sim/SimulationState.hpp"
@@ -50,7 +51,7 @@ class Simulation {
  public:
   Simulation(const Params& params, Configuration configuration);
 
-  /// One time step (Euler or midpoint); returns what it measured.
+  /// One time step (Euler, midpoint or Runge–Kutta–Chebyshev); returns what it measured.
   StepInfo step();
 
   /// Solves for the velocities at the current positions (no motion): fills velocities().
@@ -126,13 +127,19 @@ class Simulation {
   double stepSize(const View2<double>& W, double& wMax) const;
   /// step = "error": dt·|U½ − U₀| (Euler's local error) of the midpoint step just solved,
   /// the largest over positions and acting springs [a]; U₀ from keepStepStart.
-  double localError(double dt, double rateAtStart);
+  double localError(const View2<double>& U, double rate, double dt, double rateAtStart);
+  /// method = "rkc": the stages after the first solve (`first`, whose velocities W0_ holds)
+  /// of a step dt from x0_, `start` and `from`. Leaves the step's combined velocities in
+  /// stageV_[1] and rate in stageRate_; returns the step's stress (at dt/2), largest overlap
+  /// and residual; adds the stages' CG iterations to `iterations`.
+  StepInfo chebyshevStep(double dt, const Box& start, const ContactStates& from,
+                           const StepInfo& first, int& iterations);
   /// step = "error": keeps the step's first velocities, to measure and to redo the step from.
   void keepStepStart();
   /// step = "error": back to the first velocities and rate after a rejected corrector.
   void restoreStepStart(double rate, double rateChange);
   /// Positions from x0_ and springs from `from`, advanced by W over dt.
-  void advance(const View2<double>& W, double dt, const ContactStates& from);
+  void advance(const View2<double>& W, double rate, double dt, const ContactStates& from);
 
   Params params_;
   Configuration config_;
@@ -171,6 +178,9 @@ class Simulation {
   View2<double> W_, rhs_;
   View2<double> W0_, dW_, parts0_;  ///< step = "error": the step's first velocities, U½ − U₀
   View2<double> displacement_;      ///< N × 3 non-affine displacement since the last clear
+  std::vector<ChebyshevStage> chebyshev_;  ///< method = "rkc": its stages (else empty)
+  View2<double> stageV_[3];                ///< rkc: V_{j−2}, V_{j−1}, V_j ((Y_j − Y₀)/dt)
+  double stageRate_ = 0;                   ///< rkc: the step's combined rate
   /// Stress control: solves per evaluation at most (the first with the last γ̇'s tolerance
   /// shares, then on from the result with the new γ̇'s).
   static constexpr int kMaxSolvePasses = 4;
