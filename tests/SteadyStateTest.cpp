@@ -6,6 +6,7 @@
 #include <cmath>
 #include <filesystem>
 #include <random>
+#include <string>
 
 #include "Shell.hpp"
 #include "sim/SteadyState.hpp"
@@ -32,6 +33,20 @@ std::vector<double> series(int n, double rho, unsigned seed, F shape) {
 SteadyVerdict judge(const std::vector<double>& v) {
   const std::vector<double> w(v.size(), 1.0);
   return judgeSteady(v, w, blockAverage(v, w));
+}
+
+/// The quick-start input at N = 120, a row every 0.01 and a checkpoint every 0.1 of strain.
+std::string smallRun(const std::string& more) {
+  return std::string(SHEARJAM_SOURCE_DIR) +
+         "/inputs/quickstart.toml --set system.N=120 --set run.output_strain=0.01 "
+         "--set run.checkpoint_strain=0.1 " +
+         more;
+}
+
+/// A summary.json without its wall-clock line: what must match between a run and its restart.
+std::string withoutWallTime(std::string summary) {
+  const auto at = summary.find("\"wall_seconds\"");
+  return summary.erase(at, summary.find('\n', at) - at);
 }
 
 }  // namespace
@@ -109,19 +124,12 @@ TEST(SteadyState, AutoTransientRunIsJudgedAndRestartsBitIdentically) {
   // checkpoint must pick the same transient and write the same summary as the straight run.
   namespace fs = std::filesystem;
   const fs::path dir = test::scratchDir("steady_auto");
-  const std::string input = std::string(SHEARJAM_SOURCE_DIR) +
-                            "/inputs/quickstart.toml --set system.N=120 "
-                            "--set run.output_strain=0.01 --set run.checkpoint_strain=0.1 "
-                            "--set run.transient_strain=auto";
+  const std::string input = smallRun("--set run.transient_strain=auto");
   const std::string straight = (dir / "straight").string(), parts = (dir / "parts").string();
   ASSERT_EQ(test::shell("run " + input + " --set run.strain=0.2 --out " + straight).status, 0);
   ASSERT_EQ(test::shell("run " + input + " --set run.strain=0.1 --out " + parts).status, 0);
   const test::Outcome r = test::shell("run " + input + " --set run.strain=0.2 --restart " + parts);
   ASSERT_EQ(r.status, 0) << r.output;
-  auto withoutWallTime = [](std::string s) {
-    const auto at = s.find("\"wall_seconds\"");
-    return s.erase(at, s.find('\n', at) - at);
-  };
   const std::string a = test::slurp(fs::path(straight) / "summary.json");
   EXPECT_EQ(withoutWallTime(a), withoutWallTime(test::slurp(fs::path(parts) / "summary.json")));
   EXPECT_EQ(test::slurp(fs::path(straight) / "correlation.csv"),
@@ -137,10 +145,7 @@ TEST(SteadyState, RunNotSteadyGoesOnToStrainMaxAndAnExtensionIsBitIdentical) {
   // ended unsteady and is restarted with run.strain_max must stop where the straight run did.
   namespace fs = std::filesystem;
   const fs::path dir = test::scratchDir("steady_extend");
-  const std::string input = std::string(SHEARJAM_SOURCE_DIR) +
-                            "/inputs/quickstart.toml --set system.N=120 "
-                            "--set run.output_strain=0.01 --set run.checkpoint_strain=0.1 "
-                            "--set run.transient_strain=0.05 --set run.strain=0.15";
+  const std::string input = smallRun("--set run.transient_strain=0.05 --set run.strain=0.15");
   const std::string straight = (dir / "straight").string(), parts = (dir / "parts").string();
   const test::Outcome s =
       test::shell("run " + input + " --set run.strain_max=0.45 --out " + straight);
@@ -153,10 +158,6 @@ TEST(SteadyState, RunNotSteadyGoesOnToStrainMaxAndAnExtensionIsBitIdentical) {
   const test::Outcome r =
       test::shell("run " + input + " --set run.strain_max=0.45 --restart " + parts);
   ASSERT_EQ(r.status, 0) << r.output;
-  auto withoutWallTime = [](std::string t) {
-    const auto at = t.find("\"wall_seconds\"");
-    return t.erase(at, t.find('\n', at) - at);
-  };
   const std::string a = test::slurp(fs::path(straight) / "summary.json");
   EXPECT_EQ(withoutWallTime(a), withoutWallTime(test::slurp(fs::path(parts) / "summary.json")));
   EXPECT_EQ(test::slurp(fs::path(straight) / "series.csv"),

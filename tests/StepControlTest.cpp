@@ -1,11 +1,13 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // integrator.step = "error": the embedded Euler–midpoint estimate chooses the step. Its
 // trajectory converges to a fine fixed-displacement one as the tolerance falls, it redoes steps
-// whose error is too large, and it is refused without the midpoint scheme it measures with.
+// whose error is too large, and it is refused without the midpoint or Runge–Kutta–Chebyshev
+// scheme it measures with (rkc: the same convergence, and refused without step = "error").
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
+#include <string>
 #include <vector>
 
 #include "config/Params.hpp"
@@ -64,51 +66,19 @@ double largestDifference(const Trajectory& a, const Trajectory& b) {
   return worst;
 }
 
-}  // namespace
-
-TEST(StepControl, ConvergesToTheFineFixedDisplacementTrajectory) {
-  // Strain 0.02 (time 0.002 at γ̇ = 10 in the force unit's rate). The reference takes steps of
-  // at most 2e-5 a (~50 times finer than the default); the error-controlled runs at 1e-5 and
-  // 1e-7 a must approach it, the tighter closer, and the looser with fewer steps; each stays
-  // within the sum of its steps' local errors, steps × tol. Measured: 3310 fine steps; 44 and
-  // 436 controlled ones, 2.7e-5 and 7.0e-7 a from the fine trajectory.
+/// Strain 0.02 (time 0.002 at γ̇ = 10 in the force unit's rate). The reference takes steps of
+/// at most 2e-5 a (~50 times finer than the default); error-controlled runs of `method` at
+/// 1e-5 and 1e-7 a must approach it, the tighter closer, and the looser with fewer steps; each
+/// stays within the sum of its steps' local errors, steps × tol, and even the tight one takes
+/// fewer steps than the reference.
+void expectApproachesTheFineTrajectory(const std::string& method) {
   Params fine = frictionalRate();
   fine.integrator.disp_max = 2e-5;
   const double until = 0.02 / fine.shear.rate;
   const Trajectory reference = runTo(fine, until);
 
   Params loose = frictionalRate();
-  loose.integrator.step = "error";
-  loose.integrator.disp_max = 0.05;
-  loose.integrator.tolerance = 1e-5;
-  Params tight = loose;
-  tight.integrator.tolerance = 1e-7;
-  const Trajectory a = runTo(loose, until), b = runTo(tight, until);
-  const double errLoose = largestDifference(a, reference),
-               errTight = largestDifference(b, reference);
-  EXPECT_LT(errTight, errLoose) << "a tighter tolerance follows the fine trajectory closer";
-  EXPECT_LT(errTight, b.steps * tight.integrator.tolerance);
-  EXPECT_LT(errLoose, a.steps * loose.integrator.tolerance);
-  EXPECT_LT(a.steps, b.steps);
-  EXPECT_LT(b.steps, reference.steps) << "even the tight run beats the fixed fine step";
-  // How far the trajectories move at all: the differences above must be small against it.
-  double moved = 0;
-  for (double v : reference.displacement) moved = std::max(moved, std::fabs(v));
-  EXPECT_GT(moved, 100 * errTight);
-}
-
-TEST(StepControl, RungeKuttaChebyshevConvergesToTheFineTrajectory) {
-  // The same comparison for integrator.method = "rkc" (6 stages): its steps are built from the
-  // same advance as the midpoint's, so at a falling tolerance it must approach the same fine
-  // trajectory, within steps × tol, in fewer steps than the fine run. Measured: 49 steps (9
-  // redone) at 1e-5, 7.4e-6 a from the fine trajectory; 447 (17) at 1e-7, 2.4e-7 a.
-  Params fine = frictionalRate();
-  fine.integrator.disp_max = 2e-5;
-  const double until = 0.02 / fine.shear.rate;
-  const Trajectory reference = runTo(fine, until);
-
-  Params loose = frictionalRate();
-  loose.integrator.method = "rkc";
+  loose.integrator.method = method;
   loose.integrator.stages = 6;
   loose.integrator.step = "error";
   loose.integrator.disp_max = 0.05;
@@ -118,11 +88,30 @@ TEST(StepControl, RungeKuttaChebyshevConvergesToTheFineTrajectory) {
   const Trajectory a = runTo(loose, until), b = runTo(tight, until);
   const double errLoose = largestDifference(a, reference),
                errTight = largestDifference(b, reference);
-  EXPECT_LT(errTight, errLoose);
-  EXPECT_LT(errTight, b.steps * tight.integrator.tolerance);
-  EXPECT_LT(errLoose, a.steps * loose.integrator.tolerance);
-  EXPECT_LT(a.steps, b.steps);
-  EXPECT_LT(b.steps, reference.steps);
+  EXPECT_LT(errTight, errLoose) << method << ": a tighter tolerance follows the fine run closer";
+  EXPECT_LT(errTight, b.steps * tight.integrator.tolerance) << method;
+  EXPECT_LT(errLoose, a.steps * loose.integrator.tolerance) << method;
+  EXPECT_LT(a.steps, b.steps) << method;
+  EXPECT_LT(b.steps, reference.steps) << method << ": even the tight run beats the fine step";
+  // How far the trajectories move at all: the differences above must be small against it.
+  double moved = 0;
+  for (double v : reference.displacement) moved = std::max(moved, std::fabs(v));
+  EXPECT_GT(moved, 100 * errTight) << method;
+}
+
+}  // namespace
+
+TEST(StepControl, ConvergesToTheFineFixedDisplacementTrajectory) {
+  // Measured: 3310 fine steps; 44 and 436 controlled ones, 2.7e-5 and 7.0e-7 a from the fine
+  // trajectory.
+  expectApproachesTheFineTrajectory("midpoint");
+}
+
+TEST(StepControl, RungeKuttaChebyshevConvergesToTheFineTrajectory) {
+  // integrator.method = "rkc" (6 stages): its stages are built from the same advance as the
+  // midpoint's step. Measured: 49 steps (9 redone) at 1e-5, 7.4e-6 a from the fine
+  // trajectory; 447 (17) at 1e-7, 2.4e-7 a.
+  expectApproachesTheFineTrajectory("rkc");
 }
 
 TEST(StepControl, RedoesAStepWhoseErrorExceedsTheTolerance) {
