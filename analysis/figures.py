@@ -196,11 +196,17 @@ def fig2d(table, out, include_unsteady):
     for f in fits:
         by_mus.setdefault(f["physics.mu_s"], []).append(f)
     for mus, rows in by_mus.items():
-        rows = sorted(rows, key=lambda f: float(f["physics.mu_r"]))
+        # A type without steady points has no fit (NaN): nothing to draw for it.
+        rows = sorted((f for f in rows if math.isfinite(f["phi_J"])),
+                      key=lambda f: float(f["physics.mu_r"]))
+        if not rows:
+            continue
         mur = np.array([float(f["physics.mu_r"]) for f in rows])
         x = np.where(mur > 0, mur, 1e-4)  # mu_r = 0 drawn at the left edge
         ax.errorbar(x, [f["phi_J"] for f in rows], yerr=[f["phi_J_err"] for f in rows], fmt="o-",
                     label=f"mu_s = {mus}")
+    if not ax.lines:
+        ax.text(0.5, 0.5, "no steady points to fit", transform=ax.transAxes, ha="center")
     ax.set_xscale("log")
     ax.set_title(PREVIEW + "phi_J(mu_s, mu_r), steady points only", fontsize=9)
     ax.set_xlabel("mu_r (0 drawn at 1e-4)")

@@ -46,6 +46,8 @@ endforeach()
 # The analysis scripts' own tests (Debian's python3 with numpy).
 if(EXISTS /usr/bin/python3)
   add_test(NAME analysis.phij COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/analysis/test_phij.py)
+  add_test(NAME analysis.figures
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/analysis/test_figures.py)
 endif()
 
 # Includes point down the layer plan only (app -> run -> io -> sim -> config, kernels below):
