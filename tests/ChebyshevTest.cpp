@@ -30,7 +30,8 @@ double chebyshevStep(int s, const std::function<double(double, double)>& f, doub
 
 /// R(z): one step of y' = λy from 1, z = λh.
 double amplification(int s, double z) {
-  return chebyshevStep(s, [z](double, double y) { return z * y; }, 0, 1, 1);
+  return chebyshevStep(
+      s, [z](double, double y) { return z * y; }, 0, 1, 1);
 }
 
 }  // namespace

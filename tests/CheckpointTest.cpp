@@ -112,12 +112,11 @@ TEST(Checkpoint, RestartContinuesBitIdentically) {
   // proposed next step must carry over (a tolerance that rejects steps, to carry those too);
   // "/rkc": the same with integrator.method = "rkc" (4 stages).
   const fs::path dir = test::scratchDir("checkpoint_restart");
-  for (const std::string variant : {"stress", "rate", "stress/team", "rate/error", "stress/error",
-                                    "rate/rkc", "stress/rkc"}) {
+  for (const std::string variant :
+       {"stress", "rate", "stress/team", "rate/error", "stress/error", "rate/rkc", "stress/rkc"}) {
     const std::string control = variant.substr(0, variant.find('/'));
-    const std::string how = variant.find('/') == std::string::npos
-                                ? ""
-                                : variant.substr(variant.find('/') + 1);
+    const std::string how =
+        variant.find('/') == std::string::npos ? "" : variant.substr(variant.find('/') + 1);
     Params p = frictionalParams(control);
     if (how == "team") p.solver.columns = "team";
     if (how == "error" || how == "rkc") {
@@ -158,9 +157,10 @@ TEST(Checkpoint, RestartContinuesBitIdentically) {
       EXPECT_GT(c.sim.nextStep, 0) << variant << ": the controller's proposal is carried";
       EXPECT_GT(a.rejectedSteps, 0) << variant << ": the test must redo steps";
     }
-    EXPECT_EQ(c.sim.pivotLayout, how == "team" && Kokkos::DefaultHostExecutionSpace().concurrency() > 1
-                                     ? -Kokkos::DefaultHostExecutionSpace().concurrency()
-                                     : 1)
+    EXPECT_EQ(c.sim.pivotLayout,
+              how == "team" && Kokkos::DefaultHostExecutionSpace().concurrency() > 1
+                  ? -Kokkos::DefaultHostExecutionSpace().concurrency()
+                  : 1)
         << variant << ": the factorization's order";
   }
 }

@@ -151,9 +151,9 @@ TEST(StepControl, NeedsTheMidpointScheme) {
     EXPECT_NE(std::string(e.what()).find("integrator.step = \"error\""), std::string::npos)
         << e.what();
   }
-  EXPECT_THROW(parseParams("[integrator]\nmethod = \"rkc\"\nstep = \"error\"\nstages = 1\n",
-                           "in.toml"),
-               InputError);
+  EXPECT_THROW(
+      parseParams("[integrator]\nmethod = \"rkc\"\nstep = \"error\"\nstages = 1\n", "in.toml"),
+      InputError);
   EXPECT_THROW(parseParams("[integrator]\nmethod = \"midpoint\"\nstep = \"error\"\ntolerance = 0\n",
                            "in.toml"),
                InputError);

@@ -170,8 +170,7 @@ const std::vector<KeySpec>& keySpecs() {
                 "stop with a diagnostic when an overlap exceeds this [a]"),
 
       wordKey(&P::integrator, &P::Integrator::method, "integrator", "method",
-              {"euler", "midpoint", "rkc"},
-              "time stepping scheme"),
+              {"euler", "midpoint", "rkc"}, "time stepping scheme"),
       numberKey(&P::integrator, &P::Integrator::stages, "integrator", "stages", {2, 64},
                 "method = \"rkc\": stages (solves) per step; stable for |lambda dt| up to "
                 "~0.65 stages^2"),

@@ -93,7 +93,7 @@ struct Params {
     /// "euler", "midpoint" (predictor–corrector) or "rkc" (Runge–Kutta–Chebyshev, `stages`)
     std::string method = "euler";
     std::int64_t stages = 6;  ///< method = "rkc": solves per step (its stability ≈ 0.65 s²)
-    double disp_max = 1e-3;        ///< largest non-affine displacement per step [a]
+    double disp_max = 1e-3;   ///< largest non-affine displacement per step [a]
     /// "displacement": dt = disp_max / (largest speed); "error": the step of the embedded
     /// Euler–midpoint error estimate (MODEL.md §Time stepping; disp_max then bounds it).
     std::string step = "displacement";

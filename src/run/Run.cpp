@@ -389,9 +389,9 @@ RunSummary runSimulation(const Params& params, const std::string& dir,
   const double checkEvery = params.run.checkpoint_strain;
   double endStrain = plannedEnd;
   if (sim.strain() > plannedEnd + 0.01 * checkEvery)
-    endStrain = std::min(maxEnd, plannedEnd + checkEvery * std::ceil((sim.strain() - plannedEnd) /
-                                                                         checkEvery -
-                                                                     0.01));
+    endStrain = std::min(
+        maxEnd,
+        plannedEnd + checkEvery * std::ceil((sim.strain() - plannedEnd) / checkEvery - 0.01));
   // "auto": every row is a sample; the summary picks the transient from them.
   const bool autoTransient = params.run.transientAuto();
   const double transientEnd = st.startStrain + (autoTransient ? 0.0 : params.run.transient_strain);
@@ -418,8 +418,8 @@ RunSummary runSimulation(const Params& params, const std::string& dir,
     if (now.steady) return false;
     endStrain = std::min(maxEnd, endStrain + checkEvery);
     progress.setTotal(endStrain - st.startStrain);
-    std::cerr << fmt::format("not steady at strain {:.4f} ({}): going on to {:.4f}\n",
-                             sim.strain(), now.steadyReason, endStrain);
+    std::cerr << fmt::format("not steady at strain {:.4f} ({}): going on to {:.4f}\n", sim.strain(),
+                             now.steadyReason, endStrain);
     return true;
   };
   SignalGuard signals;

@@ -28,8 +28,8 @@ bool toExtend(const Params& params, const fs::path& point) {
   }
   if (steady != "0" || jammed == "1") return false;
   const Checkpoint c = readCheckpoint((point / "checkpoint.h5").string());
-  return c.sim.strain < c.run.startStrain + params.run.strain_max -
-                            0.01 * params.run.checkpoint_strain;
+  return c.sim.strain <
+         c.run.startStrain + params.run.strain_max - 0.01 * params.run.checkpoint_strain;
 }
 
 }  // namespace
@@ -42,8 +42,8 @@ PointStatus runPoint(const Params& params, const std::string& dir, bool force,
       std::cerr << fmt::format("{} {}: finished, kept\n", label, dir);
       return PointStatus::Kept;
     }
-    std::cerr << fmt::format("{} {}: not steady, going on towards run.strain_max = {:g}\n",
-                             label, dir, params.run.strain_max);
+    std::cerr << fmt::format("{} {}: not steady, going on towards run.strain_max = {:g}\n", label,
+                             dir, params.run.strain_max);
   }
   if (fs::exists(point / "error.txt") && !force) {
     std::cerr << fmt::format("{} {}: failed earlier (see error.txt; --force reruns it)\n", label,

@@ -495,8 +495,7 @@ double Simulation::stepSize(const View2<double>& W, double& wMax) const {
   return params_.integrator.disp_max / (speed > 0 ? speed : rateUnit_);
 }
 
-double Simulation::localError(const View2<double>& U, double rate, double dt,
-                              double rateAtStart) {
+double Simulation::localError(const View2<double>& U, double rate, double dt, double rateAtStart) {
   PhaseScope timed(timing_, Phase::Advance);
   // Euler's step x₀ + dt·U₀ against the method's x₀ + dt·U: dt·|U − U₀|, on every particle's
   // non-affine position, on the affine motion across a contact (|Δγ̇| (a_i + a_j)), and, where
@@ -533,7 +532,7 @@ StressReport interpolate(const StressReport& a, const StressReport& b, double w)
 }  // namespace
 
 StepInfo Simulation::chebyshevStep(double dt, const Box& start, const ContactStates& from,
-                                     const StepInfo& first, int& iterations) {
+                                   const StepInfo& first, int& iterations) {
   // Y_j − Y₀ = dt·V_j: every stage is an advance from the step's start, and V_j obeys the
   // stages' recursion with V₀ = 0, V₁ = μ̃₁ U₀ (W0_ holds U₀ = F(Y₀)); so do the rates.
   const std::vector<ChebyshevStage>& st = chebyshev_;
@@ -550,7 +549,7 @@ StepInfo Simulation::chebyshevStep(double dt, const Box& start, const ContactSta
   double cBelow = 0;
   bool bracketed = false;
   for (int j = 2; j <= s; ++j) {
-    advance(last, rateLast, dt, from);                   // Y_{j−1}
+    advance(last, rateLast, dt, from);                           // Y_{j−1}
     const StepInfo at = solve(time_ + st[j - 1].c * dt, false);  // W_ = F(Y_{j−1})
     config_.box = start;
     iterations += at.cgIterations;

@@ -133,7 +133,7 @@ class Simulation {
   /// stageV_[1] and rate in stageRate_; returns the step's stress (at dt/2), largest overlap
   /// and residual; adds the stages' CG iterations to `iterations`.
   StepInfo chebyshevStep(double dt, const Box& start, const ContactStates& from,
-                           const StepInfo& first, int& iterations);
+                         const StepInfo& first, int& iterations);
   /// step = "error": keeps the step's first velocities, to measure and to redo the step from.
   void keepStepStart();
   /// step = "error": back to the first velocities and rate after a rejected corrector.
