@@ -648,7 +648,7 @@ StepInfo Simulation::step() {
   time_ += dt;
   strain_ += stepRate * dt;
   adaptStiffness(info.maxOverlap);
-  strainSinceBuild_ += std::fabs(rate_) * dt;
+  strainSinceBuild_ += std::fabs(stepRate) * dt;
   driftSinceBuild_ += wMax * dt;
   ++steps_;
   return info;
