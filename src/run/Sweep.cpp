@@ -27,9 +27,15 @@ bool toExtend(const Params& params, const fs::path& point) {
     if (key == "jammed") jammed = value;
   }
   if (steady != "0" || jammed == "1") return false;
-  const Checkpoint c = readCheckpoint((point / "checkpoint.h5").string());
-  return c.sim.strain <
-         c.run.startStrain + params.run.strain_max - 0.01 * params.run.checkpoint_strain;
+  try {
+    const Checkpoint c = readCheckpoint((point / "checkpoint.h5").string());
+    return c.sim.strain <
+           c.run.startStrain + params.run.strain_max - 0.01 * params.run.checkpoint_strain;
+  } catch (const std::exception& e) {
+    // A finished point stays as it is; only its extension is given up (the sweep goes on).
+    std::cerr << fmt::format("warning: not extended: {}\n", e.what());
+    return false;
+  }
 }
 
 }  // namespace
