@@ -128,6 +128,10 @@ TEST(Params, CrossKeyChecks) {
   EXPECT_NE(errorOf("[run]\nstrain = 3\nstrain_max = 2\n").find("run.strain_max = 2 must be 0"),
             std::string::npos);
   EXPECT_EQ(errorOf("[run]\nstrain = 3\nstrain_max = 3\n"), "");
+  EXPECT_NE(errorOf("[physics]\nkn_softening = \"transient\"\n[run]\ntransient_strain = \"auto\"\n")
+                .find("physics.kn_softening = \"transient\" needs a numeric run.transient_strain"),
+            std::string::npos);
+  EXPECT_EQ(errorOf("[physics]\nkn_softening = \"transient\"\n"), "");
 }
 
 TEST(Params, OverridesApplyInOrder) {

@@ -369,6 +369,35 @@ TEST(Simulation, AutoStiffnessNeverSoftensBelowOneForceUnitAtTheTargetOverlap) {
   EXPECT_TRUE(reached) << "the floor was active (k_n " << sim.kn() << ")";
 }
 
+TEST(Simulation, AutoStiffnessSoftensOnlyDuringTheTransientWhenAsked) {
+  // The dilute flow above softens k_n in every window. With kn_softening "always" it goes on
+  // softening after the transient; with "transient" it softens before it and never after, so
+  // the averaged window keeps one contact model (k_n may still rise there).
+  for (const std::string mode : {"always", "transient"}) {
+    Params p = rateParams();
+    p.physics.F0 = 0;
+    p.physics.mu_s = kInfinity;
+    p.physics.mu_r = kInfinity;
+    p.physics.kn_softening = mode;
+    p.system.N = 100;
+    p.system.phi = 0.25;
+    p.run.output_strain = 0.005;
+    p.run.transient_strain = 0.005;  // 10 windows; the floor lies 22 softenings below the start
+    Simulation sim(p, randomPacking(100, 0.25, 3));
+    int softenedBefore = 0, softenedAfter = 0;
+    while (sim.strain() < 0.04) {
+      const double kn = sim.kn();
+      sim.step();
+      if (sim.kn() < kn) ++(sim.strain() < p.run.transient_strain ? softenedBefore : softenedAfter);
+    }
+    EXPECT_GT(softenedBefore, 0) << mode;
+    if (mode == "always")
+      EXPECT_GT(softenedAfter, 0);
+    else
+      EXPECT_EQ(softenedAfter, 0) << "k_n softened in the averaged window";
+  }
+}
+
 TEST(Simulation, PivotsAreRefactoredEveryRefactorInterval) {
   // solver.refactor_interval = 3: the DILU pivots D̃ change at the steps n with n % 3 == 0 and
   // at each neighbor rebuild (a new sweep order), and are kept bit for bit in between; 1 (the

@@ -133,6 +133,10 @@ const std::vector<KeySpec>& keySpecs() {
                 "0 = friction in every contact (the paper)"),
       numberKey(&P::physics, &P::Physics::overlap_target, "physics", "overlap_target",
                 {0, 0.5, true, false}, "largest overlap/a that kn = \"auto\" holds"),
+      wordKey(&P::physics, &P::Physics::kn_softening, "physics", "kn_softening",
+              {"always", "transient"},
+              "when kn = \"auto\" may soften: always, or only during run.transient_strain "
+              "(then it only stiffens)"),
 
       wordKey(&P::shear, &P::Shear::control, "shear", "control", {"stress", "rate"},
               "imposed shear stress or imposed shear rate"),
@@ -391,6 +395,10 @@ void validate(const Params& p, const std::string& origin) {
     throw fail(
         "integrator.step = \"error\" needs integrator.method = \"midpoint\" or \"rkc\" (the "
         "error is the difference between an Euler step and the method's)");
+  if (p.physics.kn_softening == "transient" && p.run.transientAuto())
+    throw fail(
+        "physics.kn_softening = \"transient\" needs a numeric run.transient_strain (with "
+        "\"auto\" the transient is known only after the run)");
   if (p.run.overlap_abort <= p.physics.overlap_target)
     throw fail(fmt::format("run.overlap_abort = {:g} must exceed physics.overlap_target = {:g}",
                            p.run.overlap_abort, p.physics.overlap_target));

@@ -44,6 +44,9 @@ struct Params {
     /// lubrication stresslet: "dipole" −sym(r_ij ⊗ F^lub) or "resistance" (Jeffrey's G, H, M)
     std::string stresslet = "dipole";
     double overlap_target = 0.03;  ///< largest overlap/a that kn = "auto" aims to hold
+    /// when kn = "auto" may soften: "always", or "transient" (only before run.transient_strain;
+    /// after it k_n only rises, so the averaged window keeps one contact model)
+    std::string kn_softening = "always";
     double critical_load = 0.0;    ///< F_CL [force unit]: friction only beyond it; 0 = always
 
     bool frictional() const { return mu_s > 0 || mu_r > 0; }

@@ -681,14 +681,15 @@ void Simulation::adaptStiffness(double overlap) {
   // above the target stiffen by the excess (at most ×2; in a flowing suspension the forces do
   // not depend on k_n, so overlap ∝ 1/k_n); below half the target soften by 10% (slowly: a
   // network still building up would otherwise be softened into deep overlaps), never below
-  // knFloor_; no contacts, no change.
+  // knFloor_, and with kn_softening "transient" only before the averaged window; no contacts,
+  // no change.
   if (!params_.physics.knAuto()) return;
   overlapInWindow_ = std::max(overlapInWindow_, overlap);
   if (std::fabs(strain_ - strainAtAdaptation_) < 0.1 * params_.run.output_strain) return;
   const double ratio = overlapInWindow_ / params_.physics.overlap_target;
   if (ratio > 1)
     setStiffness(forceModel_.contact.kn * std::min(ratio, 2.0));
-  else if (ratio > 0 && ratio < 0.5)
+  else if (ratio > 0 && ratio < 0.5 && mayStillSoften())
     setStiffness(std::max(forceModel_.contact.kn * 0.9, knFloor_));
   strainAtAdaptation_ = strain_;
   overlapInWindow_ = -1e300;

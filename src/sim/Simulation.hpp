@@ -111,6 +111,10 @@ class Simulation {
   void setStiffness(double kn);
   /// k_n "auto": called every step with its largest overlap.
   void adaptStiffness(double overlap);
+  /// k_n "auto" may soften: always, or (kn_softening "transient") before the averaged window.
+  bool mayStillSoften() const {
+    return params_.physics.kn_softening == "always" || strain_ < params_.run.transient_strain;
+  }
   /// Solves at time `at` (the predictor at time_, the corrector at time_ + dt/2). With
   /// refactor false (the corrector) the preconditioner keeps the predictor's DILU pivots:
   /// measured, the same CG iterations per solve and no sequential factorization pass.
