@@ -47,7 +47,7 @@ struct Params {
     /// when kn = "auto" may soften: "always", or "transient" (only before run.transient_strain;
     /// after it k_n only rises, so the averaged window keeps one contact model)
     std::string kn_softening = "always";
-    double critical_load = 0.0;    ///< F_CL [force unit]: friction only beyond it; 0 = always
+    double critical_load = 0.0;  ///< F_CL [force unit]: friction only beyond it; 0 = always
 
     bool frictional() const { return mu_s > 0 || mu_r > 0; }
 

@@ -39,6 +39,25 @@ class PhiJFit(unittest.TestCase):
         self.assertGreater(hits, 180, "about 95% within two standard errors")
         self.assertLess(abs(np.std(pulls) - 1), 0.25, "errors honest")
 
+    def test_free_amplitude(self):
+        # Exact data of A = 0.74, phi_J = 0.655: the free fit recovers both to 1e-10, where the
+        # paper's A = 1 fit cannot (chi2/dof 7). With 5% noise: within two errors ~95% of the time.
+        phi = np.array([0.55, 0.58, 0.6, 0.62])
+        eta = 0.74 * (1 - phi / 0.655) ** -2
+        pj, e, amp, chi2, n = phij.fit_phij_amplitude(phi, eta, 0.05 * eta)
+        self.assertAlmostEqual(pj, 0.655, places=10)
+        self.assertAlmostEqual(amp, 0.74, places=10)
+        self.assertEqual(n, 4)
+        self.assertGreater(phij.fit_phij(phi, eta, 0.05 * eta)[2], 5)
+        rng = np.random.default_rng(5)
+        hits = 0
+        for trial in range(200):
+            noisy = eta * (1 + 0.05 * rng.standard_normal(len(eta)))
+            pj, e, amp, chi2, n = phij.fit_phij_amplitude(phi, noisy, 0.05 * noisy)
+            hits += abs(pj - 0.655) < 2 * e
+        self.assertGreater(hits, 175, "about 95% within two standard errors")
+        self.assertTrue(math.isnan(phij.fit_phij_amplitude(phi[:2], eta[:2], eta[:2])[0]))
+
     def test_too_few_points(self):
         self.assertTrue(math.isnan(phij.fit_phij([0.5], [10], [1])[0]))
 
