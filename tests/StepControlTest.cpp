@@ -133,6 +133,33 @@ TEST(StepControl, RedoesAStepWhoseErrorExceedsTheTolerance) {
   EXPECT_LE(sim.rejectedSteps() - rejected, 5) << "the proposal after an accepted step holds";
 }
 
+TEST(StepControl, ATrialStageBeyondTheOverlapAbortIsRedoneNotFatal) {
+  // A fresh packing at φ = 0.54 with stiff springs (F0 = 0, {∞,0}, k_n = 1e6) and rkc: the
+  // first step tried is disp_max's, whose late stages overlap by ~1.5 a (measured) and once
+  // ended the run at step 0. A trial is not the trajectory: the step is redone smaller, and only
+  // accepted states meet run.overlap_abort (at the next step's start). Euler with disp_max
+  // 1e-3 from the same packing never overlaps that far.
+  Params p;
+  p.system.N = 100;
+  p.system.phi = 0.54;
+  p.shear.control = "rate";
+  p.physics.F0 = 0;
+  p.physics.mu_s = kInfinity;
+  p.physics.mu_r = 0;
+  p.physics.kn = 1e6;
+  p.integrator.method = "rkc";
+  p.integrator.step = "error";
+  p.integrator.disp_max = 0.05;
+  p.integrator.tolerance = 3e-3;
+  Simulation sim(p, generatePacking(p.system));
+  for (int k = 0; k < 5; ++k) {
+    const StepInfo info = sim.step();
+    ASSERT_LT(info.maxOverlap, p.run.overlap_abort) << "step " << k;
+  }
+  EXPECT_GT(sim.rejectedSteps(), 0);
+  EXPECT_GT(sim.strain(), 0);
+}
+
 TEST(StepControl, NeedsTheMidpointScheme) {
   const std::string text = "[integrator]\nmethod = \"euler\"\nstep = \"error\"\n";
   try {

@@ -341,10 +341,11 @@ StepInfo Simulation::solve(double at, bool refactor) {
   const double worst = largestOverlap(geom_, op_.list.pairs);
   info.maxOverlap = worst;
   if (worst > params_.run.overlap_abort)
-    throw SimulationError(fmt::format(
-        "strain {:.6f}, step {}: overlap {:.4f} a exceeds run.overlap_abort = {:g} (k_n = {:.4g}); "
-        "raise physics.kn or lower integrator.disp_max",
-        strain_, steps_, worst, params_.run.overlap_abort, forceModel_.contact.kn));
+    throw UnusableState(
+        fmt::format("strain {:.6f}, step {}: overlap {:.4f} a exceeds run.overlap_abort = {:g} "
+                    "(k_n = {:.4g}); raise physics.kn or lower integrator.disp_max",
+                    strain_, steps_, worst, params_.run.overlap_abort, forceModel_.contact.kn),
+        info.cgIterations);
   info.rate = rate_;
   info.stress = report(stress);
   return info;
@@ -391,10 +392,12 @@ int Simulation::solveVelocities(const View2<double>& x, double at, double& resid
       precond_.solve(op_, rhs_, x, params_.solver.tolerance,
                      static_cast<int>(params_.solver.max_iterations), cgWork_, unit);
   if (!cg.converged)
-    throw SimulationError(fmt::format(
-        "strain {:.6f}, step {}: PCG did not reach solver.tolerance = {:g} in "
-        "solver.max_iterations = {} (relative residual {:.3e})",
-        strain_, steps_, params_.solver.tolerance, params_.solver.max_iterations, cg.residual));
+    throw UnusableState(
+        fmt::format("strain {:.6f}, step {}: PCG did not reach solver.tolerance = {:g} in "
+                    "solver.max_iterations = {} (relative residual {:.3e})",
+                    strain_, steps_, params_.solver.tolerance, params_.solver.max_iterations,
+                    cg.residual),
+        cg.iterations);
   residual = cg.residual;
   lastSolveTime_ = at;
   solveHistory_ = std::max(solveHistory_, 1);
@@ -608,16 +611,29 @@ StepInfo Simulation::step() {
     const StepInfo first = info;
     int iterations = info.cgIterations;
     for (int rejected = 0;; ++rejected) {
-      if (chebyshev_.empty()) {
-        advance(W_, rate_, 0.5 * dt, from);     // predictor to t + dt/2
-        info = solve(time_ + 0.5 * dt, false);  // corrector velocities (and the step's stress)
-        iterations += info.cgIterations;
+      try {
+        if (chebyshev_.empty()) {
+          advance(W_, rate_, 0.5 * dt, from);     // predictor to t + dt/2
+          info = solve(time_ + 0.5 * dt, false);  // corrector velocities (and the step's stress)
+          iterations += info.cgIterations;
+          config_.box = start;
+          stepRate = rate_;
+        } else {
+          info = chebyshevStep(dt, start, from, first, iterations);
+          U = &stageV_[1];
+          stepRate = stageRate_;
+        }
+      } catch (const UnusableState& e) {
+        // A trial stage so far from the step's start (a long first step into a fresh packing)
+        // that it overlaps beyond the abort or its system is ill-conditioned: an unusable
+        // trial, like one whose error is too large. Its iterations were spent all the same.
+        if (!controlled || rejected == kMaxRejections) throw;
+        iterations += e.iterations;
         config_.box = start;
-        stepRate = rate_;
-      } else {
-        info = chebyshevStep(dt, start, from, first, iterations);
-        U = &stageV_[1];
-        stepRate = stageRate_;
+        ++rejectedSteps_;
+        dt *= kStepShrink;
+        restoreStepStart(rateAtStart, rateChangeAtStart);
+        continue;
       }
       wMax = largestSpeed(*U);
       requireFinite(wMax);

@@ -26,6 +26,17 @@ class SimulationError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+/// A state the velocities cannot be trusted at: a solve that missed solver.tolerance in
+/// solver.max_iterations, or an overlap beyond run.overlap_abort. Met in a trial stage of an
+/// error-controlled step it rejects the step (a smaller dt is tried); anywhere else it ends the
+/// run. `iterations`: the CG iterations the solve spent.
+class UnusableState : public SimulationError {
+ public:
+  UnusableState(const std::string& what, int iterations)
+      : SimulationError(what), iterations(iterations) {}
+  int iterations;
+};
+
 /// Stress by part in units of the run's stress unit (σ0, or η0γ̇ for F0 = 0), particle parts only.
 struct StressReport {
   Sym3 hydro, repulsion, contact;
