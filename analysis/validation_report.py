@@ -5,8 +5,8 @@ sweeps with its N, strain averaged, steady verdict and errors, and the phi_J fit
 paper's values.
 
 usage: validation_report.py [--f1 DIR ...] [--f2a DIR ...] [--out FILE]
-Defaults: docs/validation/f1 (and its stiff-contact series f1_stiffness_frictionless,
-f1_stiffness_sliding), docs/validation/f2a and docs/validation/f2a_lfdem, into
+Defaults: docs/validation/f1 (and its checks: the stiff-contact series f1_stiffness_*,
+f1_size_frictionless, f1_kn_transient), docs/validation/f2a and docs/validation/f2a_lfdem, into
 docs/validation/TABLES.md. Missing sweeps are skipped; a sweep's sweep.csv is rewritten by
 `shearjam sweep FILE --out DIR --dry-run`.
 """
@@ -130,7 +130,9 @@ def main():
     root = os.path.join(here, "..", "docs", "validation")
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--f1", nargs="*", default=[
-        os.path.join(root, d) for d in ("f1", "f1_stiffness_frictionless", "f1_stiffness_sliding")])
+        os.path.join(root, d) for d in ("f1", "f1_stiffness_frictionless", "f1_stiffness_sliding",
+                                        "f1_stiffness_rolling", "f1_size_frictionless",
+                                        "f1_kn_transient")])
     ap.add_argument("--f2a", nargs="*", default=[os.path.join(root, "f2a"),
                                                  os.path.join(root, "f2a_lfdem")])
     ap.add_argument("--out", default=os.path.join(root, "TABLES.md"))
