@@ -32,8 +32,7 @@ class SimulationError : public std::runtime_error {
 /// run. `iterations`: the CG iterations the solve spent.
 class UnusableState : public SimulationError {
  public:
-  UnusableState(const std::string& what, int iterations)
-      : SimulationError(what), iterations(iterations) {}
+  UnusableState(const std::string& what, int spent) : SimulationError(what), iterations(spent) {}
   int iterations;
 };
 
