@@ -610,6 +610,11 @@ StepInfo Simulation::step() {
     }
     const StepInfo first = info;
     int iterations = info.cgIterations;
+    auto redo = [&](double factor) {  // from the step's start, with dt × factor
+      ++rejectedSteps_;
+      dt *= factor;
+      restoreStepStart(rateAtStart, rateChangeAtStart);
+    };
     for (int rejected = 0;; ++rejected) {
       try {
         if (chebyshev_.empty()) {
@@ -630,9 +635,7 @@ StepInfo Simulation::step() {
         if (!controlled || rejected == kMaxRejections) throw;
         iterations += e.iterations;
         config_.box = start;
-        ++rejectedSteps_;
-        dt *= kStepShrink;
-        restoreStepStart(rateAtStart, rateChangeAtStart);
+        redo(kStepShrink);
         continue;
       }
       wMax = largestSpeed(*U);
@@ -651,9 +654,7 @@ StepInfo Simulation::step() {
             "strain {:.6f}, step {}: the local error {:.3e} a stays above integrator.tolerance = "
             "{:g} after {} smaller steps (dt = {:.3e})",
             strain_, steps_, error, tol, kMaxRejections, dt));
-      ++rejectedSteps_;
-      dt *= std::max(factor, kStepShrink);
-      restoreStepStart(rateAtStart, rateChangeAtStart);
+      redo(std::max(factor, kStepShrink));
     }
     info.cgIterations = iterations;
   }
