@@ -48,6 +48,8 @@ if(EXISTS /usr/bin/python3)
   add_test(NAME analysis.phij COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/analysis/test_phij.py)
   add_test(NAME analysis.figures
     COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/analysis/test_figures.py)
+  add_test(NAME analysis.paired
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/analysis/test_paired.py)
 endif()
 
 # Includes point down the layer plan only (app -> run -> io -> sim -> config, kernels below):
