@@ -21,12 +21,12 @@ fi
 old="--set integrator.step=displacement --set integrator.disp_max=1e-3"
 rkc="--set integrator.method=rkc --set integrator.stages=6 --set integrator.step=error \
 --set integrator.disp_max=0.05 --set integrator.tolerance=3e-3"
-report() {  # label, run directory
-  /usr/bin/python3 - "$1" "$2" <<'PY'
+report() {  # label, run directory, strain run (a configuration keeps its strain: not the summary's)
+  /usr/bin/python3 - "$1" "$2" "$3" <<'PY'
 import json, sys
 s = json.load(open(sys.argv[2] + "/summary.json"))
 print(f"{sys.argv[1]}: {s['steps']} steps, {s['cg_iterations_mean']:.1f} CG iterations/step, "
-      f"{s['wall_seconds']:.1f} s, {s['wall_seconds'] / s['strain']:.0f} s/strain, "
+      f"{s['wall_seconds']:.1f} s, {s['wall_seconds'] / float(sys.argv[3]):.0f} s/strain, "
       f"eta_r {s['eta_r']:.4g} +- {s['eta_r_err']:.2g}")
 PY
 }
@@ -37,11 +37,11 @@ for round in $(seq "$rounds"); do
     # shellcheck disable=SC2086
     OMP_NUM_THREADS=$threads "$bin" run perf/reference.toml --set system.configuration="$start" \
       --set run.strain=0.3 --set run.transient_strain=0.1 $set --out "$d" --force > "$d.log" 2>&1
-    report "N=500 $rule round $round ($threads threads, strain 0.3)" "$d"
+    report "N=500 $rule round $round ($threads threads, strain 0.3)" "$d" 0.3
     d="$work/n2000-$rule-$round"
     # shellcheck disable=SC2086
     OMP_NUM_THREADS=$threads "$bin" run perf/reference.toml --set system.N=2000 \
       --set run.strain=0.1 --set run.transient_strain=0.05 $set --out "$d" --force > "$d.log" 2>&1
-    report "N=2000 $rule round $round ($threads threads, strain 0.1)" "$d"
+    report "N=2000 $rule round $round ($threads threads, strain 0.1)" "$d" 0.1
   done
 done
