@@ -271,24 +271,28 @@ def fig4(table, out):
               table["keys"] + ["status"] + cols)
 
 
-def make(fig, dirs, out, include_unsteady=False):
+def make(fig, dirs, out, include_unsteady=False, title=None):
+    """Draws FIG from the sweeps in DIRS into OUT; TITLE replaces the default title (fig1-fig3)."""
     global PREVIEW
     quick = any(os.path.basename(os.path.normpath(d)).endswith("_quick") for d in dirs)
     PREVIEW = "quick preview (unconverged): " if quick else ""
     table = sweeps.read(dirs)
     os.makedirs(out, exist_ok=True)
+    def t(default):
+        return title or default
+
     if fig == "fig1":
-        phi_scan(table, out, "fig1", "rate control, F0 = 0", True, include_unsteady)
+        phi_scan(table, out, "fig1", t("rate control, F0 = 0"), True, include_unsteady)
     elif fig == "fig2b":
-        phi_scan(table, out, "fig2b", "rate control, F0 = 0", False, include_unsteady)
+        phi_scan(table, out, "fig2b", t("rate control, F0 = 0"), False, include_unsteady)
     elif fig == "fig2a":
-        flow_curves(table, out, "fig2a", ["eta_r"], "eta_r", "phi = 0.45", dst_line=True)
+        flow_curves(table, out, "fig2a", ["eta_r"], "eta_r", t("phi = 0.45"), dst_line=True)
     elif fig == "fig2c":
-        flow_curves(table, out, "fig2c", ["N1", "N2"], "N/sigma", "phi = 0.45")
+        flow_curves(table, out, "fig2c", ["N1", "N2"], "N/sigma", t("phi = 0.45"))
     elif fig == "fig2d":
         fig2d(table, out, include_unsteady)
     elif fig == "fig3":
-        flow_curves(table, out, "fig3", ["eta_r"], "eta_r", "phi = 0.56", physical=True)
+        flow_curves(table, out, "fig3", ["eta_r"], "eta_r", t("phi = 0.56"), physical=True)
     elif fig == "fig4":
         fig4(table, out)
     else:
@@ -307,9 +311,10 @@ def main():
     ap.add_argument("--quick", action="store_true", help="all: use the *_quick sweeps")
     ap.add_argument("--include-unsteady", action="store_true",
                     help="fit phi_J to the points that are not in steady state too")
+    ap.add_argument("--title", help="one figure: its title instead of the default (fig1-fig3)")
     a = ap.parse_args()
     if a.figure != "all":
-        make(a.figure, a.dirs, a.out or a.dirs[0], a.include_unsteady)
+        make(a.figure, a.dirs, a.out or a.dirs[0], a.include_unsteady, a.title)
         return
     root, out = a.dirs[0], a.out or a.dirs[0]
     for fig, names in ALL.items():

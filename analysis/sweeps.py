@@ -3,6 +3,7 @@
 """Reads `shearjam sweep` results: DIR/sweep.csv rows as dicts (values as strings), the varied
 keys, and grouping helpers. Several directories are concatenated (their keys united)."""
 import csv
+import json
 import os
 
 
@@ -27,8 +28,29 @@ def read(dirs):
 
 
 def value(row, key, default=""):
+    """A point's value of KEY: its sweep.csv column, else (a key the sweep set for all its points,
+    or another sweep of the table varied) the point's resolved input, from its summary.json."""
     v = row.get(key, "")
+    if v in ("", None) and "." in key:
+        v = input_value(row, key)
     return default if v in ("", None) else v
+
+
+_inputs = {}
+
+
+def input_value(row, key):
+    """KEY ("section.name") of the point's resolved input as sweep.csv writes it, "" if absent."""
+    d = row.get("dir", "")
+    if d not in _inputs:
+        path = os.path.join(d, "summary.json")
+        _inputs[d] = {}
+        if os.path.exists(path):
+            with open(path) as f:
+                _inputs[d] = json.load(f).get("input", {})
+    section, name = key.split(".", 1)
+    v = _inputs[d].get(section, {}).get(name, "")
+    return f"{v:g}" if isinstance(v, float) else str(v)
 
 
 def number(row, key, default=float("nan")):

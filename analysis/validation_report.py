@@ -54,18 +54,13 @@ def verdict(row):
     return "steady" if s["steady"] else "**not steady**: " + s.get("steady_reason", "")
 
 
-def pair_of(values, rows):
-    """{mu_s, mu_r} of a group: its varied values, else the input's (set for the whole sweep)."""
-    return pair_label(values, summary(rows[0]) if rows else {})
-
-
 def f1_tables(d, title):
     table = sweeps.read(d)
     out = [f"## {title}\n",
            "| {μs, μr} | φ | N | k_n | η_r | paper's law (1 − φ/φ_J)^−2 | Z | strain averaged | "
            "verdict |", "|---|---|---|---|---|---|---|---|---|"]
     for values, rows in sweeps.group(table, PAIRS):
-        pair = pair_of(values, rows)
+        pair = ", ".join(values)
         pj = PAPER.get(tuple(pair.split(", ")), (math.nan, math.nan))[0]
         for r in sorted(rows, key=lambda r: number(r, "system.phi")):
             s = summary(r)
@@ -84,7 +79,7 @@ def f1_tables(d, title):
             "χ²/dof |", "|---|---|---|---|---|---|---|---|---|---|"]
     _, fits = phij.fit_groups(table, PAIRS)
     for (values, rows), f in zip(sweeps.group(table, PAIRS), fits):
-        pair = pair_of(values, rows)
+        pair = ", ".join(values)
         pj, ziso = PAPER.get(tuple(pair.split(", ")), (math.nan, math.nan))
         steady = [r for r in rows if sweeps.steady(r)]
         top = max(steady, key=lambda r: number(r, "system.phi")) if steady else None
@@ -99,15 +94,6 @@ def f1_tables(d, title):
     return out
 
 
-def pair_label(values, s):
-    """{mu_s, mu_r}: the sweep's varied values, else (set for the whole sweep) the input's."""
-    if all(values):
-        return ", ".join(values)
-    physics = s.get("input", {}).get("physics", {})
-    v = [physics.get(k.split(".")[1], "?") for k in PAIRS]
-    return ", ".join(f"{x:g}" if isinstance(x, float) else str(x) for x in v)
-
-
 def f2a_tables(d, title):
     table = sweeps.read(d)
     out = [f"## {title}\n",
@@ -117,7 +103,7 @@ def f2a_tables(d, title):
         for r in sorted(rows, key=lambda r: number(r, "shear.stress")):
             s, sigma = summary(r), number(r, "shear.stress")
             n = s.get("input", {}).get("system", {}).get("N", "–")
-            out.append(f"| {{{pair_label(values, s)}}} | {sigma:g} | {n} | "
+            out.append(f"| {{{', '.join(values)}}} | {sigma:g} | {n} | "
                        f"{fmt(number(r, 'eta_r'), number(r, 'eta_r_err'))} | "
                        f"{fmt(number(r, 'N1') / sigma, number(r, 'N1_err') / sigma)} | "
                        f"{fmt(number(r, 'N2') / sigma, number(r, 'N2_err') / sigma)} | "

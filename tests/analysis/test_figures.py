@@ -2,7 +2,10 @@
 # SPDX-License-Identifier: BSD-3-Clause
 """Figure scripts on sweeps whose points are all unsteady (a quick sweep): Fig. 2d, phi_J
 against mu_r, has nothing to fit and must still be drawn, saying so, with its table of NaN fits
-(it crashed inside matplotlib before)."""
+(it crashed inside matplotlib before). Sweeps that set {mu_s, mu_r} for all their points (no
+column for them) are grouped by each point's resolved input, so several such sweeps make one
+figure with a fit per pair."""
+import json
 import csv
 import math
 import os
@@ -34,6 +37,36 @@ class UnsteadySweep(unittest.TestCase):
             for r in rows:
                 self.assertTrue(math.isnan(float(r["phi_J"])), r)
                 self.assertEqual(r["left_out"], "2")
+
+
+class SetKeys(unittest.TestCase):
+    def test_pairs_from_the_points_inputs(self):
+        with tempfile.TemporaryDirectory() as root:
+            dirs = []
+            for mus, mur, phij in [(0.0, 0.0, 0.65), ("inf", "inf", 0.37)]:
+                d = os.path.join(root, f"sweep_{mus}")
+                dirs.append(d)
+                os.makedirs(d)
+                with open(os.path.join(d, "sweep.csv"), "w", newline="") as f:
+                    w = csv.writer(f)
+                    w.writerow(["point", "system.phi", "status", "steady", "eta_r", "eta_r_err"])
+                    for x in [0.8, 0.85, 0.9]:
+                        phi = round(x * phij, 4)
+                        point = f"system.phi={phi}"
+                        w.writerow([point, phi, "finished", "1", (1 - x) ** -2, 0.05 * (1 - x) ** -2])
+                        os.makedirs(os.path.join(d, point))
+                        with open(os.path.join(d, point, "summary.json"), "w") as g:
+                            json.dump({"input": {"physics": {"mu_s": mus, "mu_r": mur}}}, g)
+            table = sweeps.read(dirs)
+            self.assertEqual(sweeps.value(table["rows"][0], "physics.mu_s"), "0")
+            self.assertEqual(sweeps.value(table["rows"][3], "physics.mu_r"), "inf")
+            self.assertEqual(sweeps.value(table["rows"][0], "physics.kn"), "")
+            figures.make("fig1", dirs, root, title="two set pairs")
+            with open(os.path.join(root, "fig1_phij.csv")) as f:
+                fits = {(r["physics.mu_s"], r["physics.mu_r"]): r for r in csv.DictReader(f)}
+            self.assertEqual(set(fits), {("0", "0"), ("inf", "inf")})
+            self.assertAlmostEqual(float(fits[("0", "0")]["phi_J"]), 0.65, delta=1e-3)
+            self.assertAlmostEqual(float(fits[("inf", "inf")]["phi_J"]), 0.37, delta=1e-3)
 
 
 if __name__ == "__main__":
