@@ -48,6 +48,7 @@ void expectSameState(const SimulationState& a, const SimulationState& b) {
   EXPECT_EQ(a.steps, b.steps);
   EXPECT_EQ(a.nextStep, b.nextStep);
   EXPECT_EQ(a.rejectedSteps, b.rejectedSteps);
+  EXPECT_EQ(a.spectralRadius, b.spectralRadius);
   EXPECT_EQ(a.kn, b.kn);
   EXPECT_EQ(a.box.offset, b.box.offset);
   EXPECT_EQ(a.neighbors, b.neighbors);
@@ -110,23 +111,25 @@ TEST(Checkpoint, RestartContinuesBitIdentically) {
   // "stress/team": every thread on each column over pipelined domains (the kept factorization
   // belongs to that order). "rate/error", "stress/error": integrator.step = "error", whose
   // proposed next step must carry over (a tolerance that rejects steps, to carry those too);
-  // "/rkc": the same with integrator.method = "rkc" (4 stages).
+  // "/rkc": the same with integrator.method = "rkc" (4 stages); "/rkcauto": stages "auto",
+  // whose spectral radius estimate must carry over (re-estimated at step 25, after the restart).
   const fs::path dir = test::scratchDir("checkpoint_restart");
-  for (const std::string variant :
-       {"stress", "rate", "stress/team", "rate/error", "stress/error", "rate/rkc", "stress/rkc"}) {
+  for (const std::string variant : {"stress", "rate", "stress/team", "rate/error", "stress/error",
+                                    "rate/rkc", "stress/rkc", "rate/rkcauto", "stress/rkcauto"}) {
     const std::string control = variant.substr(0, variant.find('/'));
     const std::string how =
         variant.find('/') == std::string::npos ? "" : variant.substr(variant.find('/') + 1);
     Params p = frictionalParams(control);
     if (how == "team") p.solver.columns = "team";
-    if (how == "error" || how == "rkc") {
+    const bool rkc = how == "rkc" || how == "rkcauto";
+    if (how == "error" || rkc) {
       p.integrator.step = "error";
       p.integrator.tolerance = 1e-5;
       p.integrator.disp_max = 0.05;
     }
-    if (how == "rkc") p.integrator.method = "rkc", p.integrator.stages = 4;
+    if (rkc) p.integrator.method = "rkc", p.integrator.stages = how == "rkc" ? 4 : 0;
     // rkc's steps are longer: fewer of them end while k_n "auto" still adapts.
-    const int n = how == "rkc" ? 20 : 60;
+    const int n = rkc ? 20 : 60;
     Simulation straight(p, generatePacking(p.system));
     Simulation first(p, generatePacking(p.system));
     for (int k = 0; k < n; ++k) straight.step(), first.step();
@@ -153,7 +156,10 @@ TEST(Checkpoint, RestartContinuesBitIdentically) {
     EXPECT_GT(springs, 10) << variant << ": the test must carry stretched springs";
     EXPECT_NE(c.sim.kn, a.kn) << variant << ": k_n adapted in the second half";
     EXPECT_EQ(c.sim.solveHistory, 2) << variant << ": the warm-start history is carried";
-    if (how == "error" || how == "rkc") {
+    if (how == "rkcauto") {
+      EXPECT_GT(c.sim.spectralRadius, 0) << variant << ": the estimate is carried";
+    }
+    if (how == "error" || rkc) {
       EXPECT_GT(c.sim.nextStep, 0) << variant << ": the controller's proposal is carried";
       EXPECT_GT(a.rejectedSteps, 0) << variant << ": the test must redo steps";
     }

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "Lubrication.hpp"
 #include "config/Params.hpp"
 #include "sim/Simulation.hpp"
 
@@ -71,7 +72,7 @@ double largestDifference(const Trajectory& a, const Trajectory& b) {
 /// 1e-5 and 1e-7 a must approach it, the tighter closer, and the looser with fewer steps; each
 /// stays within the sum of its steps' local errors, steps × tol, and even the tight one takes
 /// fewer steps than the reference.
-void expectApproachesTheFineTrajectory(const std::string& method) {
+void expectApproachesTheFineTrajectory(const std::string& method, std::int64_t stages = 6) {
   Params fine = frictionalRate();
   fine.integrator.disp_max = 2e-5;
   const double until = 0.02 / fine.shear.rate;
@@ -79,7 +80,7 @@ void expectApproachesTheFineTrajectory(const std::string& method) {
 
   Params loose = frictionalRate();
   loose.integrator.method = method;
-  loose.integrator.stages = 6;
+  loose.integrator.stages = stages;
   loose.integrator.step = "error";
   loose.integrator.disp_max = 0.05;
   loose.integrator.tolerance = 1e-5;
@@ -112,6 +113,55 @@ TEST(StepControl, RungeKuttaChebyshevConvergesToTheFineTrajectory) {
   // midpoint's step. Measured: 49 steps (9 redone) at 1e-5, 7.4e-6 a from the fine
   // trajectory; 447 (17) at 1e-7, 2.4e-7 a.
   expectApproachesTheFineTrajectory("rkc");
+}
+
+TEST(StepControl, RungeKuttaChebyshevWithAutoStagesConvergesToTheFineTrajectory) {
+  // stages "auto": each step's stages from the estimated spectral radius.
+  expectApproachesTheFineTrajectory("rkc", 0);
+}
+
+TEST(StepControl, SpectralRadiusOfATouchingPairIsItsSpringOverItsSqueezeResistance) {
+  // Two spheres of radius a = 1 overlapping by 1e-4 a along the vorticity axis, frictionless
+  // and without repulsion (F0 = 0), in a box too large for images: the one stiff mode is the
+  // normal spring against the squeeze. With U_1 = −U_2 = u d, drag a u and lubrication
+  // X (U_1 − U_2) (X = 6πηa [X^A_1/(ξ+δ) + X^A_2 log(1/(ξ+δ))], held at ξ = 0 in contact)
+  // balance the spring −k_n o, and do/dt = 2u: λ = −2 k_n / (a + 2X) (internal units, 6πη = 1).
+  Params p;
+  p.shear.control = "rate";
+  p.physics.F0 = 0;
+  p.physics.mu_s = 0;
+  p.physics.mu_r = 0;
+  p.physics.kn = 1e4;
+  p.integrator.method = "rkc";
+  p.integrator.stages = 0;
+  p.integrator.step = "error";
+  p.integrator.disp_max = 0.05;
+  p.integrator.tolerance = 1e-3;
+  Configuration c;
+  const double L = 20;
+  c.box = Box{L, L, L, 0};
+  c.x = Positions("x", 2);
+  c.radius = View1<double>("a", 2);
+  auto hx = Kokkos::create_mirror_view(c.x);
+  hx(0, 0) = 10, hx(0, 1) = 10, hx(0, 2) = 9;
+  hx(1, 0) = 10, hx(1, 1) = 10, hx(1, 2) = 11 - 1e-4;
+  Kokkos::deep_copy(c.x, hx);
+  Kokkos::deep_copy(c.radius, 1.0);
+  const double delta = p.physics.lub_regularization;
+  const double X = resistanceCoefficient(Resistance::XA_inv, 1) / delta +
+                   resistanceCoefficient(Resistance::XA_log, 1) * std::log(1 / delta);
+  const double expected = 2 * p.physics.kn / (1 + 2 * X);
+  Simulation sim(p, c);
+  const StepInfo info = sim.step();
+  EXPECT_NEAR(sim.spectralRadius(), expected, 1e-3 * expected);
+  // The fewest stages whose interval holds 1.2 dt ρ.
+  const int s = sim.lastStages();
+  const double need = 1.2 * info.dt * sim.spectralRadius();
+  EXPECT_GE(chebyshevStabilityBound(s), need) << s;
+  if (s > 2) {
+    EXPECT_LT(chebyshevStabilityBound(s - 1), need) << s;
+  }
+  EXPECT_GT(need, chebyshevStabilityBound(2)) << "the test must need more than 2 stages";
 }
 
 TEST(StepControl, RedoesAStepWhoseErrorExceedsTheTolerance) {
@@ -181,6 +231,9 @@ TEST(StepControl, NeedsTheMidpointScheme) {
   EXPECT_THROW(
       parseParams("[integrator]\nmethod = \"rkc\"\nstep = \"error\"\nstages = 1\n", "in.toml"),
       InputError);
+  EXPECT_TRUE(parseParams("[integrator]\nmethod = \"rkc\"\nstep = \"error\"\nstages = \"auto\"\n",
+                          "in.toml")
+                  .integrator.autoStages());
   EXPECT_THROW(parseParams("[integrator]\nmethod = \"midpoint\"\nstep = \"error\"\ntolerance = 0\n",
                            "in.toml"),
                InputError);

@@ -177,7 +177,9 @@ const std::vector<KeySpec>& keySpecs() {
               {"euler", "midpoint", "rkc"}, "time stepping scheme"),
       numberKey(&P::integrator, &P::Integrator::stages, "integrator", "stages", {2, 64},
                 "method = \"rkc\": stages (solves) per step; stable for |lambda dt| up to "
-                "~0.65 stages^2"),
+                "~0.65 stages^2; auto = the fewest that hold the step's dt times an estimate "
+                "of the stiffest rate (at most 20)",
+                {{"auto", 0.0}}),
       numberKey(&P::integrator, &P::Integrator::disp_max, "integrator", "disp_max",
                 {0, 0.1, true, false},
                 "largest non-affine displacement per step [a] (step = \"error\": its bound)"),

@@ -95,14 +95,17 @@ struct Params {
   struct Integrator {
     /// "euler", "midpoint" (predictor–corrector) or "rkc" (Runge–Kutta–Chebyshev, `stages`)
     std::string method = "euler";
-    std::int64_t stages = 6;  ///< method = "rkc": solves per step (its stability ≈ 0.65 s²)
-    double disp_max = 1e-3;   ///< largest non-affine displacement per step [a]
+    /// method = "rkc": solves per step (its stability ≈ 0.65 s²); 0 = "auto" (each step's
+    /// fewest for its dt and the estimated spectral radius)
+    std::int64_t stages = 6;
+    double disp_max = 1e-3;  ///< largest non-affine displacement per step [a]
     /// "displacement": dt = disp_max / (largest speed); "error": the step of the embedded
     /// Euler–midpoint error estimate (MODEL.md §Time stepping; disp_max then bounds it).
     std::string step = "displacement";
     double tolerance = 1e-5;  ///< step = "error": largest local error per step [a]
 
     bool errorControlled() const { return step == "error"; }
+    bool autoStages() const { return stages == 0; }
   } integrator;
 
   struct Solver {

@@ -174,8 +174,10 @@ void writeCheckpoint(const std::string& path, const Checkpoint& c) {
     sim.write("box", std::vector<double>{s.box.Lx, s.box.Ly, s.box.Lz, s.box.offset}, {4});
     sim.write("clock", std::vector<double>{s.strain, s.time, s.rate, s.rateChange}, {4});
     sim.writeScalar("steps", s.steps);
-    sim.write("step_control", std::vector<double>{s.nextStep, static_cast<double>(s.rejectedSteps)},
-              {2});
+    sim.write(
+        "step_control",
+        std::vector<double>{s.nextStep, static_cast<double>(s.rejectedSteps), s.spectralRadius},
+        {3});
     sim.write("stiffness_control",
               std::vector<double>{s.kn, s.strainAtAdaptation, s.overlapInWindow}, {3});
     sim.write("neighbor_drift", std::vector<double>{s.driftSinceBuild, s.strainSinceBuild}, {2});
@@ -287,9 +289,12 @@ Checkpoint readCheckpoint(const std::string& path) {
     s.steps = sim.readScalar<long>("steps");
     if (sim.has("step_control")) {  // older checkpoints: no controller state (displacement steps)
       const auto control = sim.read<double>("step_control");
-      if (control.size() != 2 || !(control[0] >= 0) || !(control[1] >= 0 && control[1] < 9e18))
+      // (dt proposed, steps redone[, spectral radius: older checkpoints lack it])
+      if (control.size() < 2 || control.size() > 3 || !(control[0] >= 0) ||
+          !(control[1] >= 0 && control[1] < 9e18) || (control.size() == 3 && !(control[2] >= 0)))
         throw std::runtime_error("malformed step_control");
       s.nextStep = control[0], s.rejectedSteps = static_cast<long>(control[1]);
+      if (control.size() == 3) s.spectralRadius = control[2];
     }
     s.kn = stiff[0], s.strainAtAdaptation = stiff[1], s.overlapInWindow = stiff[2];
     s.driftSinceBuild = drift[0], s.strainSinceBuild = drift[1];

@@ -214,7 +214,14 @@ Simulation::Simulation(const Params& p, Configuration c)
   x0_ = Positions("Simulation::x0", N);
   displacement_ = View2<double>("Simulation::displacement", N, 3);
   if (params_.integrator.method == "rkc") {
-    chebyshev_ = chebyshevStages(static_cast<int>(params_.integrator.stages));
+    const int fixed = static_cast<int>(params_.integrator.stages);
+    const int most = params_.integrator.autoStages() ? kMaxAutoStages : fixed;
+    chebyshev_.resize(most + 1);
+    stabilityBound_.assign(most + 1, 0.0);
+    for (int st = params_.integrator.autoStages() ? 2 : fixed; st <= most; ++st) {
+      chebyshev_[st] = chebyshevStages(st);
+      stabilityBound_[st] = chebyshevStabilityBound(st);
+    }
     for (auto& v : stageV_) v = View2<double>("Simulation::stageV", 6 * N, 1);
   }
   const double aMax = largestRadius(config_.radius);
@@ -230,6 +237,8 @@ Simulation::Simulation(const Params& p, Configuration c)
 
 void Simulation::setStiffness(double kn) {
   const auto& ph = params_.physics;
+  // The stiff modes are the springs': their rates scale with k_n.
+  if (forceModel_.contact.kn > 0) spectralRadius_ *= kn / forceModel_.contact.kn;
   forceModel_.contact.kn = kn;
   forceModel_.contact.kt = ph.kt_ratio * kn;
   forceModel_.contact.kr = ph.kr_ratio * kn;
@@ -525,6 +534,34 @@ void combine(const View2<double>& out, double a, const View2<double>& v, double 
       });
 }
 
+double largestMagnitude(const View2<double>& v) {
+  double m = 0;
+  Kokkos::parallel_reduce(
+      "Simulation::maxMagnitude", RangePolicy(0, static_cast<int>(v.extent(0))),
+      KOKKOS_LAMBDA(const int k, double& w) { w = math::max(w, math::fabs(v(k, 0))); },
+      Kokkos::Max<double>(m));
+  return m;
+}
+
+double euclideanNorm(const View2<double>& v) {
+  double sum = 0;
+  Kokkos::parallel_reduce(
+      "Simulation::norm", RangePolicy(0, static_cast<int>(v.extent(0))),
+      KOKKOS_LAMBDA(const int k, double& acc) { acc += v(k, 0) * v(k, 0); }, sum);
+  return std::sqrt(sum);
+}
+
+/// ±1 by a fixed hash of the row: a start vector with a share of every mode, the same on
+/// every run (restarts stay bit-identical).
+void fillProbe(const View2<double>& v) {
+  Kokkos::parallel_for(
+      "Simulation::probe", RangePolicy(0, static_cast<int>(v.extent(0))),
+      KOKKOS_LAMBDA(const int k) {
+        const unsigned h = static_cast<unsigned>(k) * 2654435761u;
+        v(k, 0) = (h >> 15) & 1u ? 1.0 : -1.0;
+      });
+}
+
 StressReport interpolate(const StressReport& a, const StressReport& b, double w) {
   StressReport r;
   r.hydro = a.hydro * (1 - w), r.hydro += b.hydro * w;
@@ -534,11 +571,44 @@ StressReport interpolate(const StressReport& a, const StressReport& b, double w)
 }
 }  // namespace
 
-StepInfo Simulation::chebyshevStep(double dt, const Box& start, const ContactStates& from,
-                                   const StepInfo& first, int& iterations) {
+void Simulation::estimateSpectralRadius(const Box& start, const ContactStates& from,
+                                        int& iterations) {
+  View2<double>& v = stageV_[0];
+  const double rateAtStart = rate_, rateChangeAtStart = rateChange_;
+  fillProbe(v);
+  double rho = 0;
+  for (int it = 0; it < kPowerIterations; ++it) {
+    // δv moves no position or spring by more than kProbeDisplacement: the affine motion and
+    // the box stay (rate 0), so the difference is the velocities' response to the state alone.
+    const double largest = largestMagnitude(v);
+    if (!(largest > 0)) break;  // no stiffness at all (F independent of the state)
+    const double delta = kProbeDisplacement / largest, length = euclideanNorm(v);
+    advance(v, 0.0, delta, from);
+    iterations += solve(time_, false).cgIterations;
+    config_.box = start;
+    combine(v, 1 / delta, W_, -1 / delta, W0_, 0, W0_, 0, W0_);  // J v
+    rho = euclideanNorm(v) / length;
+    Kokkos::deep_copy(W_, W0_);  // each probe's solve starts from U₀
+  }
+  Kokkos::deep_copy(config_.x, x0_);
+  Kokkos::deep_copy(contacts_.state, from);
+  restoreStepStart(rateAtStart, rateChangeAtStart);
+  spectralRadius_ = rho;
+}
+
+int Simulation::stagesFor(double dt) const {
+  if (!params_.integrator.autoStages()) return static_cast<int>(params_.integrator.stages);
+  int st = 2;
+  while (st < kMaxAutoStages && stabilityBound_[st] < kStabilityMargin * dt * spectralRadius_) ++st;
+  return st;
+}
+
+StepInfo Simulation::chebyshevStep(double dt, int stages, const Box& start,
+                                   const ContactStates& from, const StepInfo& first,
+                                   int& iterations) {
   // Y_j − Y₀ = dt·V_j: every stage is an advance from the step's start, and V_j obeys the
   // stages' recursion with V₀ = 0, V₁ = μ̃₁ U₀ (W0_ holds U₀ = F(Y₀)); so do the rates.
-  const std::vector<ChebyshevStage>& st = chebyshev_;
+  const std::vector<ChebyshevStage>& st = chebyshev_[stages];
   const int s = static_cast<int>(st.size()) - 1;
   View2<double>& before = stageV_[0];
   View2<double>& last = stageV_[1];
@@ -608,6 +678,14 @@ StepInfo Simulation::step() {
       keepStepStart();
       if (nextStep_ > 0) dt = std::min(dt, nextStep_);
     }
+    const bool rkc = !chebyshev_.empty();
+    if (rkc && params_.integrator.autoStages()) {
+      if (spectralRadius_ <= 0 || steps_ % kSpectralInterval == 0)
+        estimateSpectralRadius(start, from, info.cgIterations);
+      // Beyond the most stages' interval the step would be unstable: shorten it.
+      const double stable = stabilityBound_[kMaxAutoStages] / (kStabilityMargin * spectralRadius_);
+      if (spectralRadius_ > 0) dt = std::min(dt, stable);
+    }
     const StepInfo first = info;
     int iterations = info.cgIterations;
     auto redo = [&](double factor) {  // from the step's start, with dt × factor
@@ -617,14 +695,15 @@ StepInfo Simulation::step() {
     };
     for (int rejected = 0;; ++rejected) {
       try {
-        if (chebyshev_.empty()) {
+        if (!rkc) {
           advance(W_, rate_, 0.5 * dt, from);     // predictor to t + dt/2
           info = solve(time_ + 0.5 * dt, false);  // corrector velocities (and the step's stress)
           iterations += info.cgIterations;
           config_.box = start;
           stepRate = rate_;
         } else {
-          info = chebyshevStep(dt, start, from, first, iterations);
+          lastStages_ = stagesFor(dt);
+          info = chebyshevStep(dt, lastStages_, start, from, first, iterations);
           U = &stageV_[1];
           stepRate = stageRate_;
         }
@@ -757,6 +836,7 @@ SimulationState Simulation::state() const {
   s.radius = toHostVector(config_.radius);
   s.strain = strain_, s.time = time_, s.rate = rate_, s.steps = steps_;
   s.nextStep = nextStep_, s.rejectedSteps = rejectedSteps_;
+  s.spectralRadius = spectralRadius_;
   s.rateChange = rateChange_;
   s.kn = forceModel_.contact.kn;
   s.strainAtAdaptation = strainAtAdaptation_, s.overlapInWindow = overlapInWindow_;
@@ -803,6 +883,7 @@ void Simulation::restore(const SimulationState& s) {
   nextStep_ = s.nextStep, rejectedSteps_ = s.rejectedSteps;
   rateChange_ = s.rateChange;
   setStiffness(s.kn);
+  spectralRadius_ = s.spectralRadius;  // after setStiffness, which rescales it
   strainAtAdaptation_ = s.strainAtAdaptation, overlapInWindow_ = s.overlapInWindow;
   driftSinceBuild_ = s.driftSinceBuild, strainSinceBuild_ = s.strainSinceBuild;
   needBuild_ = s.needBuild != 0;

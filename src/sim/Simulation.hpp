@@ -79,6 +79,9 @@ class Simulation {
   long steps() const { return steps_; }
   /// integrator.step = "error": steps redone with a smaller dt (each cost a corrector solve).
   long rejectedSteps() const { return rejectedSteps_; }
+  /// rkc: the stages of the last step, and (stages "auto") the last spectral radius estimate.
+  int lastStages() const { return lastStages_; }
+  double spectralRadius() const { return spectralRadius_; }
   double kn() const { return forceModel_.contact.kn; }
   const Preconditioner& preconditioner() const { return precond_; }
   /// Accumulate per-phase wall times into `times` (null: off, the default; fences when on).
@@ -146,8 +149,15 @@ class Simulation {
   /// of a step dt from x0_, `start` and `from`. Leaves the step's combined velocities in
   /// stageV_[1] and rate in stageRate_; returns the step's stress (at dt/2), largest overlap
   /// and residual; adds the stages' CG iterations to `iterations`.
-  StepInfo chebyshevStep(double dt, const Box& start, const ContactStates& from,
+  StepInfo chebyshevStep(double dt, int stages, const Box& start, const ContactStates& from,
                          const StepInfo& first, int& iterations);
+  /// rkc, stages "auto": |λ|max of the velocities' Jacobian at the step's start (W0_ holds U₀),
+  /// by power iteration on finite differences v ← (F(Y₀ + δv) − U₀)/δ, each a solve from the
+  /// step's start (RKC's own estimate, Sommeijer et al. 1997); adds its CG iterations.
+  void estimateSpectralRadius(const Box& start, const ContactStates& from, int& iterations);
+  /// rkc: the stages of a step dt (fixed, or "auto": the fewest whose stability interval holds
+  /// dt·ρ with a margin).
+  int stagesFor(double dt) const;
   /// step = "error": keeps the step's first velocities, to measure and to redo the step from.
   void keepStepStart();
   /// step = "error": back to the first velocities and rate after a rejected corrector.
@@ -172,6 +182,15 @@ class Simulation {
   /// it redid with a smaller dt.
   double nextStep_ = 0;
   long rejectedSteps_ = 0;
+  /// rkc, stages "auto": the last estimate of the spectral radius [1/internal time] (0: none
+  /// yet), rescaled with k_n; re-estimated every kSpectralInterval steps.
+  double spectralRadius_ = 0;
+  int lastStages_ = 0;  ///< rkc: the stages of the last step
+  /// rkc "auto": stages up to kMaxAutoStages; the interval holds kStabilityMargin·dt·ρ (the
+  /// power iteration approaches ρ from below; RKC's codes take 1.2); the probe moves at most
+  /// kProbeDisplacement [a], far above the solve's error and far below any contact's change.
+  static constexpr int kMaxAutoStages = 20, kSpectralInterval = 25, kPowerIterations = 6;
+  static constexpr double kStabilityMargin = 1.2, kProbeDisplacement = 1e-6;
   double largestRadius_ = 0;
   /// step = "error": the next dt is dt·kStepSafety·(tol/error)^½, at most kStepGrowth·dt; a
   /// rejected step is redone at that factor, at least kStepShrink, kMaxRejections times at most.
@@ -192,9 +211,12 @@ class Simulation {
   View2<double> W_, rhs_;
   View2<double> W0_, dW_, parts0_;  ///< step = "error": the step's first velocities, U½ − U₀
   View2<double> displacement_;      ///< N × 3 non-affine displacement since the last clear
-  std::vector<ChebyshevStage> chebyshev_;  ///< method = "rkc": its stages (else empty)
-  View2<double> stageV_[3];                ///< rkc: V_{j−2}, V_{j−1}, V_j ((Y_j − Y₀)/dt)
-  double stageRate_ = 0;                   ///< rkc: the step's combined rate
+  /// method = "rkc": the stages of s = 2.. (index s; only the fixed s unless "auto"), and
+  /// their stability bounds β(s); empty for the other methods.
+  std::vector<std::vector<ChebyshevStage>> chebyshev_;
+  std::vector<double> stabilityBound_;
+  View2<double> stageV_[3];  ///< rkc: V_{j−2}, V_{j−1}, V_j ((Y_j − Y₀)/dt)
+  double stageRate_ = 0;     ///< rkc: the step's combined rate
   /// Stress control: solves per evaluation at most (the first with the last γ̇'s tolerance
   /// shares, then on from the result with the new γ̇'s).
   static constexpr int kMaxSolvePasses = 4;
