@@ -164,6 +164,38 @@ TEST(StepControl, SpectralRadiusOfATouchingPairIsItsSpringOverItsSqueezeResistan
   EXPECT_GT(need, chebyshevStabilityBound(2)) << "the test must need more than 2 stages";
 }
 
+TEST(StepControl, AutoStagesWithoutAnyStiffnessTakeTwoStagesAndEstimateOnce) {
+  // One sphere in shear: the velocities do not depend on the state (J = 0). The estimate
+  // (one probe solve, whose response is nothing) counts as made, so it is not repeated every
+  // step; the steps take the fewest stages, 2: 1 + 2 × 10 solves in 10 steps.
+  Params p;
+  p.shear.control = "rate";
+  p.physics.mu_s = 0;
+  p.physics.F0 = 1;
+  p.integrator.method = "rkc";
+  p.integrator.stages = 0;
+  p.integrator.step = "error";
+  p.integrator.disp_max = 0.05;
+  p.integrator.tolerance = 1e-3;
+  Configuration c;
+  c.box = Box{20, 20, 20, 0};
+  c.x = Positions("x", 1);
+  c.radius = View1<double>("a", 1);
+  auto hx = Kokkos::create_mirror_view(c.x);
+  hx(0, 0) = 5, hx(0, 1) = 7, hx(0, 2) = 3;
+  Kokkos::deep_copy(c.x, hx);
+  Kokkos::deep_copy(c.radius, 1.0);
+  Simulation sim(p, c);
+  PhaseTimes times;
+  sim.timePhases(&times);
+  for (int k = 0; k < 10; ++k) sim.step();
+  EXPECT_EQ(sim.lastStages(), 2);
+  EXPECT_GT(sim.spectralRadius(), 0);
+  EXPECT_LT(sim.spectralRadius(), 1e-300);
+  EXPECT_EQ(sim.rejectedSteps(), 0);
+  EXPECT_EQ(times.solves, 21);
+}
+
 TEST(StepControl, RedoesAStepWhoseErrorExceedsTheTolerance) {
   // A bound of 0.05 a per step with a tolerance of 1e-8 a: the first step tried (the bound's)
   // is far too long, so it is redone smaller, and the controller's proposal then holds it.

@@ -4,6 +4,7 @@
 #include <fmt/format.h>
 
 #include <cmath>
+#include <limits>
 
 #include "ConjugateGradient.hpp"
 #include "Rattlers.hpp"
@@ -593,7 +594,8 @@ void Simulation::estimateSpectralRadius(const Box& start, const ContactStates& f
   Kokkos::deep_copy(config_.x, x0_);
   Kokkos::deep_copy(contacts_.state, from);
   restoreStepStart(rateAtStart, rateChangeAtStart);
-  spectralRadius_ = rho;
+  // A state with no stiffness at all still counts as estimated (0 means none yet).
+  spectralRadius_ = rho > 0 ? rho : std::numeric_limits<double>::min();
 }
 
 int Simulation::stagesFor(double dt) const {
@@ -683,8 +685,7 @@ StepInfo Simulation::step() {
       if (spectralRadius_ <= 0 || steps_ % kSpectralInterval == 0)
         estimateSpectralRadius(start, from, info.cgIterations);
       // Beyond the most stages' interval the step would be unstable: shorten it.
-      const double stable = stabilityBound_[kMaxAutoStages] / (kStabilityMargin * spectralRadius_);
-      if (spectralRadius_ > 0) dt = std::min(dt, stable);
+      dt = std::min(dt, stabilityBound_[kMaxAutoStages] / (kStabilityMargin * spectralRadius_));
     }
     const StepInfo first = info;
     int iterations = info.cgIterations;
