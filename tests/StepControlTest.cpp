@@ -120,33 +120,47 @@ TEST(StepControl, RungeKuttaChebyshevWithAutoStagesConvergesToTheFineTrajectory)
   expectApproachesTheFineTrajectory("rkc", 0);
 }
 
+namespace {
+/// Rate control, frictionless, rkc with stages "auto" at tolerance 1e-3.
+Params autoStagesRate() {
+  Params p;
+  p.shear.control = "rate";
+  p.physics.mu_s = 0;
+  p.physics.mu_r = 0;
+  p.integrator.method = "rkc";
+  p.integrator.stages = 0;
+  p.integrator.step = "error";
+  p.integrator.disp_max = 0.05;
+  p.integrator.tolerance = 1e-3;
+  return p;
+}
+
+/// Spheres of radius 1 at `centres` in a cubic box of side 20 (too large for images).
+Configuration unitSpheres(const std::vector<Vec3>& centres) {
+  const int n = static_cast<int>(centres.size());
+  Configuration c;
+  c.box = Box{20, 20, 20, 0};
+  c.x = Positions("x", n);
+  c.radius = View1<double>("a", n);
+  auto hx = Kokkos::create_mirror_view(c.x);
+  for (int i = 0; i < n; ++i)
+    hx(i, 0) = centres[i].x, hx(i, 1) = centres[i].y, hx(i, 2) = centres[i].z;
+  Kokkos::deep_copy(c.x, hx);
+  Kokkos::deep_copy(c.radius, 1.0);
+  return c;
+}
+}  // namespace
+
 TEST(StepControl, SpectralRadiusOfATouchingPairIsItsSpringOverItsSqueezeResistance) {
   // Two spheres of radius a = 1 overlapping by 1e-4 a along the vorticity axis, frictionless
   // and without repulsion (F0 = 0), in a box too large for images: the one stiff mode is the
   // normal spring against the squeeze. With U_1 = −U_2 = u d, drag a u and lubrication
   // X (U_1 − U_2) (X = 6πηa [X^A_1/(ξ+δ) + X^A_2 log(1/(ξ+δ))], held at ξ = 0 in contact)
   // balance the spring −k_n o, and do/dt = 2u: λ = −2 k_n / (a + 2X) (internal units, 6πη = 1).
-  Params p;
-  p.shear.control = "rate";
+  Params p = autoStagesRate();
   p.physics.F0 = 0;
-  p.physics.mu_s = 0;
-  p.physics.mu_r = 0;
   p.physics.kn = 1e4;
-  p.integrator.method = "rkc";
-  p.integrator.stages = 0;
-  p.integrator.step = "error";
-  p.integrator.disp_max = 0.05;
-  p.integrator.tolerance = 1e-3;
-  Configuration c;
-  const double L = 20;
-  c.box = Box{L, L, L, 0};
-  c.x = Positions("x", 2);
-  c.radius = View1<double>("a", 2);
-  auto hx = Kokkos::create_mirror_view(c.x);
-  hx(0, 0) = 10, hx(0, 1) = 10, hx(0, 2) = 9;
-  hx(1, 0) = 10, hx(1, 1) = 10, hx(1, 2) = 11 - 1e-4;
-  Kokkos::deep_copy(c.x, hx);
-  Kokkos::deep_copy(c.radius, 1.0);
+  const Configuration c = unitSpheres({Vec3{10, 10, 9}, Vec3{10, 10, 11 - 1e-4}});
   const double delta = p.physics.lub_regularization;
   const double X = resistanceCoefficient(Resistance::XA_inv, 1) / delta +
                    resistanceCoefficient(Resistance::XA_log, 1) * std::log(1 / delta);
@@ -168,24 +182,9 @@ TEST(StepControl, AutoStagesWithoutAnyStiffnessTakeTwoStagesAndEstimateOnce) {
   // One sphere in shear: the velocities do not depend on the state (J = 0). The estimate
   // (one probe solve, whose response is nothing) counts as made, so it is not repeated every
   // step; the steps take the fewest stages, 2: 1 + 2 × 10 solves in 10 steps.
-  Params p;
-  p.shear.control = "rate";
-  p.physics.mu_s = 0;
+  Params p = autoStagesRate();
   p.physics.F0 = 1;
-  p.integrator.method = "rkc";
-  p.integrator.stages = 0;
-  p.integrator.step = "error";
-  p.integrator.disp_max = 0.05;
-  p.integrator.tolerance = 1e-3;
-  Configuration c;
-  c.box = Box{20, 20, 20, 0};
-  c.x = Positions("x", 1);
-  c.radius = View1<double>("a", 1);
-  auto hx = Kokkos::create_mirror_view(c.x);
-  hx(0, 0) = 5, hx(0, 1) = 7, hx(0, 2) = 3;
-  Kokkos::deep_copy(c.x, hx);
-  Kokkos::deep_copy(c.radius, 1.0);
-  Simulation sim(p, c);
+  Simulation sim(p, unitSpheres({Vec3{5, 7, 3}}));
   PhaseTimes times;
   sim.timePhases(&times);
   for (int k = 0; k < 10; ++k) sim.step();
