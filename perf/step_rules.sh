@@ -1,7 +1,8 @@
 #!/bin/bash
 # SPDX-License-Identifier: BSD-3-Clause
 # Issue 22 end to end: the displacement rule (midpoint, disp_max 1e-3) against Runge-Kutta-
-# Chebyshev steps (6 stages, tol 3e-3, disp_max 0.05) on the reference case (perf/reference.toml),
+# Chebyshev steps (6 stages, tol 3e-3, disp_max 0.05: "rkc"; stages "auto", tol 1e-3: "auto")
+# on the reference case (perf/reference.toml),
 # from the same start, one run at a time, interleaved over ROUNDS rounds, THREADS threads each:
 #   N = 500 from a steady state (strain 1 of the reference case, made once into WORK), strain 0.3;
 #   N = 2000 from a fresh packing, strain 0.1.
@@ -21,6 +22,8 @@ fi
 old="--set integrator.step=displacement --set integrator.disp_max=1e-3"
 rkc="--set integrator.method=rkc --set integrator.stages=6 --set integrator.step=error \
 --set integrator.disp_max=0.05 --set integrator.tolerance=3e-3"
+auto="--set integrator.method=rkc --set integrator.stages=auto --set integrator.step=error \
+--set integrator.disp_max=0.05 --set integrator.tolerance=1e-3"
 report() {  # label, run directory, strain run (a configuration keeps its strain: not the summary's)
   /usr/bin/python3 - "$1" "$2" "$3" <<'PY'
 import json, sys
@@ -31,7 +34,7 @@ print(f"{sys.argv[1]}: {s['steps']} steps, {s['cg_iterations_mean']:.1f} CG iter
 PY
 }
 for round in $(seq "$rounds"); do
-  for rule in old rkc; do
+  for rule in old rkc auto; do
     set=${!rule}
     d="$work/n500-$rule-$round"
     # shellcheck disable=SC2086
