@@ -29,22 +29,11 @@ Params rateParams() {
   p.physics.F0 = 1;
   return p;
 }
-Configuration single(double a, const Vec3& r, double L) {
-  Configuration c;
-  c.box = Box{L, L, L, 0};
-  c.x = Positions("x", 1);
-  c.radius = View1<double>("a", 1);
-  auto hx = Kokkos::create_mirror_view(c.x);
-  hx(0, 0) = r.x, hx(0, 1) = r.y, hx(0, 2) = r.z;
-  Kokkos::deep_copy(c.x, hx);
-  Kokkos::deep_copy(c.radius, a);
-  return c;
-}
 }  // namespace
 
 TEST(Simulation, SingleSphereFollowsTheShearWithEinsteinStress) {
   const double a = 1.4, L = 20;
-  Simulation sim(rateParams(), single(a, Vec3{5, 7, 3}, L));
+  Simulation sim(rateParams(), test::spheres({Vec3{5, 7, 3}}, a, L));
   const StepInfo info = sim.evaluate();
   auto W = Kokkos::create_mirror_view_and_copy(HostSpace(), sim.velocities());
   for (int q = 0; q < 6; ++q) EXPECT_EQ(W(q, 0), 0.0) << "U = U∞, Ω = Ω∞";
@@ -267,7 +256,7 @@ TEST(Configuration, MalformedLfDemFilesAreRefusedWithTheReason) {
 }
 
 TEST(Simulation, RefusesABoxNarrowerThanTheInteractionRange) {
-  EXPECT_THROW(Simulation(rateParams(), single(1.0, Vec3{1, 1, 1}, 5.0)), InputError);
+  EXPECT_THROW(Simulation(rateParams(), test::spheres({Vec3{1, 1, 1}}, 1.0, 5.0)), InputError);
 }
 
 namespace {

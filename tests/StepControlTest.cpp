@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "Lubrication.hpp"
+#include "TestSystems.hpp"
 #include "config/Params.hpp"
 #include "sim/Simulation.hpp"
 
@@ -134,21 +135,6 @@ Params autoStagesRate() {
   p.integrator.tolerance = 1e-3;
   return p;
 }
-
-/// Spheres of radius 1 at `centres` in a cubic box of side 20 (too large for images).
-Configuration unitSpheres(const std::vector<Vec3>& centres) {
-  const int n = static_cast<int>(centres.size());
-  Configuration c;
-  c.box = Box{20, 20, 20, 0};
-  c.x = Positions("x", n);
-  c.radius = View1<double>("a", n);
-  auto hx = Kokkos::create_mirror_view(c.x);
-  for (int i = 0; i < n; ++i)
-    hx(i, 0) = centres[i].x, hx(i, 1) = centres[i].y, hx(i, 2) = centres[i].z;
-  Kokkos::deep_copy(c.x, hx);
-  Kokkos::deep_copy(c.radius, 1.0);
-  return c;
-}
 }  // namespace
 
 TEST(StepControl, SpectralRadiusOfATouchingPairIsItsSpringOverItsSqueezeResistance) {
@@ -160,7 +146,7 @@ TEST(StepControl, SpectralRadiusOfATouchingPairIsItsSpringOverItsSqueezeResistan
   Params p = autoStagesRate();
   p.physics.F0 = 0;
   p.physics.kn = 1e4;
-  const Configuration c = unitSpheres({Vec3{10, 10, 9}, Vec3{10, 10, 11 - 1e-4}});
+  const Configuration c = test::spheres({Vec3{10, 10, 9}, Vec3{10, 10, 11 - 1e-4}}, 1.0, 20);
   const double delta = p.physics.lub_regularization;
   const double X = resistanceCoefficient(Resistance::XA_inv, 1) / delta +
                    resistanceCoefficient(Resistance::XA_log, 1) * std::log(1 / delta);
@@ -184,7 +170,7 @@ TEST(StepControl, AutoStagesWithoutAnyStiffnessTakeTwoStagesAndEstimateOnce) {
   // step; the steps take the fewest stages, 2: 1 + 2 × 10 solves in 10 steps.
   Params p = autoStagesRate();
   p.physics.F0 = 1;
-  Simulation sim(p, unitSpheres({Vec3{5, 7, 3}}));
+  Simulation sim(p, test::spheres({Vec3{5, 7, 3}}, 1.0, 20));
   PhaseTimes times;
   sim.timePhases(&times);
   for (int k = 0; k < 10; ++k) sim.step();

@@ -3,8 +3,11 @@
 // Small random systems shared by the tests (host-built, copied to device Views).
 #include <random>
 
+#include <vector>
+
 #include "NeighborList.hpp"
 #include "config/Params.hpp"
+#include "sim/Configuration.hpp"
 
 namespace shearjam::test {
 
@@ -18,6 +21,21 @@ inline Params frictionalStressParams(int N, double phi) {
   p.physics.mu_s = 1;
   p.physics.mu_r = 0.5;
   return p;
+}
+
+/// Spheres of one radius at `centres` in a cubic box of side L.
+inline Configuration spheres(const std::vector<Vec3>& centres, double radius, double L) {
+  const int n = static_cast<int>(centres.size());
+  Configuration c;
+  c.box = Box{L, L, L, 0};
+  c.x = Positions("test::x", n);
+  c.radius = View1<double>("test::radius", n);
+  auto hx = Kokkos::create_mirror_view(c.x);
+  for (int i = 0; i < n; ++i)
+    hx(i, 0) = centres[i].x, hx(i, 1) = centres[i].y, hx(i, 2) = centres[i].z;
+  Kokkos::deep_copy(c.x, hx);
+  Kokkos::deep_copy(c.radius, radius);
+  return c;
 }
 
 struct HostSystem {

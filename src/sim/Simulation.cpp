@@ -544,12 +544,10 @@ double largestMagnitude(const View2<double>& v) {
   return m;
 }
 
-double euclideanNorm(const View2<double>& v) {
-  double sum = 0;
-  Kokkos::parallel_reduce(
-      "Simulation::norm", RangePolicy(0, static_cast<int>(v.extent(0))),
-      KOKKOS_LAMBDA(const int k, double& acc) { acc += v(k, 0) * v(k, 0); }, sum);
-  return std::sqrt(sum);
+/// |v| of a one-column v (sums: one entry).
+double euclideanNorm(const View2<double>& v, const HostSums& sums) {
+  squaredNorms("Simulation::norm", v, sums);
+  return std::sqrt(sums(0));
 }
 
 /// ±1 by a fixed hash of the row: a start vector with a share of every mode, the same on
@@ -583,12 +581,12 @@ void Simulation::estimateSpectralRadius(const Box& start, const ContactStates& f
     // the box stay (rate 0), so the difference is the velocities' response to the state alone.
     const double largest = largestMagnitude(v);
     if (!(largest > 0)) break;  // no stiffness at all (F independent of the state)
-    const double delta = kProbeDisplacement / largest, length = euclideanNorm(v);
+    const double delta = kProbeDisplacement / largest, length = euclideanNorm(v, probeNorm_);
     advance(v, 0.0, delta, from);
     iterations += solve(time_, false).cgIterations;
     config_.box = start;
     combine(v, 1 / delta, W_, -1 / delta, W0_, 0, W0_, 0, W0_);  // J v
-    rho = euclideanNorm(v) / length;
+    rho = euclideanNorm(v, probeNorm_) / length;
     Kokkos::deep_copy(W_, W0_);  // each probe's solve starts from U₀
   }
   Kokkos::deep_copy(config_.x, x0_);

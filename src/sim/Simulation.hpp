@@ -233,6 +233,7 @@ class Simulation {
   /// N = 500 on 1 thread, 5–8% less on 2 (A's thread is idle anyway), and 3–18% less at 2000.
   static constexpr double kAroundRateShare = 0.9;
   HostSums gramSums_{"Simulation::gramSums", 3};
+  HostSums probeNorm_{"Simulation::probeNorm", 1};  ///< rkc "auto": |v| of the power iteration
   View2<double> parts_;             ///< stress control: velocities of columns A (unit rate) and B
   View2<double> previousSolution_;  ///< the solution of the solve before the last
   double previousSolveTime_ = 0, lastSolveTime_ = 0;
