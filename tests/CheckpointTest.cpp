@@ -15,6 +15,7 @@
 #include <random>
 
 #include "Shell.hpp"
+#include "TestSystems.hpp"
 #include "io/Checkpoint.hpp"
 #include "io/Hdf5.hpp"
 #include "sim/Simulation.hpp"
@@ -35,7 +36,7 @@ Params frictionalParams(const std::string& control) {
   p.shear.rate = 10;
   p.physics.mu_s = 1;
   p.physics.mu_r = 0.5;
-  p.integrator.method = "midpoint";
+  test::displacementSteps(p, "midpoint");
   p.run.output_strain = 0.01;  // k_n "auto" adapts every 0.001 of strain: it must carry over
   return p;
 }

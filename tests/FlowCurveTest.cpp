@@ -61,10 +61,12 @@ TEST(FlowCurve, RefusesARateControlledInput) {
 
 TEST(FlowCurve, ResumesAnInterruptedPointFromItsCheckpoint) {
   // A point with a checkpoint but no summary (as left by a kill) continues where it stopped:
-  // its series ends up as long as a straight run's.
+  // its series ends up as long as a straight run's. Euler's short steps: each interrupted run
+  // ends, with a row, at the output strain it passes first.
   const auto dir = test::scratchDir("flowcurve_resume");
   const fs::path input = dir / "fc.toml";
   std::ofstream(input) << "[system]\nN = 60\nphi = 0.3\n[shear]\ncontrol = \"stress\"\n"
+                          "[integrator]\nmethod = \"euler\"\n"
                           "[run]\nstrain = 0.02\ntransient_strain = 0.005\noutput_strain = 0.005\n";
   const fs::path out = dir / "out", point = out / "stress=2";
   ASSERT_EQ(test::shell("run " + input.string() + " --set shear.stress=2 --set run.strain=0.01 " +

@@ -8,8 +8,10 @@
 #include <chrono>
 #include <filesystem>
 #include <map>
+#include <string>
 
 #include "Shell.hpp"
+#include "TestSystems.hpp"
 #include "sim/MemoryGuard.hpp"
 #include "sim/Simulation.hpp"
 
@@ -58,48 +60,63 @@ double hostCopyBytes(const SimulationState& s) {
 }  // namespace
 
 namespace {
-Params::System systemOf(std::int64_t N, double phi) {
-  Params::System s;
-  s.N = N, s.phi = phi;
-  return s;
+Params paramsOf(std::int64_t N, double phi) {
+  Params p;
+  p.system.N = N, p.system.phi = phi;
+  return p;
+}
+
+/// The three kinds of step state: Euler's none, the midpoint's step start, and rkc's (the
+/// default) step start, stages and what a redone step restarts from.
+void useScheme(Params& p, const std::string& method) {
+  if (method != "rkc") test::displacementSteps(p, method);
 }
 }  // namespace
 
 // The estimate against what a packing and a frictional stress-controlled run allocate: the peak
 // of the live Views, and the host copy of the state. Measured at volume fractions between the
-// two the constants were fitted at (0.45, 0.58), the estimate must cover both, by at most 25%.
+// two the constants were fitted at (0.45, 0.58), the estimate must cover both, by at most 25%,
+// for each scheme.
 TEST(MemoryGuard, EstimateCoversTheLiveAllocationsOfAPackingAndARun) {
   const std::int64_t N = 1000;
-  for (const double phi : {0.50, 0.55}) {
-    Params p;
-    p.system = systemOf(N, phi);
-    p.physics.mu_s = 1, p.physics.mu_r = 0.5;
-    p.shear.control = "stress", p.shear.stress = 10;
-    double views = 0, copy = 0;
-    {
-      AllocationMeter meter;
-      Simulation sim(p, generatePacking(p.system));
-      for (int k = 0; k < 3; ++k) sim.step();  // every array exists after two steps
-      copy = hostCopyBytes(sim.state());
-      views = AllocationMeter::peak;
+  for (const std::string method : {"euler", "midpoint", "rkc"}) {
+    for (const double phi : {0.50, 0.55}) {
+      Params p = paramsOf(N, phi);
+      useScheme(p, method);
+      p.physics.mu_s = 1, p.physics.mu_r = 0.5;
+      p.shear.control = "stress", p.shear.stress = 10;
+      double views = 0, copy = 0;
+      {
+        AllocationMeter meter;
+        Simulation sim(p, generatePacking(p.system));
+        for (int k = 0; k < 3; ++k) sim.step();  // every array exists after two steps
+        copy = hostCopyBytes(sim.state());
+        views = AllocationMeter::peak;
+      }
+      const MemoryNeed gpu = estimateMemory(p, true), cpu = estimateMemory(p, false);
+      const double n = static_cast<double>(N);
+      std::printf(
+          "%s, phi %.2f: peak live Views %.0f B/particle, host state copy %.0f B/particle\n",
+          method.c_str(), phi, views / n, copy / n);
+      EXPECT_GE(gpu.device, views) << method << ", phi " << phi;
+      EXPECT_LE(gpu.device, 1.25 * views) << method << ", phi " << phi;
+      EXPECT_GE(gpu.host, copy) << method << ", phi " << phi;
+      EXPECT_DOUBLE_EQ(cpu.host, gpu.host + gpu.device);
+      EXPECT_EQ(cpu.device, 0);
     }
-    const MemoryNeed gpu = estimateMemory(p.system, true), cpu = estimateMemory(p.system, false);
-    const double n = static_cast<double>(N);
-    std::printf("phi %.2f: peak live Views %.0f B/particle, host state copy %.0f B/particle\n", phi,
-                views / n, copy / n);
-    EXPECT_GE(gpu.device, views) << "phi " << phi;
-    EXPECT_LE(gpu.device, 1.25 * views) << "phi " << phi;
-    EXPECT_GE(gpu.host, copy) << "phi " << phi;
-    EXPECT_DOUBLE_EQ(cpu.host, gpu.host + gpu.device);
-    EXPECT_EQ(cpu.device, 0);
   }
 }
 
 // Against the peak resident memory measured at N = 108000, phi = 0.50 (perf/NOTES.md, eighth
-// session: 6.7 kB per particle, 0.72 GB), which the constants were not fitted to.
-TEST(MemoryGuard, EstimateMatchesTheMeasuredResidentMemoryAtALargeN) {
+// session: the reference case, midpoint steps; 6.7 kB per particle, 0.72 GB), which the
+// constants were not fitted to: covered, by at most 25% as above.
+TEST(MemoryGuard, EstimateCoversTheMeasuredResidentMemoryAtALargeN) {
   const double measured = 0.72e9;
-  EXPECT_NEAR(estimateMemory(systemOf(108000, 0.50), false).host, measured, 0.15 * measured);
+  Params p = paramsOf(108000, 0.50);
+  useScheme(p, "midpoint");
+  const double estimate = estimateMemory(p, false).host;
+  EXPECT_GE(estimate, measured);
+  EXPECT_LE(estimate, 1.25 * measured);
 }
 
 TEST(MemoryGuard, RefusesWhatCannotFitUnlessIgnored) {
@@ -107,7 +124,7 @@ TEST(MemoryGuard, RefusesWhatCannotFitUnlessIgnored) {
   ASSERT_GT(free.host, 0) << "MemAvailable must be readable here";
   Params p;
   p.system.N = 100000000;
-  if (estimateMemory(p.system, false).host < free.host) GTEST_SKIP() << "a machine that fits it";
+  if (estimateMemory(p, false).host < free.host) GTEST_SKIP() << "a machine that fits it";
   try {
     requireMemoryFor(p, "big.toml", false);
     ADD_FAILURE() << "N = 1e8 was not refused";
@@ -125,7 +142,7 @@ TEST(MemoryGuard, RefusesWhatCannotFitUnlessIgnored) {
 // The command line: refused before anything is allocated or written (a started run would spend
 // minutes in the packing alone).
 TEST(MemoryGuard, CommandLineRefusesAHundredMillionParticlesAtOnce) {
-  if (estimateMemory(systemOf(100000000, 0.45), false).host < freeMemory(false).host)
+  if (estimateMemory(paramsOf(100000000, 0.45), false).host < freeMemory(false).host)
     GTEST_SKIP() << "a machine that fits it";
   const fs::path dir = test::scratchDir("memory_guard");
   const std::string input = std::string(SHEARJAM_SOURCE_DIR) + "/inputs/quickstart.toml";

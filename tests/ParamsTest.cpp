@@ -70,7 +70,38 @@ TEST(Params, DefaultsAreValidAndAutoStiffness) {
   const Params p = parseParams("", "empty.toml");
   EXPECT_EQ(p.system.N, 500);
   EXPECT_TRUE(p.physics.knAuto());
-  EXPECT_EQ(p.integrator.method, "euler");
+  // Issue 22's default: rkc with its stages chosen per step, error-controlled steps at 1e-3 a.
+  EXPECT_EQ(p.integrator.method, "rkc");
+  EXPECT_TRUE(p.integrator.autoStages());
+  EXPECT_TRUE(p.integrator.errorControlled());
+  EXPECT_DOUBLE_EQ(p.integrator.tolerance, 1e-3);
+  EXPECT_DOUBLE_EQ(p.integrator.disp_max, 0.05);
+}
+
+TEST(Params, AnInputThatNamesItsMethodOrStepRuleKeepsWhatItRanWithBeforeRkcBecameTheDefault) {
+  struct Case {
+    std::string text, method, step;
+    double dispMax;
+  };
+  const std::vector<Case> cases = {
+      {"[integrator]\nmethod = \"euler\"\n", "euler", "displacement", 1e-3},
+      {"[integrator]\nmethod = \"midpoint\"\n", "midpoint", "displacement", 1e-3},
+      {"[integrator]\nmethod = \"midpoint\"\ndisp_max = 5e-4\n", "midpoint", "displacement", 5e-4},
+      {"[integrator]\nstep = \"displacement\"\n", "euler", "displacement", 1e-3},
+      {"[integrator]\nmethod = \"midpoint\"\nstep = \"error\"\n", "midpoint", "error", 0.05},
+      {"[integrator]\nmethod = \"rkc\"\n", "rkc", "error", 0.05},
+      {"[integrator]\ntolerance = 3e-4\n", "rkc", "error", 0.05},
+  };
+  for (const Case& c : cases) {
+    const Params p = parseParams(c.text, "in.toml");
+    EXPECT_EQ(p.integrator.method, c.method) << c.text;
+    EXPECT_EQ(p.integrator.step, c.step) << c.text;
+    EXPECT_DOUBLE_EQ(p.integrator.disp_max, c.dispMax) << c.text;
+  }
+  // --set overrides count as given, like the file's keys.
+  const Params p = parseParams("", "in.toml", {"integrator.method=midpoint"});
+  EXPECT_EQ(p.integrator.step, "displacement");
+  EXPECT_DOUBLE_EQ(p.integrator.disp_max, 1e-3);
 }
 
 TEST(Params, BareTomlInfinityAccepted) {

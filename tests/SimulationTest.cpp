@@ -294,7 +294,7 @@ TEST(Simulation, FrictionalRunKeepsSpringsOnTheConesAndIsDeterministic) {
   p.physics.mu_r = 0.5;
   p.system.N = 120;
   p.system.phi = 0.5;
-  p.integrator.method = "midpoint";
+  test::displacementSteps(p, "midpoint");
   p.integrator.disp_max = 2e-3;
   Simulation a(p, randomPacking(120, 0.5, 2));
   Simulation b(p, randomPacking(120, 0.5, 2));
@@ -347,6 +347,7 @@ TEST(Simulation, AutoStiffnessNeverSoftensBelowOneForceUnitAtTheTargetOverlap) {
   p.system.N = 100;
   p.system.phi = 0.25;
   p.run.output_strain = 0.005;  // adapts every 0.0005 of strain
+  test::displacementSteps(p);   // at most once a step: the steps must be shorter than that
   Simulation sim(p, randomPacking(100, 0.25, 3));
   EXPECT_DOUBLE_EQ(sim.knFloor(), p.shear.rate / p.physics.overlap_target);
   bool reached = false;
@@ -372,6 +373,7 @@ TEST(Simulation, AutoStiffnessSoftensOnlyDuringTheTransientWhenAsked) {
     p.system.phi = 0.25;
     p.run.output_strain = 0.005;
     p.run.transient_strain = 0.005;  // 10 windows; the floor lies 22 softenings below the start
+    test::displacementSteps(p);      // steps shorter than a window, as above
     Simulation sim(p, randomPacking(100, 0.25, 3));
     int softenedBefore = 0, softenedAfter = 0;
     while (sim.strain() < 0.04) {
@@ -400,6 +402,7 @@ TEST(Simulation, PivotsAreRefactoredEveryRefactorInterval) {
     p.physics.F0 = 1;
     p.physics.mu_s = 1;
     p.solver.refactor_interval = interval;
+    test::displacementSteps(p);  // one solve per step: a step is a factorization's use
     Simulation sim(p, generatePacking(p.system));
     ASSERT_EQ(sim.preconditioner().kind(), PreconditionerKind::Dilu);
     const auto pivots = [&] {

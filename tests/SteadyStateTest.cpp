@@ -3,10 +3,13 @@
 // is steady; a step or a drift inside the window is not; the detector finds a relaxation's end.
 #include <gtest/gtest.h>
 
+#include <cctype>
 #include <cmath>
 #include <filesystem>
 #include <random>
+#include <sstream>
 #include <string>
+#include <vector>
 
 #include "Shell.hpp"
 #include "sim/SteadyState.hpp"
@@ -162,11 +165,18 @@ TEST(SteadyState, RunNotSteadyGoesOnToStrainMaxAndAnExtensionIsBitIdentical) {
   EXPECT_EQ(withoutWallTime(a), withoutWallTime(test::slurp(fs::path(parts) / "summary.json")));
   EXPECT_EQ(test::slurp(fs::path(straight) / "series.csv"),
             test::slurp(fs::path(parts) / "series.csv"));
-  // It stopped on the check grid (0.25, 0.35 or 0.45): steady there, or at run.strain_max.
-  const double end = std::stod(a.substr(a.find("\"strain\": ") + 10));
+  // It stopped at its first step past a point of the check grid (0.25, 0.35 or 0.45): steady
+  // there, or at run.strain_max. Its last row is that step; the one before is short of it.
+  std::istringstream rows(test::slurp(fs::path(straight) / "series.csv"));
+  std::vector<double> strains;
+  for (std::string row; std::getline(rows, row);)
+    if (!row.empty() && std::isdigit(static_cast<unsigned char>(row[0])))
+      strains.push_back(std::stod(row));
+  ASSERT_GE(strains.size(), 2u);
+  const double end = strains.back(), grid = 0.15 + 0.1 * std::floor((end - 0.15) / 0.1 + 1e-9);
+  EXPECT_GE(grid, 0.25 - 1e-9) << end;
+  EXPECT_LT(strains[strains.size() - 2], grid) << end;
+  EXPECT_NEAR(std::stod(a.substr(a.find("\"strain\": ") + 10)), end, 1e-6);
   const bool steady = a.find("\"steady\": true") != std::string::npos;
-  const double k = (end - 0.15) / 0.1;
-  EXPECT_NEAR(k, std::round(k), 0.01) << end;
-  EXPECT_GE(k, 0.99) << end;
-  EXPECT_TRUE(steady || end > 0.449) << a;
+  EXPECT_TRUE(steady || grid > 0.449) << a;
 }

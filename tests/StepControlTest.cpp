@@ -239,7 +239,7 @@ TEST(StepControl, NeedsTheMidpointScheme) {
   }
   EXPECT_THROW(parseParams("[integrator]\nstep = \"smart\"\n", "in.toml"), InputError);
   try {
-    parseParams("[integrator]\nmethod = \"rkc\"\n", "in.toml");
+    parseParams("[integrator]\nmethod = \"rkc\"\nstep = \"displacement\"\n", "in.toml");
     ADD_FAILURE() << "rkc accepted without step = \"error\"";
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("integrator.step = \"error\""), std::string::npos)

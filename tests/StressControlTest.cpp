@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "Shell.hpp"
+#include "TestSystems.hpp"
 #include "run/Run.hpp"
 #include "sim/Simulation.hpp"
 
@@ -96,7 +97,7 @@ TEST(StressControl, EveryStepHoldsTheImposedStress) {
     Params p = stressParams(100, 0.45, 10);
     p.physics.mu_s = 1;
     p.physics.mu_r = 0.5;
-    p.integrator.method = method;
+    test::displacementSteps(p, method);
     Simulation sim(p, generatePacking(p.system));
     for (int n = 0; n < 60; ++n) {
       const StepInfo s = sim.step();
@@ -156,6 +157,9 @@ TEST(StressControl, RateIndependentPartAloneRelaxesToZeroShearStress) {
   Params p = stressParams(50, 0.4, 0);
   p.physics.mu_s = 0;
   p.physics.debye_length = 0.05;
+  // Euler: the identity below holds for one evaluation's stress and rate (rkc interpolates the
+  // stress between its stages, and its rate is their combination).
+  test::displacementSteps(p);
   Simulation sim(p, generatePacking(p.system));
   const StepInfo first = sim.evaluate();
   ASSERT_GT(std::fabs(first.rateIndependentStress), 1e-4) << "a random packing is not relaxed";
@@ -178,6 +182,7 @@ TEST(StressControl, ReproducesTheRateOfARateControlledRun) {
   p.run.strain = 1.5;
   p.run.transient_strain = 0.3;
   p.run.output_strain = 0.02;
+  test::displacementSteps(p);
   p.integrator.disp_max = 2e-3;
   Params rate = p;
   rate.shear.control = "rate";

@@ -4,8 +4,11 @@
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
+#include <cctype>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
+#include <vector>
 
 #include "Shell.hpp"
 #include "config/Params.hpp"
@@ -159,9 +162,16 @@ TEST(Sweep, RunStrainMaxGoesOnWithFinishedPointsThatAreNotSteady) {
       << longer.output;
   for (const auto& point : fs::directory_iterator(out)) {
     if (!point.is_directory()) continue;
-    const std::string summary = slurp(point.path() / "summary.json");
-    EXPECT_NEAR(std::stod(summary.substr(summary.find("\"strain\": ") + 10)), 0.07, 0.002)
-        << point.path();
+    // It stopped at its first step past strain_max: its last row is there, the one before is
+    // short of it.
+    std::istringstream rows(slurp(point.path() / "series.csv"));
+    std::vector<double> strains;
+    for (std::string row; std::getline(rows, row);)
+      if (!row.empty() && std::isdigit(static_cast<unsigned char>(row[0])))
+        strains.push_back(std::stod(row));
+    ASSERT_GE(strains.size(), 2u) << point.path();
+    EXPECT_GE(strains.back(), 0.07) << point.path();
+    EXPECT_LT(strains[strains.size() - 2], 0.07) << point.path();
     EXPECT_NE(slurp(point.path() / "input.toml").find("strain_max = 0.07"), std::string::npos);
   }
   const test::Outcome again = test::sh(run + (dir / "longer.toml").string() + " --out " + out);

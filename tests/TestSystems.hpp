@@ -2,7 +2,7 @@
 #pragma once
 // Small random systems shared by the tests (host-built, copied to device Views).
 #include <random>
-
+#include <string>
 #include <vector>
 
 #include "NeighborList.hpp"
@@ -10,6 +10,14 @@
 #include "sim/Configuration.hpp"
 
 namespace shearjam::test {
+
+/// Steps of `method` ("euler" or "midpoint") under the displacement rule at its default
+/// disp_max: what a test written before rkc became the default ran with.
+inline void displacementSteps(Params& p, const std::string& method = "euler") {
+  p.integrator.method = method;
+  p.integrator.step = "displacement";
+  p.integrator.disp_max = Params::Integrator::kDisplacementRuleMax;
+}
 
 /// A frictional (μs = 1, μr = 0.5) suspension of N particles at φ under imposed stress σ/σ0 = 10.
 inline Params frictionalStressParams(int N, double phi) {

@@ -182,10 +182,13 @@ const std::vector<KeySpec>& keySpecs() {
                 {{"auto", 0.0}}),
       numberKey(&P::integrator, &P::Integrator::disp_max, "integrator", "disp_max",
                 {0, 0.1, true, false},
-                "largest non-affine displacement per step [a] (step = \"error\": its bound)"),
+                "largest non-affine displacement per step [a] (step = \"error\": its bound; "
+                "step = \"displacement\": 0.001 unless given)"),
       wordKey(&P::integrator, &P::Integrator::step, "integrator", "step", {"displacement", "error"},
               "step size: displacement (disp_max over the largest speed or contact slip) or "
-              "error (the Euler-midpoint difference held below integrator.tolerance)"),
+              "error (the Euler-midpoint difference held below integrator.tolerance); unless "
+              "given, the method's: error for rkc, displacement for euler and midpoint (and "
+              "displacement alone means euler)"),
       numberKey(&P::integrator, &P::Integrator::tolerance, "integrator", "tolerance",
                 {0, 0.1, true, false},
                 "step = \"error\": largest local error of a step, on positions and contact "
@@ -370,6 +373,18 @@ void applyOverride(Params& p, const std::string& assignment) {
   assign(p, *k, *parsed.get("v"), origin);
 }
 
+/// The integrator keys an input leaves out follow those it gives, so that an input written
+/// before the defaults became rkc's keeps its behaviour: a method's step rule is its own
+/// (rkc needs "error"; Euler and midpoint ran with "displacement"), a "displacement" rule
+/// alone is Euler's, and that rule's disp_max is its own default.
+void completeIntegrator(Params& p, const std::function<bool(const std::string&)>& given) {
+  Params::Integrator& in = p.integrator;
+  if (given("method") && !given("step")) in.step = in.method == "rkc" ? "error" : "displacement";
+  if (given("step") && !given("method") && !in.errorControlled()) in.method = "euler";
+  if (!in.errorControlled() && !given("disp_max"))
+    in.disp_max = Params::Integrator::kDisplacementRuleMax;
+}
+
 void validate(const Params& p, const std::string& origin) {
   auto fail = [&](const std::string& what) {
     return InputError(fmt::format("{}: {}", origin, what));
@@ -419,6 +434,12 @@ Params parseParams(const std::string& text, const std::string& origin,
   }
   applyTable(p, root, origin);
   for (const auto& o : overrides) applyOverride(p, o);
+  completeIntegrator(p, [&](const std::string& key) {
+    const std::string full = "integrator." + key;
+    return root.at_path(full).node() != nullptr ||
+           std::any_of(overrides.begin(), overrides.end(),
+                       [&](const std::string& o) { return o.rfind(full + "=", 0) == 0; });
+  });
   validate(p, overrides.empty() ? origin : origin + " (with --set overrides)");
   return p;
 }

@@ -93,16 +93,23 @@ struct Params {
   } run;
 
   struct Integrator {
-    /// "euler", "midpoint" (predictor–corrector) or "rkc" (Runge–Kutta–Chebyshev, `stages`)
-    std::string method = "euler";
+    /// disp_max of the "displacement" rule, its default (what Euler and midpoint ran with).
+    static constexpr double kDisplacementRuleMax = 1e-3;
+
+    /// "euler", "midpoint" (predictor–corrector) or "rkc" (Runge–Kutta–Chebyshev, `stages`).
+    /// The defaults are rkc's (issue 22: 3–20× fewer steps than the displacement rule at
+    /// the same answers); an input that names a method or a step rule without the other keys
+    /// gets what it ran with before them (parseParams).
+    std::string method = "rkc";
     /// method = "rkc": solves per step (its stability ≈ 0.65 s²); 0 = "auto" (each step's
     /// fewest for its dt and the estimated spectral radius)
-    std::int64_t stages = 6;
-    double disp_max = 1e-3;  ///< largest non-affine displacement per step [a]
+    std::int64_t stages = 0;
+    /// Largest non-affine displacement per step [a]; with step = "error" only a bound.
+    double disp_max = 0.05;
     /// "displacement": dt = disp_max / (largest speed); "error": the step of the embedded
     /// Euler–midpoint error estimate (MODEL.md §Time stepping; disp_max then bounds it).
-    std::string step = "displacement";
-    double tolerance = 1e-5;  ///< step = "error": largest local error per step [a]
+    std::string step = "error";
+    double tolerance = 1e-3;  ///< step = "error": largest local error per step [a]
 
     bool errorControlled() const { return step == "error"; }
     bool autoStages() const { return stages == 0; }

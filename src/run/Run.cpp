@@ -303,6 +303,9 @@ void requireSameInput(const Params& params, const std::string& checkpointInput,
   old.run.strain = params.run.strain;  // may change: a restart can extend a run
   old.run.checkpoint_strain = params.run.checkpoint_strain;
   old.run.strain_max = params.run.strain_max;
+  // Keys the run never reads may differ (a default that changed since the checkpoint).
+  if (old.integrator.method != "rkc") old.integrator.stages = params.integrator.stages;
+  if (!old.integrator.errorControlled()) old.integrator.tolerance = params.integrator.tolerance;
   std::istringstream a(toToml(old)), b(toToml(params));
   std::string lineA, lineB, section;
   while (std::getline(a, lineA) && std::getline(b, lineB)) {

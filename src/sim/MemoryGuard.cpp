@@ -27,6 +27,12 @@ namespace {
 // ~kRuntimeBytes. MemoryGuardTest checks the Views at other phi, and the sum against the
 // resident memory measured at N = 108000.
 constexpr double kViewBytes = 2400, kViewBytesPerPhi = 5800;
+// On top of those (an Euler run's), measured the same way in session 26: the midpoint keeps
+// the step's start (positions, springs, velocities), 486–647 B at phi = 0.45–0.58; error
+// control adds what a redone step restarts from and rkc its stages, 1504–1727 B (midpoint
+// with error control 1360–1583 B). Fits plus 5%, as above.
+constexpr double kStepStartBytes = -75, kStepStartBytesPerPhi = 1300;
+constexpr double kRedoBytes = 770, kRedoBytesPerPhi = 1800;
 constexpr double kHostCopyBytes = 900, kHostCopyBytesPerPhi = 1200;
 constexpr double kRuntimeBytes = 40e6;
 
@@ -59,9 +65,15 @@ std::string gigabytes(double bytes) {
 
 }  // namespace
 
-MemoryNeed estimateMemory(const Params::System& system, bool separateDevice) {
+MemoryNeed estimateMemory(const Params& p, bool separateDevice) {
+  const Params::System& system = p.system;
   const double n = static_cast<double>(system.N);
-  const double views = (kViewBytes + kViewBytesPerPhi * system.phi) * n;
+  double perParticle = kViewBytes + kViewBytesPerPhi * system.phi;
+  if (p.integrator.errorControlled())
+    perParticle += kRedoBytes + kRedoBytesPerPhi * system.phi;
+  else if (p.integrator.method != "euler")
+    perParticle += kStepStartBytes + kStepStartBytesPerPhi * system.phi;
+  const double views = perParticle * n;
   const double copy = (kHostCopyBytes + kHostCopyBytesPerPhi * system.phi) * n;
   MemoryNeed m;
   if (separateDevice) {
@@ -100,7 +112,7 @@ MemoryFree freeMemory(bool separateDevice) {
 void requireMemoryFor(const Params& p, const std::string& source, bool ignore) {
   if (ignore) return;
   const bool separate = !Kokkos::SpaceAccessibility<HostSpace, MemSpace>::accessible;
-  const MemoryNeed need = estimateMemory(p.system, separate);
+  const MemoryNeed need = estimateMemory(p, separate);
   const MemoryFree free = freeMemory(separate);
   auto refuse = [&](const char* what, double needed, double available) {
     throw InputError(fmt::format(

@@ -12,13 +12,14 @@
 
 namespace shearjam {
 
-/// Bytes a run of system.N particles at system.phi needs: on the host, and on the device when
-/// the execution space's memory is not the host's (0 otherwise: everything counts as host).
+/// Bytes a run of system.N particles at system.phi with its integrator needs: on the host, and
+/// on the device when the execution space's memory is not the host's (0 otherwise: everything
+/// counts as host).
 struct MemoryNeed {
   double host = 0;
   double device = 0;
 };
-MemoryNeed estimateMemory(const Params::System& system, bool separateDevice);
+MemoryNeed estimateMemory(const Params& p, bool separateDevice);
 
 /// Bytes free now (< 0: unknown). Host: MemAvailable of /proc/meminfo, capped by a cgroup's
 /// limit; device: the GPU runtime's free memory.

@@ -492,10 +492,13 @@ double Simulation::stepSize(const View2<double>& W, double& wMax) const {
   PhaseScope timed(timing_, Phase::Advance);
   wMax = largestSpeed(W);
   // Largest non-affine displacement, contact slip (when friction acts) and strain per step
-  // ≤ disp_max (MODEL.md §Time stepping).
+  // ≤ disp_max (MODEL.md §Time stepping); the strain also ≤ run.output_strain, so that every
+  // output interval has a step of its own (error-controlled steps in a dilute flow outgrow it).
   // Under stress control γ̇ may approach zero (or turn negative) in a jammed state: the step is
   // then bounded by the rate of a suspension at the jamming viscosity (jamRate_).
-  double speed = std::max({std::fabs(rate_), wMax, jamRate_});
+  const double dMax = params_.integrator.disp_max;
+  const double strainMax = std::min(dMax, params_.run.output_strain);
+  double speed = std::max({std::fabs(rate_) * dMax / strainMax, wMax, jamRate_});
   if (forceModel_.contact.frictional()) {
     // "displacement" bounds both slips whenever friction acts (the published runs' rule);
     // "error" only those of the springs that act (LF_DEM's rule: no rolling bound at μr = 0).
@@ -505,7 +508,7 @@ double Simulation::stepSize(const View2<double>& W, double& wMax) const {
         std::max(speed, largestContactSlip(op_.list, geom_, config_.radius, W, rate_,
                                            contacts_.state, all || c.muS > 0, all || c.muR > 0));
   }
-  return params_.integrator.disp_max / (speed > 0 ? speed : rateUnit_);
+  return dMax / (speed > 0 ? speed : rateUnit_);
 }
 
 double Simulation::localError(const View2<double>& U, double rate, double dt, double rateAtStart) {
