@@ -5,8 +5,9 @@
 For every finished point: steps (and redone steps) per unit strain over the whole run and over
 the averaged window, the CG iterations per unit strain (the work, whatever the steps' stage
 count), and eta_r, N1, N2, Z, the frictional fraction with their block-averaged
-errors, each against the baseline (integrator.step = "displacement") in units of the combined
-error. Prints a Markdown table; --out FILE also writes it.
+errors, each against the baseline (integrator.step = "displacement" at disp_max 1e-3, or
+--baseline-disp-max) in units of the combined error. Prints a Markdown table; --out FILE also
+writes it.
 
   /usr/bin/python3 analysis/step_control.py docs/validation/step_control/reference
 """
@@ -46,6 +47,9 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("sweep", help="the sweep's output directory")
     ap.add_argument("--out", help="also write the table here")
+    ap.add_argument("--baseline-disp-max", type=float, default=1e-3,
+                    help="disp_max of the displacement-rule point to compare with (1e-3: the "
+                         "issue's baseline)")
     args = ap.parse_args()
     points = []
     for name in sorted(os.listdir(args.sweep)):
@@ -62,9 +66,11 @@ def main():
         s["window_per_strain"] = window_steps_per_strain(
             os.path.join(args.sweep, name, "series.csv"), s["transient_strain"])
         points.append(s)
-    base = next((p for p in points if p["input"]["integrator"]["step"] == "displacement"), None)
+    base = next((p for p in points if p["input"]["integrator"]["step"] == "displacement" and
+                 math.isclose(p["input"]["integrator"]["disp_max"], args.baseline_disp_max)), None)
     if base is None:
-        sys.exit(f"{args.sweep}: no finished displacement-rule point to compare with")
+        sys.exit(f"{args.sweep}: no finished displacement-rule point at disp_max "
+                 f"{args.baseline_disp_max:g} to compare with")
     points.sort(key=lambda p: (p is not base, -p["per_strain"]))
 
     head = ["step rule", "steps/strain (all, window)", "redone/strain", "fewer steps",
