@@ -3,8 +3,9 @@
 /// \file MemoryGuard.hpp
 /// Before a run allocates anything: the memory it will need, estimated from N, against what the
 /// machine has free, so that a run that cannot fit is refused at once instead of swapping for
-/// hours. The estimate is linear in N, with per-particle costs measured on this code and linear
-/// in phi (perf/NOTES.md, "Memory before the start").
+/// hours. The estimate is linear in N, with per-particle costs measured on this code, linear
+/// in phi and larger for the schemes that keep a step's start (perf/NOTES.md, "Memory before
+/// the start").
 #include <cstdint>
 #include <string>
 
