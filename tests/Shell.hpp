@@ -7,12 +7,14 @@
 #include <unistd.h>
 
 #include <array>
+#include <cctype>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <memory>
 #include <sstream>
 #include <string>
+#include <vector>
 
 namespace shearjam::test {
 
@@ -27,6 +29,16 @@ inline std::string slurp(const std::filesystem::path& p) {
   std::stringstream s;
   s << in.rdbuf();
   return s.str();
+}
+
+/// The strain column (the first) of a run's series.csv, one entry per row.
+inline std::vector<double> seriesStrains(const std::filesystem::path& series) {
+  std::istringstream rows(slurp(series));
+  std::vector<double> strains;
+  for (std::string row; std::getline(rows, row);)
+    if (!row.empty() && std::isdigit(static_cast<unsigned char>(row[0])))
+      strains.push_back(std::stod(row));
+  return strains;
 }
 
 /// A fresh, empty temporary directory unique to this process.

@@ -3,11 +3,9 @@
 // is steady; a step or a drift inside the window is not; the detector finds a relaxation's end.
 #include <gtest/gtest.h>
 
-#include <cctype>
 #include <cmath>
 #include <filesystem>
 #include <random>
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -167,11 +165,7 @@ TEST(SteadyState, RunNotSteadyGoesOnToStrainMaxAndAnExtensionIsBitIdentical) {
             test::slurp(fs::path(parts) / "series.csv"));
   // It stopped at its first step past a point of the check grid (0.25, 0.35 or 0.45): steady
   // there, or at run.strain_max. Its last row is that step; the one before is short of it.
-  std::istringstream rows(test::slurp(fs::path(straight) / "series.csv"));
-  std::vector<double> strains;
-  for (std::string row; std::getline(rows, row);)
-    if (!row.empty() && std::isdigit(static_cast<unsigned char>(row[0])))
-      strains.push_back(std::stod(row));
+  const std::vector<double> strains = test::seriesStrains(fs::path(straight) / "series.csv");
   ASSERT_GE(strains.size(), 2u);
   const double end = strains.back(), grid = 0.15 + 0.1 * std::floor((end - 0.15) / 0.1 + 1e-9);
   EXPECT_GE(grid, 0.25 - 1e-9) << end;

@@ -4,10 +4,8 @@
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
-#include <cctype>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 #include <vector>
 
 #include "Shell.hpp"
@@ -164,11 +162,7 @@ TEST(Sweep, RunStrainMaxGoesOnWithFinishedPointsThatAreNotSteady) {
     if (!point.is_directory()) continue;
     // It stopped at its first step past strain_max: its last row is there, the one before is
     // short of it.
-    std::istringstream rows(slurp(point.path() / "series.csv"));
-    std::vector<double> strains;
-    for (std::string row; std::getline(rows, row);)
-      if (!row.empty() && std::isdigit(static_cast<unsigned char>(row[0])))
-        strains.push_back(std::stod(row));
+    const std::vector<double> strains = test::seriesStrains(point.path() / "series.csv");
     ASSERT_GE(strains.size(), 2u) << point.path();
     EXPECT_GE(strains.back(), 0.07) << point.path();
     EXPECT_LT(strains[strains.size() - 2], 0.07) << point.path();
