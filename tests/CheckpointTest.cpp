@@ -18,6 +18,7 @@
 #include "TestSystems.hpp"
 #include "io/Checkpoint.hpp"
 #include "io/Hdf5.hpp"
+#include "run/Run.hpp"
 #include "sim/Simulation.hpp"
 
 using namespace shearjam;
@@ -312,6 +313,22 @@ TEST(Checkpoint, RestartWithALargerStrainExtendsTheRun) {
   EXPECT_EQ(slurp(fs::path(straight) / "series.csv"), slurp(fs::path(parts) / "series.csv"));
   EXPECT_EQ(withoutWallTime(slurp(fs::path(straight) / "summary.json")),
             withoutWallTime(slurp(fs::path(parts) / "summary.json")));
+}
+
+TEST(Checkpoint, ARestartMayDifferFromItsCheckpointOnlyInKeysItsRunNeverReads) {
+  // A checkpoint of an Euler run written under the old defaults (stages 6, tolerance 1e-5,
+  // both unread by Euler) resumes under today's (stages "auto", tolerance 1e-3); a key the run
+  // reads must match, and rkc reads its stages.
+  Params old = parseParams("[integrator]\nmethod = \"euler\"\n", "old.toml");
+  old.integrator.stages = 6, old.integrator.tolerance = 1e-5;
+  const Params now = parseParams("[integrator]\nmethod = \"euler\"\n", "now.toml");
+  EXPECT_NO_THROW(requireSameInput(now, toToml(old), "c.h5"));
+  Params longer = now;
+  longer.integrator.disp_max = 2e-3;
+  EXPECT_THROW(requireSameInput(longer, toToml(old), "c.h5"), InputError);
+  Params rkc = parseParams("", "old.toml");
+  rkc.integrator.stages = 6;
+  EXPECT_THROW(requireSameInput(parseParams("", "now.toml"), toToml(rkc), "c.h5"), InputError);
 }
 
 TEST(Checkpoint, OutputDirectoryHoldingARunIsProtected) {

@@ -181,6 +181,20 @@ TEST(StepControl, AutoStagesWithoutAnyStiffnessTakeTwoStagesAndEstimateOnce) {
   EXPECT_EQ(times.solves, 21);
 }
 
+TEST(StepControl, NoStepIsLongerInStrainThanAnOutputInterval) {
+  // One sphere in shear has no error to hold its steps back (J = 0): disp_max = 0.05 alone
+  // would allow 0.05 of strain per step. Bounded by run.output_strain, every step here is
+  // 0.002 long (γ̇ = 1), so every output interval has a step of its own.
+  Params p = autoStagesRate();
+  p.physics.F0 = 1;
+  p.run.output_strain = 0.002;
+  Simulation sim(p, test::spheres({Vec3{5, 7, 3}}, 1.0, 20));
+  for (int k = 0; k < 10; ++k) {
+    const StepInfo s = sim.step();
+    EXPECT_NEAR(s.rate * s.dt, p.run.output_strain, 1e-12) << "step " << k;
+  }
+}
+
 TEST(StepControl, RedoesAStepWhoseErrorExceedsTheTolerance) {
   // A bound of 0.05 a per step with a tolerance of 1e-8 a: the first step tried (the bound's)
   // is far too long, so it is redone smaller, and the controller's proposal then holds it.
