@@ -85,6 +85,8 @@ def main():
         for o in OBSERVABLES:
             v, e = p[o], p[o + "_err"]
             cell = f"{v:.4g} ± {e:.2g}"
+            if p.get(o + "_err_converged") is False:
+                cell += "*"  # its blocking found no plateau: the error is a lower bound
             if p is not base:
                 combined = math.hypot(e, base[o + "_err"])
                 cell += f" ({(v - base[o]) / combined:+.1f}σ)" if combined > 0 else ""
@@ -93,7 +95,8 @@ def main():
     n = base["input"]["system"]["N"]
     lines.append("")
     lines.append(f"N = {n}; σ: difference from the baseline over the combined standard error; "
-                 "window: the averaged strain after the transient.")
+                 "window: the averaged strain after the transient; *: an error whose blocking "
+                 "found no plateau (a lower bound; runs since session 26 say so).")
     text = "\n".join(lines) + "\n"
     print(text, end="")
     if args.out:

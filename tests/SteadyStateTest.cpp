@@ -3,13 +3,17 @@
 // is steady; a step or a drift inside the window is not; the detector finds a relaxation's end.
 #include <gtest/gtest.h>
 
+#include <cctype>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <random>
+#include <sstream>
 #include <string>
 #include <vector>
 
 #include "Shell.hpp"
+#include "sim/Statistics.hpp"
 #include "sim/SteadyState.hpp"
 
 using namespace shearjam;
@@ -173,4 +177,48 @@ TEST(SteadyState, RunNotSteadyGoesOnToStrainMaxAndAnExtensionIsBitIdentical) {
   EXPECT_NEAR(std::stod(a.substr(a.find("\"strain\": ") + 10)), end, 1e-6);
   const bool steady = a.find("\"steady\": true") != std::string::npos;
   EXPECT_TRUE(steady || grid > 0.449) << a;
+}
+
+TEST(SteadyState, EveryErrorSaysWhetherItsBlockingReachedAPlateau) {
+  // Each observable's error and its plateau flag, recomputed from the series' rows after the
+  // transient (weighted by their time) with the same blocking, must be what the summary says.
+  // This frictional rate-controlled run (100 rows) gives some flags true, some false.
+  namespace fs = std::filesystem;
+  const fs::path dir = test::scratchDir("steady_flags");
+  const fs::path input = dir / "in.toml";
+  std::ofstream(input) << "[system]\nN = 100\nphi = 0.45\n[physics]\nmu_s = 1\n[shear]\n"
+                          "control = \"rate\"\n[run]\nstrain = 1.2\ntransient_strain = 0.2\n"
+                          "output_strain = 0.01\n";
+  const std::string out = (dir / "run").string();
+  ASSERT_EQ(test::shell("run " + input.string() + " --out " + out).status, 0);
+  const std::string summary = test::slurp(fs::path(out) / "summary.json");
+  std::istringstream rows(test::slurp(fs::path(out) / "series.csv"));
+  std::vector<std::vector<double>> table;
+  for (std::string row; std::getline(rows, row);) {
+    if (row.empty() || !std::isdigit(static_cast<unsigned char>(row[0]))) continue;
+    std::vector<double> cells;
+    std::istringstream cols(row);
+    for (std::string c; std::getline(cols, c, ',');) cells.push_back(std::stod(c));
+    table.push_back(cells);
+  }
+  const struct {
+    const char* name;
+    int column;
+  } observables[] = {{"eta_r", 3},    {"N1", 4}, {"N2", 5},
+                     {"pressure", 6}, {"Z", 7},  {"frictional_fraction", 9}};
+  for (const auto& o : observables) {
+    std::vector<double> values, weights;
+    for (std::size_t i = 1; i < table.size(); ++i)
+      if (table[i][0] > 0.2)
+        values.push_back(table[i][o.column]), weights.push_back(table[i][1] - table[i - 1][1]);
+    ASSERT_GE(values.size(), 16u);
+    const MeanError m = blockAverage(values, weights);
+    const std::string key = std::string("\"") + o.name + "_err_converged\": ";
+    const auto at = summary.find(key);
+    ASSERT_NE(at, std::string::npos) << o.name;
+    EXPECT_EQ(summary.compare(at + key.size(), 4, "true") == 0, m.plateau) << o.name;
+    const std::string err = std::string("\"") + o.name + "_err\": ";
+    const double reported = std::stod(summary.substr(summary.find(err) + err.size()));
+    EXPECT_NEAR(reported, m.error, 1e-4 * std::fabs(m.error) + 1e-12) << o.name;
+  }
 }

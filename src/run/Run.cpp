@@ -182,6 +182,9 @@ RunSummary summarize(const Simulation& sim, const RunState& st, const Params& pa
   r.N1 = mN1.mean, r.N1_err = mN1.error, r.N2 = mN2.mean, r.N2_err = mN2.error;
   r.pressure = mP.mean, r.pressure_err = mP.error, r.Z = mZ.mean, r.Z_err = mZ.error;
   r.frictionalFraction = mF.mean, r.frictionalFraction_err = mF.error;
+  r.N1ErrConverged = mN1.plateau, r.N2ErrConverged = mN2.plateau;
+  r.pressureErrConverged = mP.plateau, r.ZErrConverged = mZ.plateau;
+  r.frictionalFractionErrConverged = mF.plateau;
   r.stickingFraction = average(all.sticking).mean;
   r.rollingCappedFraction = average(all.rolling).mean;
   r.jammed = st.jammed != 0;
@@ -220,13 +223,16 @@ std::string summaryJson(const Params& params, const RunSummary& r, int rattlerTh
   auto field = [&](const char* name, double v) {
     t += fmt::format("  \"{}\": {:.10g},\n", name, v);
   };
+  auto flag = [&](const char* name, bool v) {
+    t += fmt::format("  \"{}\": {},\n", name, v ? "true" : "false");
+  };
   t += fmt::format("  \"control\": \"{}\",\n  \"jammed\": {},\n", params.shear.control,
                    r.jammed ? "true" : "false");
   t += fmt::format("  \"steady\": {},\n  \"steady_reason\": \"{}\",\n", r.steady ? "true" : "false",
                    r.steadyReason);
   field("drift_sigmas", r.drift);
   field("transient_strain", r.transientStrain);
-  t += fmt::format("  \"transient_auto\": {},\n", r.transientAuto ? "true" : "false");
+  flag("transient_auto", r.transientAuto);
   field("eta_r", r.eta_r);
   field("eta_r_err", r.eta_r_err);
   t += fmt::format("  \"eta_r_block_size\": {},\n  \"eta_r_err_converged\": {},\n", r.blockSize,
@@ -234,8 +240,10 @@ std::string summaryJson(const Params& params, const RunSummary& r, int rattlerTh
   field("shear_rate", r.shearRate);
   field("shear_rate_err", r.shearRateErr);
   field("shear_stress", r.shearStress);
-  field("N1", r.N1), field("N1_err", r.N1_err), field("N2", r.N2), field("N2_err", r.N2_err);
+  field("N1", r.N1), field("N1_err", r.N1_err), flag("N1_err_converged", r.N1ErrConverged);
+  field("N2", r.N2), field("N2_err", r.N2_err), flag("N2_err_converged", r.N2ErrConverged);
   field("pressure", r.pressure), field("pressure_err", r.pressure_err);
+  flag("pressure_err_converged", r.pressureErrConverged);
   t += fmt::format("  \"stress_unit\": \"{}\",\n  \"rate_unit\": \"{}\",\n",
                    pa ? "sigma0 = F0/(6 pi a^2)" : "eta0*gammadot",
                    pa ? "gammadot0 = F0/(6 pi eta0 a^2)" : "the imposed rate");
@@ -244,10 +252,11 @@ std::string summaryJson(const Params& params, const RunSummary& r, int rattlerTh
     field("sigma0_Pa", s0), field("gammadot0_per_s", g0);
     field("shear_stress_Pa", r.shearStress * s0), field("shear_rate_per_s", r.shearRate * g0);
   }
-  field("Z", r.Z), field("Z_err", r.Z_err);
+  field("Z", r.Z), field("Z_err", r.Z_err), flag("Z_err_converged", r.ZErrConverged);
   t += fmt::format("  \"rattler_threshold\": {},\n", rattlerThreshold);
   field("frictional_fraction", r.frictionalFraction);
   field("frictional_fraction_err", r.frictionalFraction_err);
+  flag("frictional_fraction_err_converged", r.frictionalFractionErrConverged);
   field("sticking_fraction", r.stickingFraction);
   field("rolling_capped_fraction", r.rollingCappedFraction);
   field("sigma_xy_hydro", r.hydro.xy), field("sigma_xy_repulsion", r.repulsion.xy);

@@ -21,6 +21,11 @@ struct RunSummary {
   bool errConverged = false;
   double N1 = 0, N1_err = 0, N2 = 0, N2_err = 0, pressure = 0, pressure_err = 0;
   double Z = 0, Z_err = 0, frictionalFraction = 0, frictionalFraction_err = 0;
+  /// Whether the blocking of each error above reached a plateau (as errConverged for η_r):
+  /// false means the rows are correlated over more than the blocks could span, and the error
+  /// is a lower bound.
+  bool N1ErrConverged = false, N2ErrConverged = false, pressureErrConverged = false;
+  bool ZErrConverged = false, frictionalFractionErrConverged = false;
   double stickingFraction = 0, rollingCappedFraction = 0;
   double shearRate = 0, shearRateErr = 0;  ///< ⟨γ̇⟩ in the run's rate unit
   double shearStress = 0;
