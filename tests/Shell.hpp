@@ -31,13 +31,24 @@ inline std::string slurp(const std::filesystem::path& p) {
   return s.str();
 }
 
+/// The rows of a run's series.csv (without its header), each as its numbers.
+inline std::vector<std::vector<double>> seriesRows(const std::filesystem::path& series) {
+  std::istringstream text(slurp(series));
+  std::vector<std::vector<double>> rows;
+  for (std::string row; std::getline(text, row);) {
+    if (row.empty() || !std::isdigit(static_cast<unsigned char>(row[0]))) continue;
+    std::vector<double> cells;
+    std::istringstream cols(row);
+    for (std::string c; std::getline(cols, c, ',');) cells.push_back(std::stod(c));
+    rows.push_back(cells);
+  }
+  return rows;
+}
+
 /// The strain column (the first) of a run's series.csv, one entry per row.
 inline std::vector<double> seriesStrains(const std::filesystem::path& series) {
-  std::istringstream rows(slurp(series));
   std::vector<double> strains;
-  for (std::string row; std::getline(rows, row);)
-    if (!row.empty() && std::isdigit(static_cast<unsigned char>(row[0])))
-      strains.push_back(std::stod(row));
+  for (const auto& row : seriesRows(series)) strains.push_back(row[0]);
   return strains;
 }
 

@@ -3,12 +3,10 @@
 // is steady; a step or a drift inside the window is not; the detector finds a relaxation's end.
 #include <gtest/gtest.h>
 
-#include <cctype>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <random>
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -192,15 +190,7 @@ TEST(SteadyState, EveryErrorSaysWhetherItsBlockingReachedAPlateau) {
   const std::string out = (dir / "run").string();
   ASSERT_EQ(test::shell("run " + input.string() + " --out " + out).status, 0);
   const std::string summary = test::slurp(fs::path(out) / "summary.json");
-  std::istringstream rows(test::slurp(fs::path(out) / "series.csv"));
-  std::vector<std::vector<double>> table;
-  for (std::string row; std::getline(rows, row);) {
-    if (row.empty() || !std::isdigit(static_cast<unsigned char>(row[0]))) continue;
-    std::vector<double> cells;
-    std::istringstream cols(row);
-    for (std::string c; std::getline(cols, c, ',');) cells.push_back(std::stod(c));
-    table.push_back(cells);
-  }
+  const std::vector<std::vector<double>> table = test::seriesRows(fs::path(out) / "series.csv");
   const struct {
     const char* name;
     int column;
