@@ -15,8 +15,8 @@ struct ContactRecords {
   View2<double> branch;           ///< count × 3: from i to the nearest image of j [a]
   View1<double> normalForce;      ///< k_n δ, compressive > 0
   View2<double> tangentialForce;  ///< count × 3: on i, k_t ξ
-  View2<double> rollingTorque;    ///< count × 3: on i, a_ij n × (−k_r ψ)
-  View1<int> flags;               ///< ContactState flags
+  View2<double> rollingTorque;  ///< count × 3: on i, lever n × (−k_r ψ) (ContactLaw::rollingLever)
+  View1<int> flags;             ///< ContactState flags
 };
 
 namespace detail {
@@ -60,13 +60,13 @@ inline ContactRecords contactRecords(const ContactLaw& law, const NeighborList& 
           if (j < i || g.h >= 0) continue;
           ContactState s = state(k);
           if (!(s.flags & ContactState::kActive)) s = ContactState{};  // touching since the solve
-          law.constrain(g, s);
-          const double aij = 2 * radius(i) * radius(j) / (radius(i) + radius(j));
-          const Vec3 ft = law.kt * s.xi;
-          const Vec3 tr = aij * cross(g.d, (-law.kr) * s.psi);
+          const double ai = radius(i), aj = radius(j), scale = law.springScale(ai, aj);
+          law.constrain(g, ai, aj, s);
+          const Vec3 ft = (law.kt * scale) * s.xi;
+          const Vec3 tr = law.rollingLever(ai, aj) * cross(g.d, (-law.kr * scale) * s.psi);  // on i
           const Vec3 b = -g.rij;
           out.pair(c, 0) = i, out.pair(c, 1) = j;
-          out.normalForce(c) = -law.kn * g.h;
+          out.normalForce(c) = law.normalForce(g, ai, aj);
           detail::storeRow(out.branch, c, b);
           detail::storeRow(out.tangentialForce, c, ft);
           detail::storeRow(out.rollingTorque, c, tr);

@@ -8,6 +8,9 @@
 ///   × n] rolling  F_r = −k_r ψ,    |F_r| ≤ μ_r F_n;  dψ/dt = U_r = a_ij (Ω_i − Ω_j) × n,
 ///            a_ij = 2a_ia_j/(a_i + a_j), torque only: T_r,i = a_ij n × F_r, T_r,j = −T_r,i
 ///   torques  T_i = a_i n × F_s,i + T_r,i;  on j: force −F_i, torque a_j n × F_s,i − T_r,i.
+/// LF_DEM's conventions (docs/conventions.md): springs k_n, k_t, k_r × (a_i + a_j)/2
+/// (`meanRadiusSprings`), and the rolling couple over the radii, T_r,i = a_i n × F_r,
+/// T_r,j = −a_j n × F_r (`rollingOverRadii`; then the pair's torques do not cancel).
 /// U_t is the slip of j's surface relative to i's, so +k_t ξ on i is restoring; seen from j
 /// (n → −n) U_t changes sign and U_r does not: ξ_ji = −ξ_ij, ψ_ji = ψ_ij.
 /// A pair's stretches are stored once, on the list entry of the smaller index (i < j).
@@ -35,8 +38,25 @@ struct ContactLaw {
   double kn = 0, kt = 0, kr = 0;
   double muS = 0, muR = 0;
   double criticalLoad = 0;  ///< F_CL: friction only beyond it, caps μ(F_n − F_CL); 0 = always on
+  bool meanRadiusSprings = false;  ///< k × (a_i + a_j)/2 per pair (LF_DEM), radii in units of a
+  bool rollingOverRadii = false;   ///< rolling couple lever a_i on i, a_j on j (LF_DEM), not a_ij
 
   KOKKOS_INLINE_FUNCTION bool frictional() const { return muS > 0 || muR > 0; }
+
+  /// The pair's factor on k_n, k_t, k_r.
+  KOKKOS_INLINE_FUNCTION double springScale(double ai, double aj) const {
+    return meanRadiusSprings ? 0.5 * (ai + aj) : 1.0;
+  }
+
+  /// Normal force magnitude k_n δ (> 0 in contact).
+  KOKKOS_INLINE_FUNCTION double normalForce(const PairGeometry& g, double ai, double aj) const {
+    return -kn * springScale(ai, aj) * g.h;
+  }
+
+  /// The rolling couple's lever on i.
+  KOKKOS_INLINE_FUNCTION double rollingLever(double ai, double aj) const {
+    return rollingOverRadii ? ai : 2 * ai * aj / (ai + aj);
+  }
 
   /// Force and torque on i for entry (i, j); `side` = +1 if s is stored from i's side, −1 if j's.
   KOKKOS_INLINE_FUNCTION void onFirst(const PairGeometry& g, double ai, double aj,
@@ -45,30 +65,33 @@ struct ContactLaw {
     force = Vec3{}, torque = Vec3{};
     if (g.h >= 0) return;
     const Vec3& n = g.d;
-    const Vec3 fs = (side * kt) * s.xi;  // F_s,i = k_t ξ_ij
-    const Vec3 fr = (-kr) * s.psi;       // F_r = −k_r ψ (same from both sides)
-    const double aij = 2 * ai * aj / (ai + aj);
-    force = (kn * g.h) * n + fs;                      // −k_n δ n + F_s
-    torque = ai * cross(n, fs) + aij * cross(n, fr);  // a_i n × F_s + a_ij n × F_r
+    const double k = springScale(ai, aj);
+    const Vec3 fs = (side * kt * k) * s.xi;    // F_s,i = k_t ξ_ij
+    const Vec3 fr = (-kr * k) * s.psi;         // F_r = −k_r ψ (same from both sides)
+    force = -normalForce(g, ai, aj) * n + fs;  // −k_n δ n + F_s
+    // a_i n × F_s + a_ij n × F_r (seen from j, n → −n: the couple changes sign)
+    torque = ai * cross(n, fs) + rollingLever(ai, aj) * cross(n, fr);
   }
 
   /// Keeps the stretches of a contact on the current tangent plane and inside the Coulomb cones.
-  KOKKOS_INLINE_FUNCTION void constrain(const PairGeometry& g, ContactState& s) const {
+  KOKKOS_INLINE_FUNCTION void constrain(const PairGeometry& g, double ai, double aj,
+                                        ContactState& s) const {
     s.xi = rotateIntoPlane(s.xi, g.d);
     s.psi = rotateIntoPlane(s.psi, g.d);
-    const double fn = -kn * g.h;
+    const double k = springScale(ai, aj);
+    const double fn = normalForce(g, ai, aj);
     const double load = criticalLoad > 0 ? fn - criticalLoad : fn;  // F_n − F_CL
     s.flags = ContactState::kActive;
     if (load > 0 && frictional()) s.flags |= ContactState::kFrictionActive;
     if (load <= 0 || muS == 0) {
       s.xi = Vec3{};
       s.flags |= ContactState::kSliding;
-    } else if (cap(s.xi, kt, muS * load)) {
+    } else if (cap(s.xi, kt * k, muS * load)) {
       s.flags |= ContactState::kSliding;
     }
     if (load <= 0 || muR == 0)
       s.psi = Vec3{};
-    else if (cap(s.psi, kr, muR * load))
+    else if (cap(s.psi, kr * k, muR * load))
       s.flags |= ContactState::kRollingCapped;
   }
 
@@ -153,7 +176,8 @@ inline void carryContactHistory(const NeighborList& oldList, const ContactStates
 /// At the current geometry: clears separated pairs, starts new contacts with zero stretch,
 /// turns stretches onto the tangent plane and applies the Coulomb caps.
 inline void constrainContacts(const ContactLaw& law, const NeighborList& list,
-                              const PairGeometries& geom, const ContactHistory& h) {
+                              const PairGeometries& geom, const View1<double>& radius,
+                              const ContactHistory& h) {
   const int N = static_cast<int>(list.offsets.extent(0)) - 1;
   auto offsets = list.offsets;
   auto nbr = list.neighbors;
@@ -161,12 +185,13 @@ inline void constrainContacts(const ContactLaw& law, const NeighborList& list,
   Kokkos::parallel_for(
       "Contacts::constrain", RangePolicy(0, N), KOKKOS_LAMBDA(const int i) {
         for (int k = offsets(i); k < offsets(i + 1); ++k) {
-          if (nbr(k) < i) continue;
+          const int j = nbr(k);
+          if (j < i) continue;
           ContactState s = state(k);
           if (geom(k).h >= 0)
             s = ContactState{};
           else
-            law.constrain(geom(k), s);
+            law.constrain(geom(k), radius(i), radius(j), s);
           state(k) = s;
         }
       });

@@ -121,8 +121,11 @@ struct PairResistance {
 };
 
 /// Coefficients of the pair (i, j) at gap h (sixPiEta = 6πη0). Zero beyond ξ_max.
+/// squeezeLog = false drops X^A's log(1/ξ) term (LF_DEM keeps only the 1/ξ one;
+/// docs/conventions.md).
 KOKKOS_INLINE_FUNCTION PairResistance pairResistance(double ai, double aj, const Vec3& d, double h,
-                                                     double sixPiEta, double xiMax, double delta) {
+                                                     double sixPiEta, double xiMax, double delta,
+                                                     bool squeezeLog = true) {
   PairResistance p;
   p.d = d;
   const double xi = 2 * h / (ai + aj);
@@ -135,8 +138,8 @@ KOKKOS_INLINE_FUNCTION PairResistance pairResistance(double ai, double aj, const
   const double Bi = (2.0 / 3) * sixPiEta * ai * ai;      // 4πη a_i²
   const double Bj = (2.0 / 3) * sixPiEta * aj * aj;      // 4πη a_j²
   const double C = (4.0 / 3) * sixPiEta * ai * ai * ai;  // 8πη a_i³
-  p.XA = A *
-         (resistanceCoefficient(R::XA_inv, lam) * inv + resistanceCoefficient(R::XA_log, lam) * lg);
+  const double xaLog = squeezeLog ? resistanceCoefficient(R::XA_log, lam) * lg : 0.0;
+  p.XA = A * (resistanceCoefficient(R::XA_inv, lam) * inv + xaLog);
   p.YA = A * resistanceCoefficient(R::YA_log, lam) * lg;
   p.YBi = Bi * resistanceCoefficient(R::YB_log, lam) * lg;
   p.YBj = Bj * resistanceCoefficient(R::YB_log, mal) * lg;  // Y^B_22(λ) = −Y^B_11(1/λ), d → −d

@@ -17,8 +17,10 @@ using BlockMatrices = Kokkos::View<double* [6][6], MemSpace>;
 struct ResistanceOperator {
   View1<double> radius;
   NeighborList list;
-  PairResistances pairs;  ///< one per neighbor entry
-  double sixPiEta = 1;    ///< 6πη0 in simulation units
+  PairResistances pairs;      ///< one per neighbor entry
+  double sixPiEta = 1;        ///< 6πη0 in simulation units
+  bool squeezeLog = true;     ///< X^A with its log(1/ξ) term (false: LF_DEM's 1/ξ alone)
+  bool contactLever = false;  ///< E∞ forcing over the lever a_i + a_j (LF_DEM's R_FE) not |r_ij|
 
   int rows() const { return 6 * static_cast<int>(radius.extent(0)); }
 
@@ -32,10 +34,11 @@ struct ResistanceOperator {
     auto nbr = list.neighbors;
     auto p = pairs;
     const double eta6 = sixPiEta;
+    const bool log = squeezeLog;
     Kokkos::parallel_for(
         "ResistanceOperator::coefficients", RangePolicy(0, N), KOKKOS_LAMBDA(const int i) {
           for (int k = offsets(i); k < offsets(i + 1); ++k)
-            p(k) = pairResistance(a(i), a(nbr(k)), geom(k).d, geom(k).h, eta6, xiMax, delta);
+            p(k) = pairResistance(a(i), a(nbr(k)), geom(k).d, geom(k).h, eta6, xiMax, delta, log);
         });
   }
 
@@ -102,21 +105,31 @@ struct ResistanceOperator {
 
   /// Column `col` of b = R_FE:E∞ = −R_lub·V∞ (the singular terms see only the relative motion
   /// of the surfaces, so the ambient shear enters through the affine pair velocities):
-  /// ΔU∞ = γ̇ (r_ij)_y e_x (Lees–Edwards minimum image), Ω∞ = −(γ̇/2) e_z.
+  /// ΔU∞ = γ̇ (r_ij)_y e_x (Lees–Edwards minimum image), Ω∞ = −(γ̇/2) e_z. With contactLever
+  /// (LF_DEM's forms): a lubricating pair takes the affine motion at the lever (a_i + a_j) r̂_ij,
+  /// which is Jeffrey's G:E∞ and H:E∞ (their singular terms are R_FU applied to E∞·(a_i + a_j) r̂;
+  /// the rigid rotation then cancels exactly, as at contact); a touching pair is a dashpot driven
+  /// by the centres' U∞, its torque the contact-point couple a_i n × F.
   void affineForcing(const PairGeometries& geom, double rate, const View2<double>& b,
                      int col) const {
     const int N = static_cast<int>(radius.extent(0));
+    auto a = radius;
     auto offsets = list.offsets;
+    auto nbr = list.neighbors;
     auto p = pairs;
+    const bool contact = contactLever;
     Kokkos::parallel_for(
         "ResistanceOperator::affineForcing", RangePolicy(0, N), KOKKOS_LAMBDA(const int i) {
           const Vec3 wInf{0, 0, -0.5 * rate};
           Vec3 f, t;
           for (int k = offsets(i); k < offsets(i + 1); ++k) {
+            const PairGeometry& g = geom(k);
+            const bool touching = g.h <= 0;
+            const double lever = contact && !touching ? (a(i) + a(nbr(k))) / norm(g.rij) : 1.0;
             Vec3 fk, tk;
-            p(k).apply(Vec3{rate * geom(k).rij.y, 0, 0}, wInf, wInf, fk, tk);
+            p(k).apply(Vec3{rate * g.rij.y * lever, 0, 0}, wInf, wInf, fk, tk);
             f -= fk;
-            t -= tk;
+            t -= contact && touching ? a(i) * cross(g.d, fk) : tk;  // the couple of F = −fk
           }
           store3(b, 6 * i, col, f);
           store3(b, 6 * i + 3, col, t);

@@ -2,7 +2,7 @@
 #pragma once
 /// \file Stress.hpp
 /// Particle stress by part, as sums over pairs (divide by the volume for σ):
-///   hydrodynamic  Σ_pairs −sym(r_ij ⊗ F^lub_i) + Σ_i (20/3)πη a_i³ E∞
+///   hydrodynamic  Σ_pairs −sym(r_ij ⊗ F^lub_i) + Σ_i (20/3)πη a_i³ E∞ (the last: `oneBody`)
 ///   repulsion     Σ_pairs −sym(r_ij ⊗ F^R_ij),   contact  Σ_pairs −sym(r_ij ⊗ F^C_ij)
 /// (F^C: normal + sliding force on i; torque couples only add an antisymmetric part, dropped)
 /// F^lub_i = −R_pair·(V − 0) uses absolute velocities V = W + V∞ (W: non-affine solution).
@@ -39,6 +39,10 @@ struct StressSum {
   double rate = 0;  ///< γ̇ of the affine part of V
   double sixPiEta = 1;
   bool nonHydro = true;  ///< include repulsion and contact
+  bool oneBody = true;   ///< the Einstein stresslet of each sphere (LF_DEM has none)
+  /// Resistance route, LF_DEM's: a touching pair is a dashpot, its stresslet the force dipole
+  /// over r_ij (LF_DEM's contact virial), as its E∞ forcing is (ResistanceOperator::contactLever).
+  bool touchingAsDipoles = false;
   StressletRoute route = StressletRoute::Dipole;
 
   KOKKOS_INLINE_FUNCTION void add(double* s, int part, const Sym3& t) const {
@@ -52,7 +56,7 @@ struct StressSum {
     const double ai = radius(i);
     // Einstein stresslet (20/3)πη a³ E∞, E∞_xy = γ̇/2.
     Sym3 einstein;
-    einstein.xy = (20.0 / 3) / 6 * sixPiEta * ai * ai * ai * 0.5 * rate;
+    einstein.xy = oneBody ? (20.0 / 3) / 6 * sixPiEta * ai * ai * ai * 0.5 * rate : 0.0;
     add(s, kHydro, einstein);
     for (int k = list.offsets(i); k < list.offsets(i + 1); ++k) {
       const int j = list.neighbors(k);
@@ -61,7 +65,7 @@ struct StressSum {
       const Vec3 dUaffine{rate * g.rij.y, 0, 0};
       const Vec3 oj = load3(W, 6 * j + 3, column), wj = oj + wInf;
       Vec3 f, t;
-      if (route == StressletRoute::Dipole) {
+      if (route == StressletRoute::Dipole || (touchingAsDipoles && g.h <= 0)) {
         lub(k).apply(ui - load3(W, 6 * j, column) + dUaffine, wi, wj, f, t);
         add(s, kHydro, symOuter(g.rij, f) * 0.5);  // −sym(r ⊗ F^lub), F^lub = −f
       } else {

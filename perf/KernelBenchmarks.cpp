@@ -47,7 +47,7 @@ void BM_ContactUpdate(benchmark::State& state) {
   const ContactLaw& law = r.sim->contactLaw();
   const View2<double>& W = r.sim->velocities();
   for (auto _ : state) {
-    constrainContacts(law, r.op.list, r.geom, r.contacts);
+    constrainContacts(law, r.op.list, r.geom, r.op.radius, r.contacts);
     advanceContacts(r.op.list, r.geom, r.op.radius, W, 1.0, 1e-4, r.contacts.state,
                     r.contacts.state);
     Kokkos::fence();

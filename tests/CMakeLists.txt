@@ -12,6 +12,8 @@ add_executable(shearjam_tests
   ResistanceOperatorTest.cpp
   PreconditionerTest.cpp
   ContactTest.cpp
+  ConventionsTest.cpp
+  LfdemReferenceTest.cpp
   StressControlTest.cpp
   FlowCurveTest.cpp
   SimulationTest.cpp

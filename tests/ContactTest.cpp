@@ -63,7 +63,7 @@ struct Rig {
   }
   void evaluate() {
     computePairGeometry(box, x, a, list, geom);
-    constrainContacts(model.contact, list, geom, history);
+    constrainContacts(model.contact, list, geom, a, history);
     computePairForces(model, a, list, geom, history, f);
   }
   void advance(double dt) {

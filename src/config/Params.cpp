@@ -128,6 +128,30 @@ const std::vector<KeySpec>& keySpecs() {
       wordKey(&P::physics, &P::Physics::stresslet, "physics", "stresslet", {"dipole", "resistance"},
               "lubrication stresslet: dipole -sym(r_ij (x) F_lub), lever a_i+a_j+h; resistance "
               "Jeffrey's X^G..Y^M 1/xi and log terms, lever a_i+a_j (LF_DEM's route)"),
+      wordKey(&P::physics, &P::Physics::conventions, "physics", "conventions",
+              {"shearjam", "lfdem"},
+              "model conventions: shearjam (the complete model) or lfdem (LF_DEM's); sets the "
+              "defaults of one_body_stresslet, squeeze_log_term, stresslet_lever, stresslet, "
+              "spring_scaling, rolling_lever and repulsion_scaling (given keys win)"),
+      wordKey(&P::physics, &P::Physics::one_body_stresslet, "physics", "one_body_stresslet",
+              {"einstein", "none"},
+              "each sphere's own stresslet (20/3) pi eta a^3 E_inf (+2.5 phi in eta_r), or none "
+              "(LF_DEM)"),
+      wordKey(&P::physics, &P::Physics::squeeze_log_term, "physics", "squeeze_log_term",
+              {"included", "dropped"},
+              "the log(1/xi) term of the squeeze resistance X^A (and so of X^G, X^M): included "
+              "(Jeffrey-Onishi), or dropped (LF_DEM: 1/xi alone)"),
+      wordKey(&P::physics, &P::Physics::stresslet_lever, "physics", "stresslet_lever",
+              {"separation", "contact"},
+              "lever of the E_inf forcing and the lubrication stresslet: separation |r_ij|, or "
+              "contact a_i+a_j (LF_DEM: Jeffrey's G, H, M; needs stresslet = resistance)"),
+      wordKey(&P::physics, &P::Physics::spring_scaling, "physics", "spring_scaling",
+              {"none", "mean_radius"},
+              "contact springs k_n, k_t, k_r per pair: none, or times (a_i+a_j)/(2a) (LF_DEM)"),
+      wordKey(&P::physics, &P::Physics::rolling_lever, "physics", "rolling_lever",
+              {"reduced", "radii"},
+              "rolling couple: reduced a_ij n x F_r on i and -a_ij n x F_r on j, or radii a_i "
+              "and -a_j (LF_DEM)"),
       numberKey(&P::physics, &P::Physics::critical_load, "physics", "critical_load", {0, 1e12},
                 "critical-load friction: only beyond F_CL [force unit], cap mu(F_n - F_CL); "
                 "0 = friction in every contact (the paper)"),
@@ -385,12 +409,33 @@ void completeIntegrator(Params& p, const std::function<bool(const std::string&)>
     in.disp_max = Params::Integrator::kDisplacementRuleMax;
 }
 
+/// physics.conventions sets the convention keys an input leaves out (given keys win); LF_DEM's
+/// contact-lever stresslet is the resistance route.
+void completeConventions(Params& p, const std::function<bool(const std::string&)>& given) {
+  Params::Physics& ph = p.physics;
+  const bool lfdem = ph.conventions == "lfdem";
+  auto preset = [&](const char* key, std::string& value, const char* shearjam, const char* lf) {
+    if (!given(key)) value = lfdem ? lf : shearjam;
+  };
+  preset("one_body_stresslet", ph.one_body_stresslet, "einstein", "none");
+  preset("squeeze_log_term", ph.squeeze_log_term, "included", "dropped");
+  preset("stresslet_lever", ph.stresslet_lever, "separation", "contact");
+  preset("spring_scaling", ph.spring_scaling, "none", "mean_radius");
+  preset("rolling_lever", ph.rolling_lever, "reduced", "radii");
+  preset("repulsion_scaling", ph.repulsion_scaling, "plain", "lfdem");
+  if (!given("stresslet") && ph.stresslet_lever == "contact") ph.stresslet = "resistance";
+}
+
 void validate(const Params& p, const std::string& origin) {
   auto fail = [&](const std::string& what) {
     return InputError(fmt::format("{}: {}", origin, what));
   };
   if (p.physics.F0 == 0 && p.shear.stressControlled())
     throw fail("physics.F0 = 0 needs shear.control = \"rate\" (the stress unit F0/6pi a^2 is 0)");
+  if (p.physics.stresslet_lever == "contact" && p.physics.stresslet != "resistance")
+    throw fail(
+        "physics.stresslet_lever = \"contact\" needs physics.stresslet = \"resistance\" (the "
+        "contact-lever stresslet is Jeffrey's G, H, M; the dipole's lever is |r_ij|)");
   if (p.physics.mu_r > 0 && p.physics.kr_ratio == 0)
     throw fail("physics.mu_r > 0 needs physics.kr_ratio in (0, 100] (no rolling spring)");
   if (p.physics.mu_s > 0 && p.physics.kt_ratio == 0)
@@ -434,12 +479,16 @@ Params parseParams(const std::string& text, const std::string& origin,
   }
   applyTable(p, root, origin);
   for (const auto& o : overrides) applyOverride(p, o);
-  completeIntegrator(p, [&](const std::string& key) {
-    const std::string full = "integrator." + key;
-    return root.at_path(full).node() != nullptr ||
-           std::any_of(overrides.begin(), overrides.end(),
-                       [&](const std::string& o) { return o.rfind(full + "=", 0) == 0; });
-  });
+  auto givenIn = [&](const std::string& section) {
+    return [&root, &overrides, section](const std::string& key) {
+      const std::string full = section + "." + key;
+      return root.at_path(full).node() != nullptr ||
+             std::any_of(overrides.begin(), overrides.end(),
+                         [&](const std::string& o) { return o.rfind(full + "=", 0) == 0; });
+    };
+  };
+  completeIntegrator(p, givenIn("integrator"));
+  completeConventions(p, givenIn("physics"));
   validate(p, overrides.empty() ? origin : origin + " (with --set overrides)");
   return p;
 }

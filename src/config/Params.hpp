@@ -43,7 +43,16 @@ struct Params {
     std::string repulsion_scaling = "plain";
     /// lubrication stresslet: "dipole" −sym(r_ij ⊗ F^lub) or "resistance" (Jeffrey's G, H, M)
     std::string stresslet = "dipole";
-    double overlap_target = 0.03;  ///< largest overlap/a that kn = "auto" aims to hold
+    /// Model conventions (docs/conventions.md): "shearjam" (the complete model) or
+    /// "lfdem" (LF_DEM's choices); it sets the defaults of the keys below, which win when given.
+    std::string conventions = "shearjam";
+    std::string one_body_stresslet = "einstein";  ///< "einstein" (20/3)πη a³ E∞ or "none"
+    std::string squeeze_log_term = "included";    ///< X^A's log(1/ξ): "included" or "dropped"
+    /// lever of the E∞ forcing and the stresslet: "separation" |r_ij| or "contact" a_i + a_j
+    std::string stresslet_lever = "separation";
+    std::string spring_scaling = "none";    ///< "none" or "mean_radius" (k × (a_i + a_j)/2)
+    std::string rolling_lever = "reduced";  ///< rolling couple: "reduced" a_ij or "radii" a_i
+    double overlap_target = 0.03;           ///< largest overlap/a that kn = "auto" aims to hold
     /// when kn = "auto" may soften: "always", or "transient" (only before run.transient_strain;
     /// after it k_n only rises, so the averaged window keeps one contact model)
     std::string kn_softening = "always";

@@ -190,8 +190,12 @@ Simulation::Simulation(const Params& p, Configuration c)
   forceModel_.contact.muS = ph.mu_s;
   forceModel_.contact.muR = ph.mu_r;
   forceModel_.contact.criticalLoad = ph.critical_load * forceUnit;
+  forceModel_.contact.meanRadiusSprings = ph.spring_scaling == "mean_radius";
+  forceModel_.contact.rollingOverRadii = ph.rolling_lever == "radii";
   op_.radius = config_.radius;
   op_.sixPiEta = 1.0;
+  op_.squeezeLog = ph.squeeze_log_term == "included";
+  op_.contactLever = ph.stresslet_lever == "contact";
   if (params_.solver.sweep_order == "colors") precond_.setDomains(0);
   if (params_.solver.sweep_order == "domains" || params_.solver.sweep_order == "pipeline")
     precond_.setDomains(ExecSpace().concurrency());
@@ -271,7 +275,7 @@ StepInfo Simulation::solve(double at, bool refactor) {
   }
   {
     PhaseScope timed(timing_, Phase::Forces);
-    constrainContacts(forceModel_.contact, op_.list, geom_, contacts_);
+    constrainContacts(forceModel_.contact, op_.list, geom_, config_.radius, contacts_);
     computePairForces(forceModel_, config_.radius, op_.list, geom_, contacts_, forces_);
   }
   int bad = 0;
@@ -430,6 +434,8 @@ StressSum Simulation::stressSum(const View2<double>& W, int column, double rate,
   sum.rate = rate;
   sum.sixPiEta = op_.sixPiEta;
   sum.nonHydro = nonHydro;
+  sum.oneBody = params_.physics.one_body_stresslet == "einstein";
+  sum.touchingAsDipoles = op_.contactLever;
   sum.route = params_.physics.stresslet == "resistance" ? StressletRoute::Resistance
                                                         : StressletRoute::Dipole;
   return sum;
