@@ -21,6 +21,7 @@ add_library(shearjam_core STATIC
   run/Run.cpp
   run/FlowCurve.cpp
   run/Sweep.cpp
+  run/Evaluate.cpp
   sim/Correlation.cpp
   sim/Tiling.cpp
   app/Scheduler.cpp
@@ -29,6 +30,7 @@ add_library(shearjam_core STATIC
   io/Trajectory.cpp
   io/TextFile.cpp
   io/CorrelationTable.cpp
+  io/EvaluationFiles.cpp
 )
 target_include_directories(shearjam_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}> $<INSTALL_INTERFACE:${SHEARJAM_INCLUDEDIR}>)

@@ -14,6 +14,7 @@
 #include "config/Params.hpp"
 #include "config/Sweep.hpp"
 #include "io/TextFile.hpp"
+#include "run/Evaluate.hpp"
 #include "run/FlowCurve.hpp"
 #include "run/Run.hpp"
 #include "run/Sweep.hpp"
@@ -139,6 +140,19 @@ int initCommand(const RunOptions& o) {
                    "{} particles, box {:.4f} x {:.4f} x {:.4f} a, largest overlap {:.2e} a\n",
                    c.radius.extent(0), c.box.Lx, c.box.Ly, c.box.Lz, largestOverlap(c))
             << fmt::format("configuration: {}\n", fs::absolute(path).string());
+  return 0;
+}
+
+int evaluateCommand(const RunOptions& o) {
+  const Params p = loadParams(o.input, o.overrides);
+  requireMemoryFor(p, o.input, o.ignoreMemory);
+  const std::string dir = o.out.empty() ? defaultOutputDir(o.input) : o.out;
+  fs::create_directories(dir);
+  const Evaluation e = evaluateConfiguration(p);
+  const fs::path csv = writeEvaluation(dir, e);
+  std::cout << fmt::format("{} particles: shear rate {:.6g}, eta_r {:.6g} ({} CG iterations)\n",
+                           e.radius.size(), e.rate, e.etaR, e.cgIterations)
+            << fmt::format("output: {} and evaluation.json\n", fs::absolute(csv).string());
   return 0;
 }
 

@@ -21,6 +21,9 @@ struct RunOptions {
 
 int runCommand(const RunOptions& options);
 int initCommand(const RunOptions& options);
+/// The first velocity evaluation of INPUT's configuration (no step) into DIR/evaluation.csv
+/// and DIR/evaluation.json; touches nothing else in DIR.
+int evaluateCommand(const RunOptions& options);
 /// Runs INPUT at each imposed stress into DIR/stress=<σ>/, writes DIR/flowcurve.csv and plots it.
 int flowCurveCommand(const RunOptions& options, const std::vector<double>& stresses);
 /// Runs every point of a sweep file into DIR/<point>/ (spread over MPI ranks under mpirun),

@@ -66,6 +66,20 @@ int main(int argc, char* argv[]) {
   init->add_flag("--ignore-memory", initOpts.ignoreMemory,
                  "start even when the estimated memory exceeds what is free");
 
+  shearjam::RunOptions evalOpts;
+  auto* evaluate = app.add_subcommand(
+      "evaluate",
+      "one velocity evaluation of the input's configuration, no step: evaluation.csv (velocities "
+      "per particle) and evaluation.json (rate, eta_r, stress by part)");
+  evaluate->add_option("input", evalOpts.input, "input file (TOML)")
+      ->required()
+      ->check(CLI::ExistingFile);
+  evaluate->add_option("--out", evalOpts.out, "output directory (default runs/<input name>)");
+  evaluate->add_option("--set", evalOpts.overrides, "override an input key: section.key=value")
+      ->take_all();
+  evaluate->add_flag("--ignore-memory", evalOpts.ignoreMemory,
+                     "start even when the estimated memory exceeds what is free");
+
   shearjam::RunOptions flowOpts;
   std::vector<double> stresses;
   auto* flow = app.add_subcommand("flowcurve",
@@ -108,6 +122,7 @@ int main(int argc, char* argv[]) {
   try {
     if (*run) return shearjam::runCommand(runOpts);
     if (*init) return shearjam::initCommand(initOpts);
+    if (*evaluate) return shearjam::evaluateCommand(evalOpts);
     if (*flow) return shearjam::flowCurveCommand(flowOpts, stresses);
     if (*sweep)
       return shearjam::sweepCommand(sweepFile, sweepOut, sweepForce, sweepDry, sweepIgnoreMemory);
