@@ -14,6 +14,7 @@ add_executable(shearjam_tests
   ContactTest.cpp
   ConventionsTest.cpp
   LfdemReferenceTest.cpp
+  RegressionHashTest.cpp
   StressControlTest.cpp
   FlowCurveTest.cpp
   SimulationTest.cpp
@@ -31,7 +32,9 @@ add_executable(shearjam_tests
 )
 target_link_libraries(shearjam_tests PRIVATE shearjam_core GTest::gtest)
 target_compile_definitions(shearjam_tests PRIVATE
-  SHEARJAM_SOURCE_DIR="${PROJECT_SOURCE_DIR}" SHEARJAM_BINARY="$<TARGET_FILE:shearjam>")
+  SHEARJAM_SOURCE_DIR="${PROJECT_SOURCE_DIR}" SHEARJAM_BINARY="$<TARGET_FILE:shearjam>"
+  # RegressionHashTest: the bits of a run depend on these too
+  SHEARJAM_BUILD_FLAGS="${CMAKE_BUILD_TYPE} ${CMAKE_CXX_FLAGS} native=${SHEARJAM_NATIVE}")
 add_dependencies(shearjam_tests shearjam)
 
 foreach(threads 1 2)
