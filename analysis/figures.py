@@ -22,15 +22,13 @@ import math
 import os
 import sys
 
-import matplotlib
-
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
+import numpy as np
 
 here = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, here)
 import phij  # noqa: E402
+import plot_style  # noqa: E402  (matplotlib with the Agg backend, the shared conventions)
+from plot_style import plt  # noqa: E402
 import sweeps  # noqa: E402
 from sweeps import number  # noqa: E402
 
@@ -51,22 +49,36 @@ def finished(rows):
 
 
 def errorbars(ax, x, y, err, rows, fmt, **kw):
-    """Steady points filled, unsteady ones hollow, in one colour; returns that colour. A line
-    in fmt ("o-") joins all the points in their order, steady or not."""
-    steady = np.array([sweeps.steady(r) for r in rows], dtype=bool)
-    x, y, err = (np.asarray(a, dtype=float) for a in (x, y, err))
+    """plot_style.points: steady points filled, unsteady ones hollow, in one colour; returns
+    that colour. A line in fmt ("o-") joins all the points in their order, steady or not."""
     marker = fmt.rstrip("-:.")
-    line = fmt[len(marker):]
-    if line and len(x):
-        colour = ax.plot(x, y, line, color=kw.get("color"))[0].get_color()
-        kw["color"] = colour
-    h = ax.errorbar(x[steady], y[steady], yerr=err[steady], fmt=marker, **kw)
-    colour = kw.get("color", h[0].get_color())
-    if (~steady).any():
-        kw.pop("label", None)
-        kw["color"] = colour
-        ax.errorbar(x[~steady], y[~steady], yerr=err[~steady], fmt=marker, mfc="none", **kw)
-    return colour
+    return plot_style.points(ax, list(map(float, x)), list(map(float, y)),
+                             list(map(float, err)), [sweeps.steady(r) for r in rows],
+                             fmt=marker, line=fmt[len(marker):], **kw)
+
+
+def parameters(table, also_varied=()):
+    """The defining parameters every finished point shares, less the sweep's varied keys, and
+    the strain averaged: what a title says besides the figure's own words."""
+    ok = finished(table["rows"])
+    flat = plot_style.common([plot_style.flatten(sweeps.inputs(r)) for r in ok])
+    text = plot_style.describe(flat, skip=list(table["keys"]) + list(also_varied))
+    strain = plot_style.span([number(r, "strain_averaged") for r in ok], "strain averaged")
+    return ", ".join(x for x in (text, strain) if x)
+
+
+def titled(ax, table, title, also_varied=PAIRS):
+    """The figure's words, then the parameters (plot_style conventions), then the unsteady count."""
+    extra = parameters(table, also_varied)
+    ax.set_title(PREVIEW + title + (f"\n{extra}" if extra else "") + unsteady_note(table["rows"]),
+                 fontsize=8)
+
+
+def save(fig, out, name):
+    fig.tight_layout()
+    path = os.path.join(out, name + ".png")
+    plot_style.save(fig, path)
+    print(path)
 
 
 # "quick preview (unconverged)" in front of every title when the sweeps are the *_quick ones.
@@ -96,9 +108,8 @@ def table_rows(table, extra):
 def phi_scan(table, out, name, title, z_panel, include_unsteady):
     """eta_r(phi) per {mu_s, mu_r} with the fits (fig1, fig2b); Z(phi) as a second panel."""
     keys, fits = phij.fit_groups(table, list(PAIRS), include_unsteady)
-    title += unsteady_note(table["rows"])
     if not include_unsteady and any(f["left_out"] for f in fits):
-        title += ", not fitted"
+        title += " (unsteady points not fitted)"
     fig, axes = plt.subplots(1, 2 if z_panel else 1, figsize=(10 if z_panel else 5.5, 4.5),
                              squeeze=False)
     ax = axes[0][0]
@@ -129,15 +140,13 @@ def phi_scan(table, out, name, title, z_panel, include_unsteady):
     ax.set_yscale("log")
     ax.set_xlabel("phi")
     ax.set_ylabel("eta_r")
-    ax.set_title(PREVIEW + title, fontsize=9)
-    ax.legend(fontsize=7)
+    titled(ax, {"rows": table["rows"], "keys": table["keys"]}, title)
+    plot_style.finish(ax)
     if z_panel:
         axes[0][1].set_xlabel("phi")
         axes[0][1].set_ylabel("Z (non-rattlers)")
-        axes[0][1].legend(fontsize=7)
-    fig.tight_layout()
-    fig.savefig(os.path.join(out, name + ".png"), dpi=130)
-    print(os.path.join(out, name + ".png"))
+        plot_style.finish(axes[0][1])
+    save(fig, out, name)
     write_csv(os.path.join(out, name + ".csv"),
               table_rows(table, ["eta_r", "eta_r_err", "Z", "Z_err", "strain_averaged", "kn",
                                  "steady"]),
@@ -170,19 +179,12 @@ def flow_curves(table, out, name, y, ylabel, title, physical=False, dst_line=Fal
             ax.set_yscale("log")
         ax.set_xlabel("sigma/sigma0" if k == 0 else "sigma [Pa]")
         ax.set_ylabel(ylabel)
-        ax.legend(fontsize=7)
-        ax.set_title(PREVIEW + title + unsteady_note(table["rows"]), fontsize=9)
+        titled(ax, table, title)
     if dst_line:
-        ax = axes[0][0]
-        lo, hi = ax.get_xlim()
-        e = ax.get_ylim()
-        x = np.array([lo, hi])
-        ax.plot(x, e[0] * x / lo, "k:", lw=0.8, label="eta_r ~ sigma (DST)")
-        ax.set_ylim(e)
-        ax.legend(fontsize=7)
-    fig.tight_layout()
-    fig.savefig(os.path.join(out, name + ".png"), dpi=130)
-    print(os.path.join(out, name + ".png"))
+        plot_style.dst_line(axes[0][0])
+    for ax in axes[0]:
+        plot_style.finish(ax)
+    save(fig, out, name)
     cols = ["eta_r", "eta_r_err", "shear_rate", "N1", "N1_err", "N2", "N2_err", "Z",
             "frictional_fraction", "xi_over_2a", "shear_stress_Pa", "strain_averaged", "steady"]
     write_csv(os.path.join(out, name + ".csv"), table_rows(table, cols),
@@ -208,13 +210,11 @@ def fig2d(table, out, include_unsteady):
     if not ax.lines:
         ax.text(0.5, 0.5, "no steady points to fit", transform=ax.transAxes, ha="center")
     ax.set_xscale("log")
-    ax.set_title(PREVIEW + "phi_J(mu_s, mu_r), steady points only", fontsize=9)
+    titled(ax, table, "phi_J(mu_s, mu_r), steady points only", PAIRS + ("system.phi",))
     ax.set_xlabel("mu_r (0 drawn at 1e-4)")
     ax.set_ylabel("phi_J")
-    ax.legend(fontsize=7)
-    fig.tight_layout()
-    fig.savefig(os.path.join(out, "fig2d.png"), dpi=130)
-    print(os.path.join(out, "fig2d.png"))
+    plot_style.finish(ax)
+    save(fig, out, "fig2d")
     write_csv(os.path.join(out, "fig2d.csv"), fits,
               keys + ["phi_J", "phi_J_err", "chi2_dof", "points", "left_out"])
 
@@ -255,14 +255,13 @@ def fig4(table, out):
     axes[1][0].set_xlabel("r/L_z")
     axes[1][0].set_ylabel("c(r)")
     axes[1][0].set_yscale("log")
-    axes[1][0].legend(fontsize=7)
     axes[1][1].set_xscale("log")
     axes[1][1].set_xlabel("sigma/sigma0")
     axes[1][1].set_ylabel("xi/2a")
-    axes[1][1].legend(fontsize=7)
-    fig.tight_layout()
-    fig.savefig(os.path.join(out, "fig4.png"), dpi=130)
-    print(os.path.join(out, "fig4.png"))
+    titled(axes[1][1], table, "xi/2a against stress")
+    for ax in axes[1]:
+        plot_style.finish(ax)
+    save(fig, out, "fig4")
     write_csv(os.path.join(out, "fig4_correlation.csv"), corr_rows,
               ["mu_s", "mu_r", "sigma", "r", "r_over_Lz", "c"])
     cols = ["eta_r", "xi_over_2a", "correlation_length", "correlation_length_err",
@@ -286,13 +285,15 @@ def make(fig, dirs, out, include_unsteady=False, title=None):
     elif fig == "fig2b":
         phi_scan(table, out, "fig2b", t("rate control, F0 = 0"), False, include_unsteady)
     elif fig == "fig2a":
-        flow_curves(table, out, "fig2a", ["eta_r"], "eta_r", t("phi = 0.45"), dst_line=True)
+        flow_curves(table, out, "fig2a", ["eta_r"], "eta_r", t("flow curves"), dst_line=True)
     elif fig == "fig2c":
-        flow_curves(table, out, "fig2c", ["N1", "N2"], "N/sigma", t("phi = 0.45"))
+        flow_curves(table, out, "fig2c", ["N1", "N2"], "N/sigma",
+                    t("normal stress differences"))
     elif fig == "fig2d":
         fig2d(table, out, include_unsteady)
     elif fig == "fig3":
-        flow_curves(table, out, "fig3", ["eta_r"], "eta_r", t("phi = 0.56"), physical=True)
+        flow_curves(table, out, "fig3", ["eta_r"], "eta_r", t("flow curves, sigma/sigma0 and Pa"),
+                    physical=True)
     elif fig == "fig4":
         fig4(table, out)
     else:

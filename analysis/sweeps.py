@@ -39,8 +39,8 @@ def value(row, key, default=""):
 _inputs = {}
 
 
-def input_value(row, key):
-    """KEY ("section.name") of the point's resolved input as sweep.csv writes it, "" if absent."""
+def inputs(row):
+    """The point's resolved input (its summary.json "input"; {} when it has none)."""
     d = row.get("dir", "")
     if d not in _inputs:
         path = os.path.join(d, "summary.json")
@@ -48,8 +48,13 @@ def input_value(row, key):
         if os.path.exists(path):
             with open(path) as f:
                 _inputs[d] = json.load(f).get("input", {})
+    return _inputs[d]
+
+
+def input_value(row, key):
+    """KEY ("section.name") of the point's resolved input as sweep.csv writes it, "" if absent."""
     section, name = key.split(".", 1)
-    v = _inputs[d].get(section, {}).get(name, "")
+    v = inputs(row).get(section, {}).get(name, "")
     return f"{v:g}" if isinstance(v, float) else str(v)
 
 

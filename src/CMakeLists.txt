@@ -11,6 +11,7 @@ target_compile_options(shearjam_config PRIVATE -Wall -Wextra -Wshadow)
 
 add_library(shearjam_core STATIC
   app/Commands.cpp
+  app/Plot.cpp
   sim/Version.cpp
   sim/Configuration.cpp
   sim/MemoryGuard.cpp

@@ -14,6 +14,7 @@ add_executable(shearjam_tests
   ContactTest.cpp
   StressControlTest.cpp
   FlowCurveTest.cpp
+  PictureTest.cpp
   SimulationTest.cpp
   StepControlTest.cpp
   ChebyshevTest.cpp
@@ -50,6 +51,8 @@ if(EXISTS /usr/bin/python3)
     COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/analysis/test_figures.py)
   add_test(NAME analysis.paired
     COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/analysis/test_paired.py)
+  add_test(NAME analysis.plots
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/analysis/test_plots.py)
 endif()
 
 # Includes point down the layer plan only (app -> run -> io -> sim -> config, kernels below):

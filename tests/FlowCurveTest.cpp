@@ -38,6 +38,13 @@ TEST(FlowCurve, OneRunPerStressOneTableOnePlotAndFinishedPointsAreKept) {
   EXPECT_NE(row2.find(",265.258,"), std::string::npos) << row2;
   for (const char* p : {"stress=1/summary.json", "stress=5/series.csv", "flowcurve.png"})
     EXPECT_TRUE(fs::exists(out / p)) << p;
+  // The picture's title carries the curve's parameters (from the plot script's sidecar), and
+  // its legend no directory name (one curve: nothing differs between curves).
+  const std::string drawn = slurp(out / "flowcurve.png.json");
+  for (const char* p : {"phi = 0.3", "{mu_s, mu_r} = {1, 0.5}", "N = 60", "lambda = ", "repulsion ",
+                        "strain averaged "})
+    EXPECT_NE(drawn.find(p), std::string::npos) << p << "\n" << drawn;
+  EXPECT_EQ(drawn.find("\"out\""), std::string::npos) << drawn;
   // The table is the summaries: read back, the same.
   const RunSummary s = readSummary((out / "stress=5" / "summary.json").string());
   EXPECT_GT(s.eta_r, 1);

@@ -10,6 +10,7 @@
 #include <iostream>
 #include <sstream>
 
+#include "app/Plot.hpp"
 #include "app/Scheduler.hpp"
 #include "config/Params.hpp"
 #include "config/Sweep.hpp"
@@ -69,16 +70,6 @@ std::string slurp(const std::string& path) {
   return s.str();
 }
 
-/// The analysis scripts: $SHEARJAM_ANALYSIS_DIR, else those installed with this binary
-/// (<prefix>/bin/shearjam -> <prefix>/share/shearjam/analysis), else the source tree's.
-fs::path analysisDir() {
-  if (const char* env = std::getenv("SHEARJAM_ANALYSIS_DIR")) return env;
-  std::error_code error;
-  const fs::path exe = fs::read_symlink("/proc/self/exe", error);
-  const fs::path installed = exe.parent_path().parent_path() / SHEARJAM_ANALYSIS_INSTALL_DIR;
-  if (!error && fs::exists(installed / "plot_flowcurve.py")) return installed;
-  return SHEARJAM_ANALYSIS_DIR;
-}
 }  // namespace
 
 void writeInput(const fs::path& path, const Params& p) {
@@ -100,8 +91,11 @@ int runCommand(const RunOptions& options) {
                    r.N2, r.strainAveraged, r.steps, r.wallSeconds, r.cgIterationsMean)
             << fmt::format("{} after a transient of strain {:.3g}{}: {}\n",
                            r.steady ? "steady" : "NOT STEADY", r.transientStrain,
-                           r.transientAuto ? " (auto)" : "", r.steadyReason)
-            << fmt::format("output: {}\n", fs::absolute(dir).string());
+                           r.transientAuto ? " (auto)" : "", r.steadyReason);
+  // The history (eta_r, Z against strain, window and verdict): a picture, never a failure.
+  if (drawPicture("run.png", "plot_run.py", {dir}))
+    std::cout << fmt::format("picture: {}\n", fs::absolute(fs::path(dir) / "run.png").string());
+  std::cout << fmt::format("output: {}\n", fs::absolute(dir).string());
   return 0;
 }
 
@@ -118,12 +112,8 @@ int flowCurveCommand(const RunOptions& o, const std::vector<double>& stresses) {
   const std::string csv = runFlowCurve(p, stresses, dir, o.force);
   std::ifstream in(csv);
   std::cout << in.rdbuf();
-  // The plot: Debian's python3-matplotlib (not fatal when missing: the table is the result).
-  const std::string script = (analysisDir() / "plot_flowcurve.py").string();
-  const std::string python = fs::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
-  const std::string command = fmt::format("{} '{}' '{}'", python, script, csv);
-  if (std::system(command.c_str()) != 0)
-    std::cerr << fmt::format("warning: the plot failed; run it yourself: {}\n", command);
+  // The plot (not fatal when it cannot be drawn: the table is the result).
+  drawPicture("flowcurve.png", "plot_flowcurve.py", {csv});
   std::cout << fmt::format("output: {}\n", fs::absolute(dir).string());
   return 0;
 }
