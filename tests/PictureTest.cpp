@@ -61,10 +61,10 @@ TEST(Picture, WithoutMatplotlibOrPythonTheRunFinishesAndSaysWhyNoPicture) {
   struct Case {
     std::string python, says;
   };
-  const Case cases[] = {{bare.string(), "has no matplotlib"},
+  const Case cases[] = {{bare.string(), "cannot import matplotlib"},
                         {(dir / "no-such-python").string(), "no python at"}};
   for (const Case& c : cases) {
-    const fs::path out = dir / fs::path(c.python).filename();
+    const fs::path out = dir / ("run-" + fs::path(c.python).filename().string());
     const shearjam::test::Outcome r =
         shearjam::test::sh("SHEARJAM_PYTHON=" + c.python + " " + SHEARJAM_BINARY + " run " + kRun +
                            " --out " + out.string());
