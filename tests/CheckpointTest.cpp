@@ -103,7 +103,7 @@ void expectSameRun(const std::string& straight, const std::string& killed,
 const std::string kInput = std::string(SHEARJAM_SOURCE_DIR) + "/inputs/quickstart.toml";
 const std::string kSmall =
     " --set system.N=120 --set run.output_strain=0.05 --set run.checkpoint_strain=0.1"
-    " --set run.transient_strain=0.05";
+    " --set run.transient_strain=0.05 --set run.strain_max=0";  // no going on until steady
 
 }  // namespace
 
@@ -593,7 +593,7 @@ TEST(Checkpoint, SigkillDuringACheckpointWriteAndAtRandomThenRestartReproducesTh
   const std::string common = kInput +
                              " --set system.N=120 --set run.output_strain=0.05"
                              " --set run.checkpoint_strain=0.05 --set run.transient_strain=0.05"
-                             " --set run.strain=0.2";
+                             " --set run.strain=0.2 --set run.strain_max=0";
   ASSERT_EQ(shell("run " + common + " --out " + straight).status, 0);
   const fs::path checkpoint = fs::path(killed) / "checkpoint.h5";
   const fs::path tmp = fs::path(killed) / "checkpoint.h5.tmp";

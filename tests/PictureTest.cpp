@@ -19,7 +19,7 @@ namespace {
 const std::string kRun = std::string(SHEARJAM_SOURCE_DIR) +
                          "/inputs/quickstart.toml --set system.N=60 --set run.strain=0.04"
                          " --set run.transient_strain=0.01 --set run.output_strain=0.005"
-                         " --set run.checkpoint_strain=0.04";
+                         " --set run.checkpoint_strain=0.04 --set run.strain_max=0";
 
 int count(const std::string& text, const std::string& what) {
   int n = 0;

@@ -38,11 +38,12 @@ SteadyVerdict judge(const std::vector<double>& v) {
   return judgeSteady(v, w, blockAverage(v, w));
 }
 
-/// The quick-start input at N = 120, a row every 0.01 and a checkpoint every 0.1 of strain.
+/// The quick-start input at N = 120, a row every 0.01 and a checkpoint every 0.1 of strain, not
+/// going on until steady (unless `more` sets run.strain_max).
 std::string smallRun(const std::string& more) {
   return std::string(SHEARJAM_SOURCE_DIR) +
          "/inputs/quickstart.toml --set system.N=120 --set run.output_strain=0.01 "
-         "--set run.checkpoint_strain=0.1 " +
+         "--set run.checkpoint_strain=0.1 --set run.strain_max=0 " +
          more;
 }
 
