@@ -54,7 +54,8 @@ def errorbars(ax, x, y, err, rows, fmt, **kw):
     marker = fmt.rstrip("-:.")
     return plot_style.points(ax, list(map(float, x)), list(map(float, y)),
                              list(map(float, err)), [sweeps.steady(r) for r in rows],
-                             fmt=marker, line=fmt[len(marker):], **kw)
+                             [r["status"] == "jammed" for r in rows], fmt=marker,
+                             line=fmt[len(marker):], **kw)
 
 
 def parameters(table, also_varied=()):
@@ -86,8 +87,10 @@ PREVIEW = ""
 
 
 def unsteady_note(rows):
-    n = sum(not sweeps.steady(r) for r in finished(rows))
-    return f" ({n} unsteady: hollow)" if n else ""
+    """How many finished points are unsteady (hollow), how many jammed (x)."""
+    rows = [r for r in rows if r["status"] in ("finished", "jammed")]
+    return plot_style.status_note([sweeps.steady(r) for r in rows],
+                                  [r["status"] == "jammed" for r in rows])
 
 
 def pair_label(values):
@@ -160,7 +163,10 @@ def flow_curves(table, out, name, y, ylabel, title, physical=False, dst_line=Fal
     fig, axes = plt.subplots(1, 2 if physical else 1, figsize=(10 if physical else 5.5, 4.5),
                              squeeze=False)
     for values, rows in sweeps.group(table, list(PAIRS)):
-        ok = sorted(finished(rows), key=lambda r: number(r, "shear.stress"))
+        # Jammed points too, where the sweep has their values: an x (plot_style.points).
+        ok = sorted((r for r in rows if r["status"] == "finished" or
+                     (r["status"] == "jammed" and math.isfinite(number(r, y[0])))),
+                    key=lambda r: number(r, "shear.stress"))
         s = np.array([number(r, "shear.stress") for r in ok])
         lab = pair_label(values)
         for k, ax in enumerate(axes[0]):

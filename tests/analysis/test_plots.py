@@ -196,7 +196,9 @@ class Figures(unittest.TestCase):
                 for mur in ("0", "0.5"):
                     for k, s in enumerate(("1", "10", "100")):
                         point = f"mu_r={mur},stress={s}"
-                        w.writerow([point, mur, s, "finished", int(k != 1), 10 + k, 1, 0.6])
+                        jammed = mur == "0" and k == 2  # the largest stress of one pair
+                        w.writerow([point, mur, s, "jammed" if jammed else "finished",
+                                    int(k != 1 and not jammed), 10 + k, 1, 0.6])
                         os.makedirs(os.path.join(d, point))
                         inputs = json.loads(json.dumps(INPUT))
                         inputs["physics"]["mu_r"] = float(mur)
@@ -205,7 +207,8 @@ class Figures(unittest.TestCase):
                             json.dump({"input": inputs}, g)
             figures.make("fig2a", [d], d)
             eta = sidecar(os.path.join(d, "fig2a.png"))["axes"][0]
-            for p in defining(INPUT) + ["strain averaged 0.6", "2 unsteady: hollow"]:
+            for p in defining(INPUT) + ["strain averaged 0.6", "2 unsteady: hollow",
+                                        "1 shear-jammed: x"]:
                 self.assertIn(p, eta["title"])
             self.assertNotIn("mu_r =", eta["title"])  # varied: the legend's
             self.assertEqual([x for x in eta["legend"] if "DST" not in x],
@@ -213,6 +216,8 @@ class Figures(unittest.TestCase):
             self.assertIn("eta_r ~ sigma (DST slope)", eta["legend"])
             hollow = sum(g["n"] for g in eta["points"] if not g["filled"])
             self.assertEqual(hollow, 2)
+            self.assertEqual([(g["label"], g["n"]) for g in eta["points"] if g["marker"] == "x"],
+                             [("{1, 0}", 1)])
             sweeps._inputs.clear()
 
 
