@@ -233,25 +233,26 @@ TEST(Conventions, RollingCoupleOverTheRadiiOrTheReducedRadius) {
   }
 }
 
+namespace {
+/// one_body_stresslet, squeeze_log_term, stresslet_lever, stresslet, spring_scaling,
+/// rolling_lever, repulsion_scaling, in that order.
+void expectConventions(const Params& p, const std::vector<std::string>& want) {
+  const Params::Physics& ph = p.physics;
+  const std::vector<std::string> got = {
+      ph.one_body_stresslet, ph.squeeze_log_term, ph.stresslet_lever,  ph.stresslet,
+      ph.spring_scaling,     ph.rolling_lever,    ph.repulsion_scaling};
+  EXPECT_EQ(got, want);
+}
+}  // namespace
+
 TEST(Conventions, LfdemPresetSetsEveryConventionAndGivenKeysWin) {
   const Params plain = parseParams("", "t");
   EXPECT_EQ(plain.physics.conventions, "shearjam");
-  EXPECT_EQ(plain.physics.one_body_stresslet, "einstein");
-  EXPECT_EQ(plain.physics.squeeze_log_term, "included");
-  EXPECT_EQ(plain.physics.stresslet_lever, "separation");
-  EXPECT_EQ(plain.physics.stresslet, "dipole");
-  EXPECT_EQ(plain.physics.spring_scaling, "none");
-  EXPECT_EQ(plain.physics.rolling_lever, "reduced");
-  EXPECT_EQ(plain.physics.repulsion_scaling, "plain");
-
+  expectConventions(plain,
+                    {"einstein", "included", "separation", "dipole", "none", "reduced", "plain"});
   const Params lf = parseParams("[physics]\nconventions = \"lfdem\"\n", "t");
-  EXPECT_EQ(lf.physics.one_body_stresslet, "none");
-  EXPECT_EQ(lf.physics.squeeze_log_term, "dropped");
-  EXPECT_EQ(lf.physics.stresslet_lever, "contact");
-  EXPECT_EQ(lf.physics.stresslet, "resistance");
-  EXPECT_EQ(lf.physics.spring_scaling, "mean_radius");
-  EXPECT_EQ(lf.physics.rolling_lever, "radii");
-  EXPECT_EQ(lf.physics.repulsion_scaling, "lfdem");
+  expectConventions(lf,
+                    {"none", "dropped", "contact", "resistance", "mean_radius", "radii", "lfdem"});
 
   // One convention switched back, in the file or on the command line.
   const Params one =

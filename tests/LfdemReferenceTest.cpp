@@ -11,6 +11,8 @@
 #include <map>
 #include <sstream>
 
+#include <fmt/format.h>
+
 #include "sim/Configuration.hpp"
 #include "sim/Simulation.hpp"
 
@@ -59,28 +61,16 @@ struct Case {
   double F0 = 0, stress = 0, muS = 0, muR = 0;
 };
 
+/// LF_DEM's parameter files in shearjam's keys, through the parser as a user's input goes.
 Params paramsOf(const Case& c, int N) {
-  Params p;
-  p.system.N = N;
-  p.physics.conventions = "lfdem";
-  p.physics.one_body_stresslet = "none";
-  p.physics.squeeze_log_term = "dropped";
-  p.physics.stresslet_lever = "contact";
-  p.physics.stresslet = "resistance";
-  p.physics.spring_scaling = "mean_radius";
-  p.physics.rolling_lever = "radii";
-  p.physics.repulsion_scaling = "lfdem";  // F0 a_i a_j/(a_i + a_j): LF_DEM's F_R
-  p.physics.F0 = c.F0;
-  p.physics.debye_length = 0.05;
-  p.physics.mu_s = c.muS, p.physics.mu_r = c.muR;
-  p.physics.kn = 1e4, p.physics.kt_ratio = 0.5, p.physics.kr_ratio = 0.5;
-  p.physics.lub_cutoff = 0.5, p.physics.lub_regularization = 1e-3;
-  p.shear.control = c.control;
-  p.shear.rate = 1;
-  if (c.control == "stress") p.shear.stress = c.stress;
-  p.solver.tolerance = 1e-12;  // LF_DEM solves directly (Cholesky)
-  validate(p, "LfdemReferenceTest");
-  return p;
+  std::string toml = fmt::format(
+      "[system]\nN = {}\n[physics]\nconventions = \"lfdem\"\nF0 = {}\ndebye_length = 0.05\n"
+      "mu_s = {}\nmu_r = {}\nkn = 1e4\nkt_ratio = 0.5\nkr_ratio = 0.5\nlub_cutoff = 0.5\n"
+      "lub_regularization = 1e-3\n[shear]\ncontrol = \"{}\"\n{}\n"
+      "[solver]\ntolerance = 1e-12\n",  // LF_DEM solves directly (Cholesky)
+      N, c.F0, c.muS, c.muR, c.control,
+      c.control == "stress" ? fmt::format("stress = {}", c.stress) : "rate = 1.0");
+  return parseParams(toml, "LfdemReferenceTest " + c.output);
 }
 
 /// The one known difference left: LF_DEM's rotational stresslet (its Lubrication::addGUStresslet)

@@ -144,6 +144,11 @@ std::map<std::string, std::string> recorded() {
 
 TEST(RegressionHash, ShortRunsMatchTheirRecordedBits) {
   const char* record = std::getenv("SHEARJAM_RECORD_HASHES");
+  const auto want = recorded();
+  const std::string first = key(cases().begin()->first);
+  if (!record && !want.count(first))  // before any run: a sanitized build would take minutes
+    GTEST_SKIP() << "no hashes recorded for this build and thread count (" << first
+                 << "); they are checked only where recorded";
   std::map<std::string, std::string> now;
   for (const auto& [name, edit] : cases()) {
     Params p = base();
@@ -152,7 +157,7 @@ TEST(RegressionHash, ShortRunsMatchTheirRecordedBits) {
     now[key(name)] = fingerprintOf(p);
   }
   if (record) {
-    std::map<std::string, std::string> all = recorded();
+    std::map<std::string, std::string> all = want;
     for (const auto& [k, v] : now) all[k] = v;
     std::ofstream out(record);
     out << "# tests/RegressionHashTest.cpp: build | threads | case = hash\n";
@@ -160,10 +165,6 @@ TEST(RegressionHash, ShortRunsMatchTheirRecordedBits) {
     std::cout << "recorded " << now.size() << " hashes into " << record << '\n';
     return;
   }
-  const auto want = recorded();
-  if (!want.count(now.begin()->first))
-    GTEST_SKIP() << "no hashes recorded for this build and thread count (" << now.begin()->first
-                 << "); they are checked only where recorded";
   for (const auto& [k, v] : now) {
     const auto it = want.find(k);
     ASSERT_NE(it, want.end()) << "no recorded hash for " << k;
