@@ -13,6 +13,7 @@
 
 #include <fmt/format.h>
 
+#include "Shell.hpp"
 #include "sim/Configuration.hpp"
 #include "sim/Simulation.hpp"
 
@@ -226,4 +227,26 @@ TEST(LfdemReference, DilutePackingWithContactsAtRest) {
 TEST(LfdemReference, DiluteSnapshotAfterShear) {
   expectAgreement(
       Case{"R/snapshot_strain0.3/snapR.dat", "R/snapshot_strain0.3", "rate", 0.0, 0.0, 1e6, 1e6});
+}
+
+// The same evaluation from the command line: `shearjam evaluate` writes what the in-process one
+// measured (case B's input), and touches no other file of its directory.
+TEST(LfdemReference, EvaluateCommandWritesTheEvaluationAndNothingElse) {
+  const auto dir = test::scratchDir("evaluate");
+  std::ofstream(dir / "input.toml") << "# a run's input, to be kept\n";
+  const test::Outcome o = test::shell(std::string("evaluate ") + SHEARJAM_SOURCE_DIR +
+                                      "/inputs/lfdem_frozen_B.toml --out " + dir.string());
+  ASSERT_EQ(o.status, 0) << o.output;
+  EXPECT_EQ(test::slurp(dir / "input.toml"), "# a run's input, to be kept\n");
+  const std::string json = test::slurp(dir / "evaluation.json");
+  const auto at = json.find("\"eta_r\": ");
+  ASSERT_NE(at, std::string::npos) << json;
+  const double etaR = std::stod(json.substr(at + 9));
+  EXPECT_LT(std::abs(etaR / 16.5535 - 1), kGoal) << "LF_DEM's t = 0 row of case B";
+  const Csv lfdem(kData + "B_t0/particles.csv");
+  std::istringstream csv(test::slurp(dir / "evaluation.csv"));
+  int rows = -1;  // the header
+  for (std::string line; std::getline(csv, line);) ++rows;
+  EXPECT_EQ(rows, static_cast<int>(lfdem.rows.size()));
+  std::filesystem::remove_all(dir);
 }
