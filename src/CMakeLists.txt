@@ -16,6 +16,7 @@ add_library(shearjam_core STATIC
   sim/MemoryGuard.cpp
   sim/Simulation.cpp
   sim/Chebyshev.cpp
+  sim/RedoDiagnosis.cpp
   sim/Statistics.cpp
   sim/SteadyState.cpp
   run/Run.cpp

@@ -18,6 +18,7 @@ add_executable(shearjam_tests
   FlowCurveTest.cpp
   SimulationTest.cpp
   StepControlTest.cpp
+  RedoDiagnosisTest.cpp
   ChebyshevTest.cpp
   StatisticsTest.cpp
   SteadyStateTest.cpp

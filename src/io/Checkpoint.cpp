@@ -12,6 +12,7 @@
 
 #include "io/Digest.hpp"
 #include "io/Hdf5.hpp"
+#include "sim/RedoDiagnosis.hpp"
 
 namespace shearjam {
 namespace fs = std::filesystem;
@@ -178,6 +179,7 @@ void writeCheckpoint(const std::string& path, const Checkpoint& c) {
         "step_control",
         std::vector<double>{s.nextStep, static_cast<double>(s.rejectedSteps), s.spectralRadius},
         {3});
+    if (!s.redoCauses.empty()) sim.write("redo_causes", s.redoCauses, dims1(s.redoCauses.size()));
     sim.write("stiffness_control",
               std::vector<double>{s.kn, s.strainAtAdaptation, s.overlapInWindow}, {3});
     sim.write("neighbor_drift", std::vector<double>{s.driftSinceBuild, s.strainSinceBuild}, {2});
@@ -295,6 +297,12 @@ Checkpoint readCheckpoint(const std::string& path) {
         throw std::runtime_error("malformed step_control");
       s.nextStep = control[0], s.rejectedSteps = static_cast<long>(control[1]);
       if (control.size() == 3) s.spectralRadius = control[2];
+    }
+    if (sim.has("redo_causes")) {  // older checkpoints: redos without causes
+      s.redoCauses = sim.read<long>("redo_causes");
+      for (long v : s.redoCauses)
+        if (v < 0 || s.redoCauses.size() != kRedoCauses)
+          throw std::runtime_error("malformed redo_causes");
     }
     s.kn = stiff[0], s.strainAtAdaptation = stiff[1], s.overlapInWindow = stiff[2];
     s.driftSinceBuild = drift[0], s.strainSinceBuild = drift[1];

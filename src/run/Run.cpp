@@ -201,6 +201,7 @@ RunSummary summarize(const Simulation& sim, const RunState& st, const Params& pa
   r.kn = sim.kn() / sim.rateUnit();
   r.steps = sim.steps();
   r.rejectedSteps = sim.rejectedSteps();
+  r.redoCauses = sim.redoCounts();
   r.wallSeconds = wallSeconds;
   r.cgIterationsMean =
       st.total.steps ? static_cast<double>(st.total.cgIterations) / st.total.steps : 0;
@@ -270,6 +271,11 @@ std::string summaryJson(const Params& params, const RunSummary& r, int rattlerTh
   field("strain", r.strain), field("strain_averaged", r.strainAveraged);
   t += fmt::format("  \"samples\": {},\n  \"steps\": {},\n  \"rejected_steps\": {},\n", r.samples,
                    r.steps, r.rejectedSteps);
+  // Why they were redone: the worst error's place at a contact onset, a release, a Coulomb cone
+  // change, none of these, or an unusable trial (perf/NOTES.md, issue 34).
+  for (int c = 0; c < kRedoCauses; ++c)
+    t += fmt::format("  \"rejected_steps_{}\": {},\n", redoCauseName(static_cast<RedoCause>(c)),
+                     r.redoCauses.n[c]);
   // c(r) = α exp(−r/ξ) of the mean non-affine velocities over each output interval.
   field("correlation_length", r.correlationLength);
   field("correlation_length_err", r.correlationLengthErr);

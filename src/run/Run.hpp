@@ -11,6 +11,7 @@
 #include "Vec3.hpp"
 #include "config/Params.hpp"
 #include "sim/Configuration.hpp"
+#include "sim/RedoDiagnosis.hpp"
 
 namespace shearjam {
 
@@ -34,6 +35,7 @@ struct RunSummary {
   double strain = 0, strainAveraged = 0, kn = 0;
   long steps = 0;
   long rejectedSteps = 0;  ///< integrator.step = "error": steps redone smaller
+  RedoCounts redoCauses;   ///< those by cause (sim/RedoDiagnosis.hpp)
   double wallSeconds = 0, cgIterationsMean = 0, maxOverlap = 0;
   /// Non-affine velocity correlation c = α exp(−r/ξ) over the steady state (ξ in a).
   double correlationLength = 0, correlationLengthErr = 0, correlationAlpha = 0;

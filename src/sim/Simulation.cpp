@@ -9,6 +9,7 @@
 #include "ConjugateGradient.hpp"
 #include "Rattlers.hpp"
 #include "sim/HostCopy.hpp"
+#include "sim/StepKernels.hpp"
 
 namespace shearjam {
 namespace {
@@ -135,20 +136,6 @@ void combineColumns(const View2<double>& U, double rate, const View2<double>& W)
       KOKKOS_LAMBDA(const int k) { W(k, 0) = rate * U(k, 0) + U(k, 1); });
 }
 
-/// x = x0 advanced by dt with non-affine W and u∞ = γ̇ y e_x, wrapped into `after`.
-/// Exact for constant W: x += (W_x + γ̇(y + W_y dt/2)) dt.
-void advancePositions(const Box& after, const Positions& x0, const View2<double>& W, double rate,
-                      double dt, const Positions& x) {
-  Kokkos::parallel_for(
-      "Simulation::advance", RangePolicy(0, static_cast<int>(x.extent(0))),
-      KOKKOS_LAMBDA(const int i) {
-        const Vec3 w = load3(W, 6 * i, 0);
-        const Vec3 r{x0(i, 0) + (w.x + rate * (x0(i, 1) + 0.5 * w.y * dt)) * dt,
-                     x0(i, 1) + w.y * dt, x0(i, 2) + w.z * dt};
-        const Vec3 wrapped = after.wrap(r);
-        x(i, 0) = wrapped.x, x(i, 1) = wrapped.y, x(i, 2) = wrapped.z;
-      });
-}
 }  // namespace
 
 Simulation::Simulation(const Params& p, Configuration c)
@@ -532,6 +519,20 @@ double Simulation::localError(const View2<double>& U, double rate, double dt, do
   return dt * change;
 }
 
+void Simulation::diagnoseTrial(const View2<double>& U, double rate, double rate0, double dt,
+                               double error, const Box& start, const ContactStates& from,
+                               bool accepted) {
+  PhaseScope timed(timing_, Phase::Advance);
+  StepTrial t;
+  t.list = &op_.list, t.history = &contacts_, t.law = &forceModel_.contact;
+  t.radius = config_.radius, t.start = start, t.x0 = x0_, t.from = from, t.lastGeom = geom_;
+  t.U = U, t.dU = dW_;  // localError's U − U₀
+  t.rate = rate, t.rate0 = rate0, t.dt = dt, t.error = error, t.largestRadius = largestRadius_;
+  const RedoRecord r = redoDiagnosis_.diagnose(t, !accepted);
+  if (!accepted) ++redoCounts_[r.cause];
+  redoDiagnosis_.log(steps_, strain_, lastStages_, params_.integrator.tolerance, accepted, r);
+}
+
 namespace {
 /// out = a·v + b·w + c·x + d·y
 void combine(const View2<double>& out, double a, const View2<double>& v, double b,
@@ -722,6 +723,12 @@ StepInfo Simulation::step() {
         if (!controlled || rejected == kMaxRejections) throw;
         iterations += e.iterations;
         config_.box = start;
+        ++redoCounts_[RedoCause::Unusable];
+        if (redoDiagnosis_.logging()) {
+          RedoRecord r;
+          r.cause = RedoCause::Unusable, r.dt = dt;
+          redoDiagnosis_.log(steps_, strain_, lastStages_, params_.integrator.tolerance, false, r);
+        }
         redo(kStepShrink);
         continue;
       }
@@ -734,6 +741,8 @@ StepInfo Simulation::step() {
       const double factor = error > 0 ? kStepSafety * std::sqrt(tol / error) : kStepGrowth;
       if (error <= tol) {
         nextStep_ = dt * std::min(factor, kStepGrowth);
+        if (redoDiagnosis_.logging())
+          diagnoseTrial(*U, stepRate, rateAtStart, dt, error, start, from, true);
         break;
       }
       if (rejected == kMaxRejections)
@@ -741,6 +750,7 @@ StepInfo Simulation::step() {
             "strain {:.6f}, step {}: the local error {:.3e} a stays above integrator.tolerance = "
             "{:g} after {} smaller steps (dt = {:.3e})",
             strain_, steps_, error, tol, kMaxRejections, dt));
+      diagnoseTrial(*U, stepRate, rateAtStart, dt, error, start, from, false);
       redo(std::max(factor, kStepShrink));
     }
     info.cgIterations = iterations;
@@ -844,6 +854,7 @@ SimulationState Simulation::state() const {
   s.radius = toHostVector(config_.radius);
   s.strain = strain_, s.time = time_, s.rate = rate_, s.steps = steps_;
   s.nextStep = nextStep_, s.rejectedSteps = rejectedSteps_;
+  s.redoCauses.assign(redoCounts_.n.begin(), redoCounts_.n.end());
   s.spectralRadius = spectralRadius_;
   s.rateChange = rateChange_;
   s.kn = forceModel_.contact.kn;
@@ -889,6 +900,10 @@ void Simulation::restore(const SimulationState& s) {
   fromHost(s.radius, config_.radius, "radius");
   strain_ = s.strain, time_ = s.time, rate_ = s.rate, steps_ = s.steps;
   nextStep_ = s.nextStep, rejectedSteps_ = s.rejectedSteps;
+  redoCounts_ = RedoCounts{};
+  // An older state's redos have no cause: the causes then sum to fewer than rejectedSteps_.
+  if (s.redoCauses.size() == redoCounts_.n.size())
+    std::copy(s.redoCauses.begin(), s.redoCauses.end(), redoCounts_.n.begin());
   rateChange_ = s.rateChange;
   setStiffness(s.kn);
   spectralRadius_ = s.spectralRadius;  // after setStiffness, which rescales it

@@ -15,6 +15,7 @@
 #include "sim/Chebyshev.hpp"
 #include "sim/Configuration.hpp"
 #include "sim/PhaseTimes.hpp"
+#include "sim/RedoDiagnosis.hpp"
 #include "sim/SimulationState.hpp"
 
 namespace shearjam {
@@ -79,6 +80,8 @@ class Simulation {
   long steps() const { return steps_; }
   /// integrator.step = "error": steps redone with a smaller dt (each cost a corrector solve).
   long rejectedSteps() const { return rejectedSteps_; }
+  /// The redone steps by cause (RedoDiagnosis.hpp); they sum to rejectedSteps().
+  const RedoCounts& redoCounts() const { return redoCounts_; }
   /// rkc: the stages of the last step, and (stages "auto") the last spectral radius estimate.
   int lastStages() const { return lastStages_; }
   double spectralRadius() const { return spectralRadius_; }
@@ -182,6 +185,12 @@ class Simulation {
   /// it redid with a smaller dt.
   double nextStep_ = 0;
   long rejectedSteps_ = 0;
+  RedoCounts redoCounts_;
+  RedoDiagnosis redoDiagnosis_;
+  /// step = "error": classifies the trial just rejected (or, with the redo log on, logs an
+  /// accepted one); reads the step's buffers and writes only the diagnosis's own.
+  void diagnoseTrial(const View2<double>& U, double rate, double rate0, double dt, double error,
+                     const Box& start, const ContactStates& from, bool accepted);
   /// rkc, stages "auto": the last estimate of the spectral radius [1/internal time] (0: none
   /// yet), rescaled with k_n; re-estimated every kSpectralInterval steps.
   double spectralRadius_ = 0;
