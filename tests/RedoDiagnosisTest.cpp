@@ -50,13 +50,14 @@ struct Pair {
     h(6 * i + 3, 0) = omega.x, h(6 * i + 4, 0) = omega.y, h(6 * i + 5, 0) = omega.z;
     Kokkos::deep_copy(U, h);
   }
-  RedoRecord diagnose(double dt) {
+  RedoDiagnosis diagnosis;
+  RedoRecord diagnose(double dt, bool rejected = true) {
     StepTrial t;
     t.list = &sim.neighborList(), t.history = &sim.contacts(), t.law = &sim.contactLaw();
     t.radius = sim.configuration().radius, t.start = sim.box(), t.x0 = sim.configuration().x;
     t.from = sim.contacts().state, t.lastGeom = geom;
     t.U = U, t.dU = U, t.rate = 0, t.rate0 = 0, t.dt = dt, t.largestRadius = 1;
-    return RedoDiagnosis().diagnose(t);
+    return diagnosis.diagnose(t, rejected);
   }
 };
 
@@ -81,6 +82,21 @@ TEST(StepControlRedo, APairThatTouchesInsideTheStepIsAnOnset) {
   EXPECT_TRUE(r.flags1 & ContactState::kActive) << "a contact at the end";
 }
 
+TEST(StepControlRedo, ARedoDatesItsContactByTheAcceptedStepsOnsets) {
+  // The same trial first as an accepted step (its onset recorded), then as a redone one: the
+  // named contact began one accepted step before.
+  Pair pair(0.01);
+  pair.move(0, {0, 0, 1});
+  pair.move(1, {0, 0, -1});
+  EXPECT_EQ(pair.diagnose(0.01).age, 0) << "no accepted step before";
+  const RedoRecord accepted = pair.diagnose(0.01, false);
+  ASSERT_EQ(accepted.onsetPairs.size(), 1u);
+  EXPECT_EQ(accepted.onsetPairs[0], std::make_pair(0, 1));
+  EXPECT_EQ(pair.diagnose(0.01).age, 1);
+  pair.diagnose(0.01, false);  // a second accepted step with the same onset
+  EXPECT_EQ(pair.diagnose(0.01).age, 1) << "the newest onset dates it";
+}
+
 TEST(StepControlRedo, APairThatSeparatesInsideTheStepIsARelease) {
   Pair pair(-0.005);
   pair.move(1, {0, 0, 1});
@@ -101,6 +117,7 @@ TEST(StepControlRedo, ASpringPushedOntoItsConeIsAConeChange) {
   EXPECT_EQ(r.cause, RedoCause::Cone);
   EXPECT_EQ(r.where, 's') << "the sliding slip a Ω dt = 0.1 is the largest term";
   EXPECT_NEAR(r.located, 0.1, 1e-12);
+  EXPECT_NEAR(r.coneBounded, 2 * 100 / 5e3, 1e-12) << "the cone's diameter 2 μ F_n / k_t";
   EXPECT_FALSE(r.flags0 & ContactState::kSliding) << "sticking at the start";
   EXPECT_TRUE(r.flags1 & ContactState::kSliding) << "on the cone at the end";
   EXPECT_EQ(r.cones, 1);
@@ -166,7 +183,7 @@ TEST(StepControlRedo, EveryRedoHasOneCauseAndTheLogChangesNothing) {
     std::vector<std::string> f;
     std::stringstream row(line);
     for (std::string cell; std::getline(row, cell, ',');) f.push_back(cell);
-    ASSERT_EQ(f.size(), 22u) << line;
+    ASSERT_EQ(f.size(), 24u) << line;
     if (f[6] == "1") {
       ++accepted;
       continue;

@@ -3,6 +3,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 
@@ -62,11 +63,19 @@ RedoRecord RedoDiagnosis::diagnose(const StepTrial& t, bool locate) {
   for (int i = 0; i < N; ++i)
     for (int k = offsets(i); k < offsets(i + 1); ++k) {
       if (nbr(k) < i) continue;
-      if (onset(k)) ++r.onsets, r.closestApproach = std::min(r.closestApproach, g1(k).h);
+      if (onset(k)) {
+        ++r.onsets, r.closestApproach = std::min(r.closestApproach, g1(k).h);
+        r.onsetPairs.emplace_back(i, nbr(k));
+      }
       r.releases += release(k) ? 1 : 0;
       r.cones += cone(i, k) ? 1 : 0;
     }
-  if (!locate) return r;
+  std::sort(r.onsetPairs.begin(), r.onsetPairs.end());
+  if (!locate) {  // an accepted step (log on): its onsets date the next redos' contacts
+    recentOnsets_.insert(recentOnsets_.begin(), r.onsetPairs);
+    if (static_cast<int>(recentOnsets_.size()) > kAges) recentOnsets_.pop_back();
+    return r;
+  }
 
   // The estimate's largest term (Simulation::localError): positions, the affine motion of the
   // rate change across the widest pair, and the slips of the last evaluation's acting springs.
@@ -75,8 +84,9 @@ RedoRecord RedoDiagnosis::diagnose(const StepTrial& t, bool locate) {
   const auto gl = host(t.lastGeom);
   const auto sl = host(t.history->state);
   const double dRate = t.rate - t.rate0;
-  auto consider = [&](double v, char where, int i, int j) {
+  auto consider = [&](double v, char where, int i, int j, double bound = 1e300) {
     if (v > r.located) r.located = v, r.where = where, r.i = i, r.j = j;
+    r.coneBounded = std::max(r.coneBounded, std::min(v, bound));
   };
   for (int i = 0; i < N; ++i)
     consider(t.dt * norm(Vec3{dU(6 * i, 0), dU(6 * i + 1, 0), dU(6 * i + 2, 0)}), 'x', i, -1);
@@ -93,8 +103,11 @@ RedoRecord RedoDiagnosis::diagnose(const StepTrial& t, bool locate) {
         Vec3 ut, ur;
         contactVelocities(gl(k), radius(i), radius(j), w(6 * i, 0), w(6 * j, 0), w(6 * i, 3),
                           w(6 * j, 3), dRate, ut, ur);
-        if (c.muS > 0) consider(t.dt * norm(ut), 's', i, j);
-        if (c.muR > 0) consider(t.dt * norm(ur), 'r', i, j);
+        // A stretch can be off by no more than its cone's diameter, 2 μ F_n / k.
+        const double fn = std::max(0.0, c.normalForce(gl(k), radius(i), radius(j)));
+        const double scale = c.springScale(radius(i), radius(j));
+        consider(c.muS > 0 ? t.dt * norm(ut) : 0, 's', i, j, 2 * c.muS * fn / (c.kt * scale));
+        consider(c.muR > 0 ? t.dt * norm(ur) : 0, 'r', i, j, 2 * c.muR * fn / (c.kr * scale));
       }
 
   // The pairs at that place: the pair itself, the worst particle's pairs, or (a rate change,
@@ -123,6 +136,12 @@ RedoRecord RedoDiagnosis::diagnose(const StepTrial& t, bool locate) {
     for (int i = 0; i < N; ++i) pairsOf(i);
   }
   r.cause = bestRank < 3 ? static_cast<RedoCause>(bestRank) : RedoCause::Other;
+  const std::pair<int, int> named{std::min(r.pi, r.pj), std::max(r.pi, r.pj)};
+  for (size_t a = 0; a < recentOnsets_.size() && r.pi >= 0; ++a)
+    if (std::binary_search(recentOnsets_[a].begin(), recentOnsets_[a].end(), named)) {
+      r.age = static_cast<int>(a) + 1;
+      break;
+    }
   return r;
 }
 
@@ -132,14 +151,15 @@ void RedoDiagnosis::log(long step, double strain, int stages, double tol, bool a
   if (!out_.is_open()) {
     out_.open(path_, std::ios::app);
     out_ << "step,strain,stages,dt,error,tol,accepted,cause,where,i,j,located,pair_i,pair_j,h0,h1,"
-            "flags0,flags1,onsets,releases,cones,deepest_onset_h\n";
+            "flags0,flags1,onsets,releases,cones,deepest_onset_h,contact_age,cone_bounded\n";
   }
   out_ << fmt::format(
       "{},{:.8g},{},{:.6g},{:.6g},{:g},{},{},{},{},{},{:.6g},{},{},{:.6g},{:.6g},"
-      "{},{},{},{},{},{:.6g}\n",
+      "{},{},{},{},{},{:.6g},{},{:.6g}\n",
       step, strain, stages, r.dt, r.error, tol, accepted ? 1 : 0,
       accepted ? "accepted" : redoCauseName(r.cause), r.where, r.i, r.j, r.located, r.pi, r.pj,
-      r.h0, r.h1, r.flags0, r.flags1, r.onsets, r.releases, r.cones, r.closestApproach);
+      r.h0, r.h1, r.flags0, r.flags1, r.onsets, r.releases, r.cones, r.closestApproach, r.age,
+      r.coneBounded);
   out_.flush();
 }
 

@@ -9,6 +9,8 @@
 #include <array>
 #include <fstream>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "Contacts.hpp"
 #include "PairGeometry.hpp"
@@ -61,6 +63,13 @@ struct RedoRecord {
   int flags0 = 0, flags1 = 0;  ///< its contact flags at the start and at the end (constrained)
   int onsets = 0, releases = 0, cones = 0;  ///< such pairs anywhere in the step
   double closestApproach = 0;  ///< the smallest end gap among the step's onsets (most negative)
+  /// With the log on: the named pair's contact began k accepted steps before this one (1: in
+  /// the last), k ≤ kAges; 0: earlier, or never apart since the log began.
+  int age = 0;
+  /// The estimate with each spring's stretch term bounded by its cone's diameter, 2 μ F_n / k
+  /// (a capped force cannot be off by more): what a cone-aware estimate would have measured.
+  double coneBounded = 0;
+  std::vector<std::pair<int, int>> onsetPairs;  ///< (i < j) of the step's onsets, sorted
 };
 
 class RedoDiagnosis {
@@ -75,6 +84,9 @@ class RedoDiagnosis {
   std::string path_ = initialPath();
   std::ofstream out_;
   static std::string initialPath();
+  static constexpr int kAges = 4;
+  std::vector<std::vector<std::pair<int, int>>>
+      recentOnsets_;  ///< last accepted steps', newest first
   Positions xEnd_;
   PairGeometries gStart_, gEnd_;
   ContactStates sEnd_;
