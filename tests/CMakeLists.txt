@@ -20,6 +20,7 @@ add_executable(shearjam_tests
   PictureTest.cpp
   SimulationTest.cpp
   StepControlTest.cpp
+  RedoDiagnosisTest.cpp
   ChebyshevTest.cpp
   StatisticsTest.cpp
   SteadyStateTest.cpp
