@@ -33,10 +33,13 @@ add_executable(shearjam_tests
   FuzzFindingsTest.cpp
 )
 target_link_libraries(shearjam_tests PRIVATE shearjam_core GTest::gtest)
+# RegressionHashTest: the bits of a run depend on these too (one word: nvcc_wrapper takes no
+# spaces or quotes inside a definition).
+string(MAKE_C_IDENTIFIER "${CMAKE_BUILD_TYPE} ${CMAKE_CXX_FLAGS} native ${SHEARJAM_NATIVE}"
+       shearjam_build_flags)
 target_compile_definitions(shearjam_tests PRIVATE
   SHEARJAM_SOURCE_DIR="${PROJECT_SOURCE_DIR}" SHEARJAM_BINARY="$<TARGET_FILE:shearjam>"
-  # RegressionHashTest: the bits of a run depend on these too
-  SHEARJAM_BUILD_FLAGS="${CMAKE_BUILD_TYPE} ${CMAKE_CXX_FLAGS} native=${SHEARJAM_NATIVE}")
+  SHEARJAM_BUILD_FLAGS="${shearjam_build_flags}")
 add_dependencies(shearjam_tests shearjam)
 
 foreach(threads 1 2)
