@@ -3,7 +3,7 @@
 # Layers, includes pointing down only (ctest `layering`): app -> run -> io -> sim -> config.
 # Input parsing needs no Kokkos: its own library, so toml++ never meets nvcc (Debian's toml++ 3.3
 # does not compile under nvcc 11.8) when Kokkos is a CUDA build.
-add_library(shearjam_config STATIC config/Params.cpp config/Sweep.cpp)
+add_library(shearjam_config STATIC config/Params.cpp config/KeyTable.cpp config/Sweep.cpp)
 target_include_directories(shearjam_config PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}> $<INSTALL_INTERFACE:${SHEARJAM_INCLUDEDIR}>)
 target_link_libraries(shearjam_config PUBLIC tomlplusplus::tomlplusplus fmt::fmt)
