@@ -6,6 +6,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <utility>
+#include <vector>
 
 #include "PairForces.hpp"
 #include "ResistanceOperator.hpp"
@@ -190,7 +192,8 @@ ContactLaw law(bool meanRadius, bool radii) {
 }  // namespace
 
 TEST(Conventions, MeanRadiusSpringsScaleEveryStiffnessByTheMeanRadius) {
-  for (auto [ai, aj] : {std::pair{1.0, 1.0}, {1.0, 1.4}, {1.4, 1.0}, {1.4, 1.4}}) {
+  const std::vector<std::pair<double, double>> pairings = {{1, 1}, {1, 1.4}, {1.4, 1}, {1.4, 1.4}};
+  for (const auto& [ai, aj] : pairings) {
     const Touching c(ai, aj);
     Vec3 f0, t0, f1, t1;
     law(false, false).onFirst(c.g, ai, aj, c.s, 1.0, f0, t0);
