@@ -33,6 +33,11 @@ constexpr double kViewBytes = 2400, kViewBytesPerPhi = 5800;
 // with error control 1360–1583 B). Fits plus 5%, as above.
 constexpr double kStepStartBytes = -75, kStepStartBytesPerPhi = 1300;
 constexpr double kRedoBytes = 770, kRedoBytesPerPhi = 1800;
+// Error control also keeps the redo diagnosis' buffers (sim/RedoDiagnosis: the trial's end
+// positions, both geometries and springs, once a step has been redone): measured by
+// MemoryGuardTest in session 27 as rkc's peak rising from within the above to 8310 and 8777 B at
+// phi = 0.50 and 0.55 (+1340, +1427 B); fit plus 5%.
+constexpr double kDiagnosisBytes = 500, kDiagnosisBytesPerPhi = 1820;
 constexpr double kHostCopyBytes = 900, kHostCopyBytesPerPhi = 1200;
 constexpr double kRuntimeBytes = 40e6;
 
@@ -70,7 +75,8 @@ MemoryNeed estimateMemory(const Params& p, bool separateDevice) {
   const double n = static_cast<double>(system.N);
   double perParticle = kViewBytes + kViewBytesPerPhi * system.phi;
   if (p.integrator.errorControlled())
-    perParticle += kRedoBytes + kRedoBytesPerPhi * system.phi;
+    perParticle +=
+        kRedoBytes + kDiagnosisBytes + (kRedoBytesPerPhi + kDiagnosisBytesPerPhi) * system.phi;
   else if (p.integrator.method != "euler")
     perParticle += kStepStartBytes + kStepStartBytesPerPhi * system.phi;
   const double views = perParticle * n;
