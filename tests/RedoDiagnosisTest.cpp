@@ -135,16 +135,10 @@ TEST(StepControlRedo, NoChangeOfContactIsOther) {
 }
 
 namespace {
-/// A frictional, stress-controlled N = 80 suspension under the default rkc "auto" at 1e-3,
-/// which redoes steps from the start.
+/// A frictional, stress-controlled N = 80 suspension under the default integrator (rkc "auto",
+/// error control at 1e-3, Params' defaults), which redoes steps from the start.
 Params redoingRun() {
-  Params p = test::frictionalStressParams(80, 0.45);
-  p.integrator.method = "rkc";
-  p.integrator.stages = 0;
-  p.integrator.step = "error";
-  p.integrator.disp_max = 0.05;
-  p.integrator.tolerance = 1e-3;
-  return p;
+  return test::frictionalStressParams(80, 0.45);
 }
 
 SimulationState runSteps(const Params& p, int steps) {
