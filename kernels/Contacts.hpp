@@ -73,6 +73,17 @@ struct ContactLaw {
     torque = ai * cross(n, fs) + rollingLever(ai, aj) * cross(n, fr);
   }
 
+  /// The stretches at which the sliding and rolling springs reach their Coulomb cones,
+  /// μ (F_n − F_CL) / k (0 where friction does not act, inf for μ = inf).
+  KOKKOS_INLINE_FUNCTION void coneRadii(const PairGeometry& g, double ai, double aj,
+                                        double& sliding, double& rolling) const {
+    const double fn = normalForce(g, ai, aj);
+    const double load = criticalLoad > 0 ? fn - criticalLoad : fn;
+    const double k = springScale(ai, aj);
+    sliding = load > 0 && muS > 0 ? muS * load / (kt * k) : 0.0;
+    rolling = load > 0 && muR > 0 ? muR * load / (kr * k) : 0.0;
+  }
+
   /// Keeps the stretches of a contact on the current tangent plane and inside the Coulomb cones.
   KOKKOS_INLINE_FUNCTION void constrain(const PairGeometry& g, double ai, double aj,
                                         ContactState& s) const {
@@ -224,13 +235,18 @@ inline void advanceContacts(const NeighborList& list, const PairGeometries& geom
 
 /// Largest sliding (if `sliding`) or rolling (if `rolling`) velocity over the active contacts
 /// (bounds the step, MODEL.md). Linear in (W, rate): of a velocity difference, the difference.
+/// Times dt, it is the largest change of a stretch; with `cones`, each change is taken at most
+/// as its cone's diameter 2μ(F_n − F_CL)/k: a spring held on its cone cannot be off by more.
 inline double largestContactSlip(const NeighborList& list, const PairGeometries& geom,
                                  const View1<double>& radius, const View2<double>& W, double rate,
                                  const ContactStates& state, bool sliding = true,
-                                 bool rolling = true) {
+                                 bool rolling = true, double dt = 1.0,
+                                 const ContactLaw* cones = nullptr) {
   const int N = static_cast<int>(radius.extent(0));
   auto offsets = list.offsets;
   auto nbr = list.neighbors;
+  const bool bounded = cones != nullptr;
+  const ContactLaw law = bounded ? *cones : ContactLaw{};
   double slip = 0;
   Kokkos::parallel_reduce(
       "Contacts::largestSlip", RangePolicy(0, N),
@@ -241,7 +257,13 @@ inline double largestContactSlip(const NeighborList& list, const PairGeometries&
           Vec3 ut, ur;
           contactVelocities(geom(k), radius(i), radius(j), load3(W, 6 * i, 0), load3(W, 6 * j, 0),
                             load3(W, 6 * i + 3, 0), load3(W, 6 * j + 3, 0), rate, ut, ur);
-          m = math::max(m, math::max(sliding ? norm(ut) : 0.0, rolling ? norm(ur) : 0.0));
+          double s = sliding ? dt * norm(ut) : 0.0, r = rolling ? dt * norm(ur) : 0.0;
+          if (bounded) {
+            double sCone, rCone;
+            law.coneRadii(geom(k), radius(i), radius(j), sCone, rCone);
+            s = math::min(s, 2 * sCone), r = math::min(r, 2 * rCone);
+          }
+          m = math::max(m, math::max(s, r));
         }
       },
       Kokkos::Max<double>(slip));

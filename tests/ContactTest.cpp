@@ -170,6 +170,41 @@ TEST(Contacts, SlidingForceGrowsAsKtTimesSlipThenStaysOnTheCone) {
   }
 }
 
+TEST(Contacts, AStretchChangeIsBoundedByItsConesDiameterOnlyWhenAsked) {
+  // Radii 1 and 1.4 along x (n = e_x), overlap δ, LF_DEM's springs (k × 1.2) and a critical load:
+  // the cones hold μ (k_n 1.2 δ − F_CL) / (k 1.2). j slides along +z at v, i spins about +y at w:
+  // U_t = (v + a_i w) e_z, |U_r| = a_ij w. Times dt, each stretch change, at most twice its cone
+  // when the law is passed (the step's error estimate under error_model = "stiff").
+  const double kn = 100, delta = 0.01, muS = 0.5, muR = 0.1, fcl = 0.2, v = 1, w = 0.5;
+  Rig rig({1, 1.4});
+  rig.model.contact = law(kn, muS, muR);
+  rig.model.contact.meanRadiusSprings = true;
+  rig.model.contact.criticalLoad = fcl;
+  rig.place({{10, 10, 10}, {12.4 - delta, 10, 10}});
+  rig.velocity(0, {}, {0, w, 0});
+  rig.velocity(1, {0, 0, v}, {});
+  rig.rebuild();
+  rig.evaluate();
+  const ContactLaw& c = rig.model.contact;
+  const double load = kn * 1.2 * delta - fcl;
+  const double slidingCone = muS * load / (c.kt * 1.2), rollingCone = muR * load / (c.kr * 1.2);
+  const double ut = v + 1.0 * w, ur = (2 * 1.4 / 2.4) * w;
+  auto slip = [&](double dt, bool sliding, bool rolling, const ContactLaw* cones) {
+    return largestContactSlip(rig.list, rig.geom, rig.a, rig.W, 0, rig.history.state, sliding,
+                              rolling, dt, cones);
+  };
+  EXPECT_NEAR(slip(1, true, true, nullptr), ut, 1e-12) << "the largest slip velocity";
+  EXPECT_NEAR(slip(1e-3, true, true, &c), 1e-3 * ut, 1e-14) << "both inside their cones";
+  EXPECT_NEAR(slip(0.1, true, true, nullptr), 0.1 * ut, 1e-13);
+  EXPECT_NEAR(slip(0.1, true, true, &c), 2 * slidingCone, 1e-14) << "the sliding cone binds";
+  EXPECT_NEAR(slip(0.1, false, true, &c), 2 * rollingCone, 1e-14) << "the rolling cone binds";
+  EXPECT_NEAR(slip(1e-3, false, true, &c), 1e-3 * ur, 1e-14);
+  rig.model.contact.criticalLoad = 2;  // above k_n 1.2 δ: no friction acts, no stretch is kept
+  rig.evaluate();
+  EXPECT_EQ(slip(0.1, true, true, &rig.model.contact), 0.0);
+  EXPECT_NEAR(slip(0.1, true, true, nullptr), 0.1 * ut, 1e-13) << "unbounded, still measured";
+}
+
 TEST(Contacts, InfiniteSlidingFrictionNeverSlides) {
   Rig rig({1, 1.4});
   rig.model.contact = law(100, kInf, kInf);

@@ -2,7 +2,8 @@
 // integrator.step = "error": the embedded Euler–midpoint estimate chooses the step. Its
 // trajectory converges to a fine fixed-displacement one as the tolerance falls, it redoes steps
 // whose error is too large, and it is refused without the midpoint or Runge–Kutta–Chebyshev
-// scheme it measures with (rkc: the same convergence, and refused without step = "error").
+// scheme it measures with (rkc: the same convergence, and refused without step = "error"), under
+// either error model.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -73,7 +74,8 @@ double largestDifference(const Trajectory& a, const Trajectory& b) {
 /// 1e-5 and 1e-7 a must approach it, the tighter closer, and the looser with fewer steps; each
 /// stays within the sum of its steps' local errors, steps × tol, and even the tight one takes
 /// fewer steps than the reference.
-void expectApproachesTheFineTrajectory(const std::string& method, std::int64_t stages = 6) {
+void expectApproachesTheFineTrajectory(const std::string& method, std::int64_t stages = 6,
+                                       const std::string& errorModel = "smooth") {
   Params fine = frictionalRate();
   fine.integrator.disp_max = 2e-5;
   const double until = 0.02 / fine.shear.rate;
@@ -85,6 +87,7 @@ void expectApproachesTheFineTrajectory(const std::string& method, std::int64_t s
   loose.integrator.step = "error";
   loose.integrator.disp_max = 0.05;
   loose.integrator.tolerance = 1e-5;
+  loose.integrator.error_model = errorModel;
   Params tight = loose;
   tight.integrator.tolerance = 1e-7;
   const Trajectory a = runTo(loose, until), b = runTo(tight, until);
@@ -119,6 +122,12 @@ TEST(StepControl, RungeKuttaChebyshevConvergesToTheFineTrajectory) {
 TEST(StepControl, RungeKuttaChebyshevWithAutoStagesConvergesToTheFineTrajectory) {
   // stages "auto": each step's stages from the estimated spectral radius.
   expectApproachesTheFineTrajectory("rkc", 0);
+}
+
+TEST(StepControl, TheStiffErrorModelConvergesToTheFineTrajectory) {
+  // error_model = "stiff": each spring's stretch term at most its cone's diameter, redos as if
+  // the error were O(dt). Positions and the rate are still measured in full, so it converges.
+  expectApproachesTheFineTrajectory("rkc", 0, "stiff");
 }
 
 namespace {

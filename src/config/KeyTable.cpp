@@ -169,6 +169,11 @@ const std::vector<KeySpec>& keySpecs() {
                 {0, 0.1, true, false},
                 "step = \"error\": largest local error of a step, on positions and contact "
                 "springs [a]"),
+      wordKey(&P::integrator, &P::Integrator::error_model, "integrator", "error_model",
+              {"smooth", "stiff"},
+              "step = \"error\": smooth (every term in full, a redo assumes the error O(dt^2)) "
+              "or stiff (a contact spring's stretch term at most its Coulomb cone's diameter "
+              "2 mu F_n / k, a redo assumes O(dt))"),
 
       numberKey(&P::solver, &P::Solver::tolerance, "solver", "tolerance", {0, 1e-2, true, false},
                 "PCG relative residual (stress control: of the combined velocities, shared "

@@ -119,8 +119,13 @@ struct Params {
     /// Euler–midpoint error estimate (MODEL.md §Time stepping; disp_max then bounds it).
     std::string step = "error";
     double tolerance = 1e-3;  ///< step = "error": largest local error per step [a]
+    /// step = "error": "smooth" (every term in full; a redo assumes the error O(dt²)) or "stiff"
+    /// (a spring's stretch term at most its Coulomb cone's diameter, which a capped force cannot
+    /// exceed; a redo assumes O(dt), as a young spring's loading gives; perf/NOTES.md, issue 34)
+    std::string error_model = "smooth";
 
     bool errorControlled() const { return step == "error"; }
+    bool stiffErrorModel() const { return error_model == "stiff"; }
     bool autoStages() const { return stages == 0; }
   } integrator;
 

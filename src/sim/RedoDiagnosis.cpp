@@ -85,7 +85,8 @@ RedoRecord RedoDiagnosis::diagnose(const StepTrial& t, bool locate) {
   const auto sl = host(t.history->state);
   const double dRate = t.rate - t.rate0;
   auto consider = [&](double v, char where, int i, int j, double bound = 1e300) {
-    if (v > r.located) r.located = v, r.where = where, r.i = i, r.j = j;
+    const double term = t.coneBounded ? std::min(v, bound) : v;
+    if (term > r.located) r.located = term, r.where = where, r.i = i, r.j = j;
     r.coneBounded = std::max(r.coneBounded, std::min(v, bound));
   };
   for (int i = 0; i < N; ++i)
@@ -103,11 +104,11 @@ RedoRecord RedoDiagnosis::diagnose(const StepTrial& t, bool locate) {
         Vec3 ut, ur;
         contactVelocities(gl(k), radius(i), radius(j), w(6 * i, 0), w(6 * j, 0), w(6 * i, 3),
                           w(6 * j, 3), dRate, ut, ur);
-        // A stretch can be off by no more than its cone's diameter, 2 μ F_n / k.
-        const double fn = std::max(0.0, c.normalForce(gl(k), radius(i), radius(j)));
-        const double scale = c.springScale(radius(i), radius(j));
-        consider(c.muS > 0 ? t.dt * norm(ut) : 0, 's', i, j, 2 * c.muS * fn / (c.kt * scale));
-        consider(c.muR > 0 ? t.dt * norm(ur) : 0, 'r', i, j, 2 * c.muR * fn / (c.kr * scale));
+        // A stretch can be off by no more than its cone's diameter.
+        double sCone, rCone;
+        c.coneRadii(gl(k), radius(i), radius(j), sCone, rCone);
+        consider(c.muS > 0 ? t.dt * norm(ut) : 0, 's', i, j, 2 * sCone);
+        consider(c.muR > 0 ? t.dt * norm(ur) : 0, 'r', i, j, 2 * rCone);
       }
 
   // The pairs at that place: the pair itself, the worst particle's pairs, or (a rate change,

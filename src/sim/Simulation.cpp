@@ -509,14 +509,17 @@ double Simulation::localError(const View2<double>& U, double rate, double dt, do
   // Euler's step x₀ + dt·U₀ against the method's x₀ + dt·U: dt·|U − U₀|, on every particle's
   // non-affine position, on the affine motion across a contact (|Δγ̇| (a_i + a_j)), and, where
   // friction acts, on the springs' stretches (the slips are linear in the velocities).
+  // With error_model = "stiff" a stretch's term is at most its cone's diameter.
   subtract(U, W0_, dW_);
   const double dRate = rate - rateAtStart;
-  double change = std::max(largestSpeed(dW_), std::fabs(dRate) * 2 * largestRadius_);
+  double error = dt * std::max(largestSpeed(dW_), std::fabs(dRate) * 2 * largestRadius_);
   const ContactLaw& c = forceModel_.contact;
-  if (c.frictional())
-    change = std::max(change, largestContactSlip(op_.list, geom_, config_.radius, dW_, dRate,
-                                                 contacts_.state, c.muS > 0, c.muR > 0));
-  return dt * change;
+  if (c.frictional()) {
+    const ContactLaw* cones = params_.integrator.stiffErrorModel() ? &c : nullptr;
+    error = std::max(error, largestContactSlip(op_.list, geom_, config_.radius, dW_, dRate,
+                                               contacts_.state, c.muS > 0, c.muR > 0, dt, cones));
+  }
+  return error;
 }
 
 void Simulation::diagnoseTrial(const View2<double>& U, double rate, double rate0, double dt,
@@ -528,6 +531,7 @@ void Simulation::diagnoseTrial(const View2<double>& U, double rate, double rate0
   t.radius = config_.radius, t.start = start, t.x0 = x0_, t.from = from, t.lastGeom = geom_;
   t.U = U, t.dU = dW_;  // localError's U − U₀
   t.rate = rate, t.rate0 = rate0, t.dt = dt, t.error = error, t.largestRadius = largestRadius_;
+  t.coneBounded = params_.integrator.stiffErrorModel();
   const RedoRecord r = redoDiagnosis_.diagnose(t, !accepted);
   if (!accepted) ++redoCounts_[r.cause];
   redoDiagnosis_.log(steps_, strain_, lastStages_, params_.integrator.tolerance, accepted, r);
@@ -751,7 +755,10 @@ StepInfo Simulation::step() {
             "{:g} after {} smaller steps (dt = {:.3e})",
             strain_, steps_, error, tol, kMaxRejections, dt));
       diagnoseTrial(*U, stepRate, rateAtStart, dt, error, start, from, false);
-      redo(std::max(factor, kStepShrink));
+      // A stiff error model redoes as if the error were O(dt): the loading of a young spring,
+      // shorter than the step, makes the difference ∝ dt (perf/NOTES.md, issue 34).
+      const bool stiff = params_.integrator.stiffErrorModel();
+      redo(std::max(stiff ? kStepSafety * tol / error : factor, kStepShrink));
     }
     info.cgIterations = iterations;
   }
