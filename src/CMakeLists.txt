@@ -17,6 +17,8 @@ add_library(shearjam_core STATIC
   sim/MemoryGuard.cpp
   sim/Simulation.cpp
   sim/Chebyshev.cpp
+  sim/Integrator.cpp
+  sim/RungeKuttaChebyshev.cpp
   sim/RedoDiagnosis.cpp
   sim/Statistics.cpp
   sim/SteadyState.cpp

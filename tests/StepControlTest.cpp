@@ -14,6 +14,7 @@
 #include "Lubrication.hpp"
 #include "TestSystems.hpp"
 #include "config/Params.hpp"
+#include "sim/Chebyshev.hpp"
 #include "sim/Simulation.hpp"
 
 using namespace shearjam;

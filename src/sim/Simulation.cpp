@@ -142,6 +142,7 @@ Simulation::Simulation(const Params& p, Configuration c)
     : params_(p), config_(std::move(c)), precond_(preconditionerKind(p.solver.preconditioner)) {
   const auto& ph = params_.physics;
   const int N = static_cast<int>(config_.radius.extent(0));
+  integrator_ = makeIntegrator(params_.integrator, 6 * N);
   strain_ = strainAtAdaptation_ = config_.strain;
   // Units (MODEL.md): F0 > 0: force F0, rate γ̇0 = F0/(6πη0a²), stress σ0 = F0/(6πa²).
   // F0 = 0: force 6πη0a²γ̇, the rate is the imposed one, stress η0γ̇ = γ̇/(6π).
@@ -205,17 +206,6 @@ Simulation::Simulation(const Params& p, Configuration c)
   if (stressControl_) parts_ = View2<double>("Simulation::parts", 6 * N, 2);
   x0_ = Positions("Simulation::x0", N);
   displacement_ = View2<double>("Simulation::displacement", N, 3);
-  if (params_.integrator.method == "rkc") {
-    const int fixed = static_cast<int>(params_.integrator.stages);
-    const int most = params_.integrator.autoStages() ? kMaxAutoStages : fixed;
-    chebyshev_.resize(most + 1);
-    stabilityBound_.assign(most + 1, 0.0);
-    for (int st = params_.integrator.autoStages() ? 2 : fixed; st <= most; ++st) {
-      chebyshev_[st] = chebyshevStages(st);
-      stabilityBound_[st] = chebyshevStabilityBound(st);
-    }
-    for (auto& v : stageV_) v = View2<double>("Simulation::stageV", 6 * N, 1);
-  }
   const double aMax = largestRadius(config_.radius);
   largestRadius_ = aMax;
   cutoffMax_ = 2 * aMax * (1 + 0.5 * ph.lub_cutoff) + params_.neighbor.skin;
@@ -230,7 +220,7 @@ Simulation::Simulation(const Params& p, Configuration c)
 void Simulation::setStiffness(double kn) {
   const auto& ph = params_.physics;
   // The stiff modes are the springs': their rates scale with k_n.
-  if (forceModel_.contact.kn > 0) spectralRadius_ *= kn / forceModel_.contact.kn;
+  if (forceModel_.contact.kn > 0) integrator_->scaleStiffness(kn / forceModel_.contact.kn);
   forceModel_.contact.kn = kn;
   forceModel_.contact.kt = ph.kt_ratio * kn;
   forceModel_.contact.kr = ph.kr_ratio * kn;
@@ -537,129 +527,33 @@ void Simulation::diagnoseTrial(const View2<double>& U, double rate, double rate0
   redoDiagnosis_.log(steps_, strain_, lastStages_, params_.integrator.tolerance, accepted, r);
 }
 
-namespace {
-/// out = a·v + b·w + c·x + d·y
-void combine(const View2<double>& out, double a, const View2<double>& v, double b,
-             const View2<double>& w, double c, const View2<double>& x, double d,
-             const View2<double>& y) {
-  Kokkos::parallel_for(
-      "Simulation::combine", RangePolicy(0, static_cast<int>(out.extent(0))),
-      KOKKOS_LAMBDA(const int k) {
-        out(k, 0) = a * v(k, 0) + b * w(k, 0) + c * x(k, 0) + d * y(k, 0);
-      });
-}
+/// The evaluations of one step, for its scheme: each from the step's start.
+class Simulation::StepStages final : public StageEvaluator {
+ public:
+  StepStages(Simulation& sim, const Box& start, const ContactStates& from)
+      : sim_(sim), start_(start), from_(from), rate_(sim.rate_), rateChange_(sim.rateChange_) {}
 
-double largestMagnitude(const View2<double>& v) {
-  double m = 0;
-  Kokkos::parallel_reduce(
-      "Simulation::maxMagnitude", RangePolicy(0, static_cast<int>(v.extent(0))),
-      KOKKOS_LAMBDA(const int k, double& w) { w = math::max(w, math::fabs(v(k, 0))); },
-      Kokkos::Max<double>(m));
-  return m;
-}
-
-/// |v| of a one-column v (sums: one entry).
-double euclideanNorm(const View2<double>& v, const HostSums& sums) {
-  squaredNorms("Simulation::norm", v, sums);
-  return std::sqrt(sums(0));
-}
-
-/// ±1 by a fixed hash of the row: a start vector with a share of every mode, the same on
-/// every run (restarts stay bit-identical).
-void fillProbe(const View2<double>& v) {
-  Kokkos::parallel_for(
-      "Simulation::probe", RangePolicy(0, static_cast<int>(v.extent(0))),
-      KOKKOS_LAMBDA(const int k) {
-        const unsigned h = static_cast<unsigned>(k) * 2654435761u;
-        v(k, 0) = (h >> 15) & 1u ? 1.0 : -1.0;
-      });
-}
-
-StressReport interpolate(const StressReport& a, const StressReport& b, double w) {
-  StressReport r;
-  r.hydro = a.hydro * (1 - w), r.hydro += b.hydro * w;
-  r.repulsion = a.repulsion * (1 - w), r.repulsion += b.repulsion * w;
-  r.contact = a.contact * (1 - w), r.contact += b.contact * w;
-  return r;
-}
-}  // namespace
-
-void Simulation::estimateSpectralRadius(const Box& start, const ContactStates& from,
-                                        int& iterations) {
-  View2<double>& v = stageV_[0];
-  const double rateAtStart = rate_, rateChangeAtStart = rateChange_;
-  fillProbe(v);
-  double rho = 0;
-  for (int it = 0; it < kPowerIterations; ++it) {
-    // δv moves no position or spring by more than kProbeDisplacement: the affine motion and
-    // the box stay (rate 0), so the difference is the velocities' response to the state alone.
-    const double largest = largestMagnitude(v);
-    if (!(largest > 0)) break;  // no stiffness at all (F independent of the state)
-    const double delta = kProbeDisplacement / largest, length = euclideanNorm(v, probeNorm_);
-    advance(v, 0.0, delta, from);
-    iterations += solve(time_, false).cgIterations;
-    config_.box = start;
-    combine(v, 1 / delta, W_, -1 / delta, W0_, 0, W0_, 0, W0_);  // J v
-    rho = euclideanNorm(v, probeNorm_) / length;
-    Kokkos::deep_copy(W_, W0_);  // each probe's solve starts from U₀
+  StepInfo evaluate(const View2<double>& V, double rate, double dt, double c) override {
+    sim_.advance(V, rate, dt, from_);
+    const StepInfo info = sim_.solve(sim_.time_ + c * dt, false);
+    sim_.config_.box = start_;
+    return info;
   }
-  Kokkos::deep_copy(config_.x, x0_);
-  Kokkos::deep_copy(contacts_.state, from);
-  restoreStepStart(rateAtStart, rateChangeAtStart);
-  // A state with no stiffness at all still counts as estimated (0 means none yet).
-  spectralRadius_ = rho > 0 ? rho : std::numeric_limits<double>::min();
-}
-
-int Simulation::stagesFor(double dt) const {
-  if (!params_.integrator.autoStages()) return static_cast<int>(params_.integrator.stages);
-  int st = 2;
-  while (st < kMaxAutoStages && stabilityBound_[st] < kStabilityMargin * dt * spectralRadius_) ++st;
-  return st;
-}
-
-StepInfo Simulation::chebyshevStep(double dt, int stages, const Box& start,
-                                   const ContactStates& from, const StepInfo& first,
-                                   int& iterations) {
-  // Y_j − Y₀ = dt·V_j: every stage is an advance from the step's start, and V_j obeys the
-  // stages' recursion with V₀ = 0, V₁ = μ̃₁ U₀ (W0_ holds U₀ = F(Y₀)); so do the rates.
-  const std::vector<ChebyshevStage>& st = chebyshev_[stages];
-  const int s = static_cast<int>(st.size()) - 1;
-  View2<double>& before = stageV_[0];
-  View2<double>& last = stageV_[1];
-  View2<double>& next = stageV_[2];
-  const double rate0 = first.rate;
-  Kokkos::deep_copy(before, 0.0);
-  combine(last, st[1].muTilde, W0_, 0, W0_, 0, W0_, 0, W0_);
-  double rateBefore = 0, rateLast = st[1].muTilde * rate0;
-  // The step's stress: the stages' interpolated to t + dt/2 (as the midpoint's corrector).
-  StepInfo info = first, below = first;
-  double cBelow = 0;
-  bool bracketed = false;
-  for (int j = 2; j <= s; ++j) {
-    advance(last, rateLast, dt, from);                           // Y_{j−1}
-    const StepInfo at = solve(time_ + st[j - 1].c * dt, false);  // W_ = F(Y_{j−1})
-    config_.box = start;
-    iterations += at.cgIterations;
-    info.maxOverlap = std::max(info.maxOverlap, at.maxOverlap);
-    info.cgResidual = std::max(info.cgResidual, at.cgResidual);
-    if (!bracketed) {
-      const double w = (0.5 - cBelow) / (st[j - 1].c - cBelow);
-      info.stress = interpolate(below.stress, at.stress, w);
-      info.rateIndependentStress =
-          (1 - w) * below.rateIndependentStress + w * at.rateIndependentStress;
-      bracketed = st[j - 1].c >= 0.5;
-      below = at, cBelow = st[j - 1].c;
-    }
-    const ChebyshevStage& g = st[j];
-    combine(next, g.mu, last, g.nu, before, g.muTilde, W_, g.gammaTilde, W0_);
-    const double rateNext =
-        g.mu * rateLast + g.nu * rateBefore + g.muTilde * rate_ + g.gammaTilde * rate0;
-    std::swap(before, last), std::swap(last, next);  // (before, last) = (V_{j−1}, V_j)
-    rateBefore = rateLast, rateLast = rateNext;
+  const View2<double>& velocities() const override { return sim_.W_; }
+  double rate() const override { return sim_.rate_; }
+  void resetVelocities() override { Kokkos::deep_copy(sim_.W_, sim_.W0_); }
+  void backToStart() override {
+    Kokkos::deep_copy(sim_.config_.x, sim_.x0_);
+    Kokkos::deep_copy(sim_.contacts_.state, from_);
+    sim_.restoreStepStart(rate_, rateChange_);
   }
-  stageRate_ = rateLast;
-  return info;
-}
+
+ private:
+  Simulation& sim_;
+  const Box start_;
+  const ContactStates from_;
+  const double rate_, rateChange_;  ///< at the step's start
+};
 
 StepInfo Simulation::step() {
   ProfilingRegion region("Simulation::step");
@@ -681,7 +575,7 @@ StepInfo Simulation::step() {
   // combination (x₀ + dt·U is the step's result in each).
   const View2<double>* U = &W_;
   double stepRate = rate_;
-  if (params_.integrator.method != "euler") {
+  if (integrator_->evaluatesStages()) {
     if (contactsStart_.extent(0) != contacts_.state.extent(0))
       contactsStart_ = ContactStates("Simulation::contactsStart", contacts_.state.extent(0));
     Kokkos::deep_copy(contactsStart_, contacts_.state);
@@ -692,13 +586,11 @@ StepInfo Simulation::step() {
       keepStepStart();
       if (nextStep_ > 0) dt = std::min(dt, nextStep_);
     }
-    const bool rkc = !chebyshev_.empty();
-    if (rkc && params_.integrator.autoStages()) {
-      if (spectralRadius_ <= 0 || steps_ % kSpectralInterval == 0)
-        estimateSpectralRadius(start, from, info.cgIterations);
-      // Beyond the most stages' interval the step would be unstable: shorten it.
-      dt = std::min(dt, stabilityBound_[kMaxAutoStages] / (kStabilityMargin * spectralRadius_));
-    }
+    StepStages stages(*this, start, from);
+    // U₀ as kept (error control), else the live velocities (uncontrolled midpoint).
+    const View2<double>& U0 = controlled ? W0_ : W_;
+    integrator_->prepare(stages, U0, steps_, info.cgIterations);
+    dt = std::min(dt, integrator_->longestStableStep());
     const StepInfo first = info;
     int iterations = info.cgIterations;
     auto redo = [&](double factor) {  // from the step's start, with dt × factor
@@ -708,18 +600,9 @@ StepInfo Simulation::step() {
     };
     for (int rejected = 0;; ++rejected) {
       try {
-        if (!rkc) {
-          advance(W_, rate_, 0.5 * dt, from);     // predictor to t + dt/2
-          info = solve(time_ + 0.5 * dt, false);  // corrector velocities (and the step's stress)
-          iterations += info.cgIterations;
-          config_.box = start;
-          stepRate = rate_;
-        } else {
-          lastStages_ = stagesFor(dt);
-          info = chebyshevStep(dt, lastStages_, start, from, first, iterations);
-          U = &stageV_[1];
-          stepRate = stageRate_;
-        }
+        if (const int s = integrator_->stages(dt)) lastStages_ = s;
+        const SchemeResult r = integrator_->trial(stages, dt, first, U0, iterations);
+        info = r.info, U = r.U, stepRate = r.rate;
       } catch (const UnusableState& e) {
         // A trial stage so far from the step's start (a long first step into a fresh packing)
         // that it overlaps beyond the abort or its system is ill-conditioned: an unusable
@@ -862,7 +745,7 @@ SimulationState Simulation::state() const {
   s.strain = strain_, s.time = time_, s.rate = rate_, s.steps = steps_;
   s.nextStep = nextStep_, s.rejectedSteps = rejectedSteps_;
   s.redoCauses.assign(redoCounts_.n.begin(), redoCounts_.n.end());
-  s.spectralRadius = spectralRadius_;
+  s.spectralRadius = integrator_->spectralRadius();
   s.rateChange = rateChange_;
   s.kn = forceModel_.contact.kn;
   s.strainAtAdaptation = strainAtAdaptation_, s.overlapInWindow = overlapInWindow_;
@@ -913,7 +796,7 @@ void Simulation::restore(const SimulationState& s) {
     std::copy(s.redoCauses.begin(), s.redoCauses.end(), redoCounts_.n.begin());
   rateChange_ = s.rateChange;
   setStiffness(s.kn);
-  spectralRadius_ = s.spectralRadius;  // after setStiffness, which rescales it
+  integrator_->setSpectralRadius(s.spectralRadius);  // after setStiffness, which rescales it
   strainAtAdaptation_ = s.strainAtAdaptation, overlapInWindow_ = s.overlapInWindow;
   driftSinceBuild_ = s.driftSinceBuild, strainSinceBuild_ = s.strainSinceBuild;
   needBuild_ = s.needBuild != 0;

@@ -3,6 +3,7 @@
 /// \file Simulation.hpp
 /// The host loop of one run: neighbors → geometry → forces → resistance → PCG → stress → advance.
 /// Internal units: lengths a (small radius), 6πη0 = 1, forces F0 (or 6πη0a²γ̇ when F0 = 0).
+#include <memory>
 #include <stdexcept>
 #include <string>
 
@@ -12,11 +13,12 @@
 #include "Rattlers.hpp"
 #include "Stress.hpp"
 #include "config/Params.hpp"
-#include "sim/Chebyshev.hpp"
 #include "sim/Configuration.hpp"
+#include "sim/Integrator.hpp"
 #include "sim/PhaseTimes.hpp"
 #include "sim/RedoDiagnosis.hpp"
 #include "sim/SimulationState.hpp"
+#include "sim/StepInfo.hpp"
 
 namespace shearjam {
 
@@ -35,27 +37,6 @@ class UnusableState : public SimulationError {
  public:
   UnusableState(const std::string& what, int spent) : SimulationError(what), iterations(spent) {}
   int iterations;
-};
-
-/// Stress by part in units of the run's stress unit (σ0, or η0γ̇ for F0 = 0), particle parts only.
-struct StressReport {
-  Sym3 hydro, repulsion, contact;
-  Sym3 total() const {
-    Sym3 t = hydro;
-    t += repulsion;
-    t += contact;
-    return t;
-  }
-};
-
-struct StepInfo {
-  double dt = 0;
-  double rate = 0;  ///< γ̇ of the step (internal units; rate()/rateUnit() in the run's)
-  double rateIndependentStress = 0;  ///< stress control: σ_B,xy of F_R + F_C alone [run's unit]
-  int cgIterations = 0;
-  double cgResidual = 0;
-  double maxOverlap = 0;  ///< largest overlap [a] (negative: smallest gap)
-  StressReport stress;    ///< instantaneous, at the velocity evaluation used for the step
 };
 
 class Simulation {
@@ -84,7 +65,7 @@ class Simulation {
   const RedoCounts& redoCounts() const { return redoCounts_; }
   /// rkc: the stages of the last step, and (stages "auto") the last spectral radius estimate.
   int lastStages() const { return lastStages_; }
-  double spectralRadius() const { return spectralRadius_; }
+  double spectralRadius() const { return integrator_->spectralRadius(); }
   double kn() const { return forceModel_.contact.kn; }
   const Preconditioner& preconditioner() const { return precond_; }
   /// Accumulate per-phase wall times into `times` (null: off, the default; fences when on).
@@ -148,19 +129,6 @@ class Simulation {
   /// step = "error": dt·|U½ − U₀| (Euler's local error) of the midpoint step just solved,
   /// the largest over positions and acting springs [a]; U₀ from keepStepStart.
   double localError(const View2<double>& U, double rate, double dt, double rateAtStart);
-  /// method = "rkc": the stages after the first solve (`first`, whose velocities W0_ holds)
-  /// of a step dt from x0_, `start` and `from`. Leaves the step's combined velocities in
-  /// stageV_[1] and rate in stageRate_; returns the step's stress (at dt/2), largest overlap
-  /// and residual; adds the stages' CG iterations to `iterations`.
-  StepInfo chebyshevStep(double dt, int stages, const Box& start, const ContactStates& from,
-                         const StepInfo& first, int& iterations);
-  /// rkc, stages "auto": |λ|max of the velocities' Jacobian at the step's start (W0_ holds U₀),
-  /// by power iteration on finite differences v ← (F(Y₀ + δv) − U₀)/δ, each a solve from the
-  /// step's start (RKC's own estimate, Sommeijer et al. 1997); adds its CG iterations.
-  void estimateSpectralRadius(const Box& start, const ContactStates& from, int& iterations);
-  /// rkc: the stages of a step dt (fixed, or "auto": the fewest whose stability interval holds
-  /// dt·ρ with a margin).
-  int stagesFor(double dt) const;
   /// step = "error": keeps the step's first velocities, to measure and to redo the step from.
   void keepStepStart();
   /// step = "error": back to the first velocities and rate after a rejected corrector.
@@ -191,15 +159,10 @@ class Simulation {
   /// accepted one); reads the step's buffers and writes only the diagnosis's own.
   void diagnoseTrial(const View2<double>& U, double rate, double rate0, double dt, double error,
                      const Box& start, const ContactStates& from, bool accepted);
-  /// rkc, stages "auto": the last estimate of the spectral radius [1/internal time] (0: none
-  /// yet), rescaled with k_n; re-estimated every kSpectralInterval steps.
-  double spectralRadius_ = 0;
+  /// The step's scheme (integrator.method), and the evaluations it asks for in one step.
+  std::unique_ptr<Integrator> integrator_;
+  class StepStages;
   int lastStages_ = 0;  ///< rkc: the stages of the last step
-  /// rkc "auto": stages up to kMaxAutoStages; the interval holds kStabilityMargin·dt·ρ (the
-  /// power iteration approaches ρ from below; RKC's codes take 1.2); the probe moves at most
-  /// kProbeDisplacement [a], far above the solve's error and far below any contact's change.
-  static constexpr int kMaxAutoStages = 20, kSpectralInterval = 25, kPowerIterations = 6;
-  static constexpr double kStabilityMargin = 1.2, kProbeDisplacement = 1e-6;
   double largestRadius_ = 0;
   /// step = "error": the next dt is dt·kStepSafety·(tol/error)^½, at most kStepGrowth·dt; a
   /// rejected step is redone at that factor, at least kStepShrink, kMaxRejections times at most.
@@ -220,12 +183,6 @@ class Simulation {
   View2<double> W_, rhs_;
   View2<double> W0_, dW_, parts0_;  ///< step = "error": the step's first velocities, U½ − U₀
   View2<double> displacement_;      ///< N × 3 non-affine displacement since the last clear
-  /// method = "rkc": the stages of s = 2.. (index s; only the fixed s unless "auto"), and
-  /// their stability bounds β(s); empty for the other methods.
-  std::vector<std::vector<ChebyshevStage>> chebyshev_;
-  std::vector<double> stabilityBound_;
-  View2<double> stageV_[3];  ///< rkc: V_{j−2}, V_{j−1}, V_j ((Y_j − Y₀)/dt)
-  double stageRate_ = 0;     ///< rkc: the step's combined rate
   /// Stress control: solves per evaluation at most (the first with the last γ̇'s tolerance
   /// shares, then on from the result with the new γ̇'s).
   static constexpr int kMaxSolvePasses = 4;
@@ -242,7 +199,6 @@ class Simulation {
   /// N = 500 on 1 thread, 5–8% less on 2 (A's thread is idle anyway), and 3–18% less at 2000.
   static constexpr double kAroundRateShare = 0.9;
   HostSums gramSums_{"Simulation::gramSums", 3};
-  HostSums probeNorm_{"Simulation::probeNorm", 1};  ///< rkc "auto": |v| of the power iteration
   View2<double> parts_;             ///< stress control: velocities of columns A (unit rate) and B
   View2<double> previousSolution_;  ///< the solution of the solve before the last
   double previousSolveTime_ = 0, lastSolveTime_ = 0;
