@@ -19,6 +19,7 @@ add_library(shearjam_core STATIC
   sim/Chebyshev.cpp
   sim/Integrator.cpp
   sim/RungeKuttaChebyshev.cpp
+  sim/StepController.cpp
   sim/RedoDiagnosis.cpp
   sim/Statistics.cpp
   sim/SteadyState.cpp

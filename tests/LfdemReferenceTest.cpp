@@ -199,7 +199,9 @@ void expectAgreement(const Case& c) {
   EXPECT_LT(std::abs(rest.etaR), kKnownOnly);
   EXPECT_LT(std::abs(rest.N1), kKnownOnly);
   EXPECT_LT(std::abs(rest.N2), kKnownOnly);
-  if (c.control == "rate") EXPECT_LT(std::max(r.velocity, r.angular), kKnownOnly);
+  if (c.control == "rate") {
+    EXPECT_LT(std::max(r.velocity, r.angular), kKnownOnly);
+  }
 }
 }  // namespace
 

@@ -4,8 +4,8 @@
 // that keeps every hash kept every bit of every step. The hashes hold for one build (compiler,
 // flags, CPU features, Kokkos backend) and thread count; on any other build the test skips and
 // says so. A change meant to move the numbers records them again:
-//   SHEARJAM_RECORD_HASHES=tests/data/regression_hashes.txt OMP_NUM_THREADS=1 \
-//     build/tests/shearjam_tests --gtest_filter='RegressionHash.*'   (then with 2 threads)
+//   SHEARJAM_RECORD_HASHES=tests/data/regression_hashes.txt OMP_NUM_THREADS=1 (then 2)
+//     build/tests/shearjam_tests --gtest_filter='RegressionHash.*'        (one command line)
 // (the old lines of this build are replaced; say in the commit why the numbers moved).
 #include <gtest/gtest.h>
 

@@ -224,6 +224,34 @@ TEST(StepControl, RedoesAStepWhoseErrorExceedsTheTolerance) {
   EXPECT_LE(sim.rejectedSteps() - rejected, 5) << "the proposal after an accepted step holds";
 }
 
+TEST(StepControl, TheControllerAcceptsProposesAndRedoesByEachErrorModel) {
+  // Tolerance 1e-3. Accepted at error 2.5e-4: the next step may be 0.9·(1e-3/2.5e-4)^½ = 1.8
+  // times longer (the O(dt²) estimate's factor), at most 2 (at error 1e-4: 0.9·√10 > 2).
+  // Rejected at error 4e-3: redone at 0.9·(1/4)^½ = 0.45 ("smooth") or 0.9/4 = 0.225 ("stiff",
+  // an O(dt) error); never below 0.2 (error 1: 0.9·√1e-3 = 0.028 → 0.2).
+  Params::Integrator p;
+  p.tolerance = 1e-3;
+  StepController smooth(p);
+  p.error_model = "stiff";
+  StepController stiff(p);
+  EXPECT_EQ(smooth.limit(0.3), 0.3) << "no proposal before the first accepted step";
+  EXPECT_TRUE(smooth.judge(2.5e-4, 0.1).accepted);
+  EXPECT_NEAR(smooth.nextStep(), 0.18, 1e-15);
+  EXPECT_NEAR(smooth.limit(0.3), 0.18, 1e-15);
+  EXPECT_EQ(smooth.limit(0.1), 0.1) << "the proposal only bounds";
+  EXPECT_TRUE(smooth.judge(1e-4, 0.1).accepted);
+  EXPECT_NEAR(smooth.nextStep(), 0.2, 1e-15) << "growth at most 2";
+  const StepController::Verdict a = smooth.judge(4e-3, 0.1), b = stiff.judge(4e-3, 0.1);
+  EXPECT_FALSE(a.accepted);
+  EXPECT_FALSE(b.accepted);
+  EXPECT_NEAR(a.redoFactor, 0.45, 1e-15);
+  EXPECT_NEAR(b.redoFactor, 0.225, 1e-15);
+  EXPECT_NEAR(smooth.nextStep(), 0.2, 1e-15) << "a rejection proposes nothing";
+  EXPECT_EQ(smooth.judge(1.0, 0.1).redoFactor, StepController::kShrink);
+  EXPECT_TRUE(stiff.judge(1e-3, 0.1).accepted) << "the tolerance itself passes";
+  EXPECT_NEAR(stiff.nextStep(), 0.09, 1e-15) << "both models propose alike";
+}
+
 TEST(StepControl, ATrialStageBeyondTheOverlapAbortIsRedoneNotFatal) {
   // A fresh packing at φ = 0.54 with stiff springs (F0 = 0, {∞,0}, k_n = 1e6) and rkc: the
   // first step tried is disp_max's, whose late stages overlap by ~1.5 a (measured) and once

@@ -139,7 +139,10 @@ void combineColumns(const View2<double>& U, double rate, const View2<double>& W)
 }  // namespace
 
 Simulation::Simulation(const Params& p, Configuration c)
-    : params_(p), config_(std::move(c)), precond_(preconditionerKind(p.solver.preconditioner)) {
+    : params_(p),
+      config_(std::move(c)),
+      control_(p.integrator),
+      precond_(preconditionerKind(p.solver.preconditioner)) {
   const auto& ph = params_.physics;
   const int N = static_cast<int>(config_.radius.extent(0));
   integrator_ = makeIntegrator(params_.integrator, 6 * N);
@@ -524,7 +527,7 @@ void Simulation::diagnoseTrial(const View2<double>& U, double rate, double rate0
   t.coneBounded = params_.integrator.stiffErrorModel();
   const RedoRecord r = redoDiagnosis_.diagnose(t, !accepted);
   if (!accepted) ++redoCounts_[r.cause];
-  redoDiagnosis_.log(steps_, strain_, lastStages_, params_.integrator.tolerance, accepted, r);
+  redoDiagnosis_.log(steps_, strain_, lastStages_, control_.tolerance(), accepted, r);
 }
 
 /// The evaluations of one step, for its scheme: each from the step's start.
@@ -584,7 +587,7 @@ StepInfo Simulation::step() {
     const double rateAtStart = rate_, rateChangeAtStart = rateChange_;
     if (controlled) {
       keepStepStart();
-      if (nextStep_ > 0) dt = std::min(dt, nextStep_);
+      dt = control_.limit(dt);
     }
     StepStages stages(*this, start, from);
     // U₀ as kept (error control), else the live velocities (uncontrolled midpoint).
@@ -607,41 +610,35 @@ StepInfo Simulation::step() {
         // A trial stage so far from the step's start (a long first step into a fresh packing)
         // that it overlaps beyond the abort or its system is ill-conditioned: an unusable
         // trial, like one whose error is too large. Its iterations were spent all the same.
-        if (!controlled || rejected == kMaxRejections) throw;
+        if (!controlled || rejected == StepController::kMaxRejections) throw;
         iterations += e.iterations;
         config_.box = start;
         ++redoCounts_[RedoCause::Unusable];
         if (redoDiagnosis_.logging()) {
           RedoRecord r;
           r.cause = RedoCause::Unusable, r.dt = dt;
-          redoDiagnosis_.log(steps_, strain_, lastStages_, params_.integrator.tolerance, false, r);
+          redoDiagnosis_.log(steps_, strain_, lastStages_, control_.tolerance(), false, r);
         }
-        redo(kStepShrink);
+        redo(StepController::kShrink);
         continue;
       }
       wMax = largestSpeed(*U);
       requireFinite(wMax);
       if (!controlled) break;
       const double error = localError(*U, stepRate, dt, rateAtStart);
-      const double tol = params_.integrator.tolerance;
-      // The estimate is Euler's local error, O(dt²): dt·(tol/error)^½ would meet the tolerance.
-      const double factor = error > 0 ? kStepSafety * std::sqrt(tol / error) : kStepGrowth;
-      if (error <= tol) {
-        nextStep_ = dt * std::min(factor, kStepGrowth);
+      const StepController::Verdict verdict = control_.judge(error, dt);
+      if (verdict.accepted) {
         if (redoDiagnosis_.logging())
           diagnoseTrial(*U, stepRate, rateAtStart, dt, error, start, from, true);
         break;
       }
-      if (rejected == kMaxRejections)
+      if (rejected == StepController::kMaxRejections)
         throw SimulationError(fmt::format(
             "strain {:.6f}, step {}: the local error {:.3e} a stays above integrator.tolerance = "
             "{:g} after {} smaller steps (dt = {:.3e})",
-            strain_, steps_, error, tol, kMaxRejections, dt));
+            strain_, steps_, error, control_.tolerance(), StepController::kMaxRejections, dt));
       diagnoseTrial(*U, stepRate, rateAtStart, dt, error, start, from, false);
-      // A stiff error model redoes as if the error were O(dt): the loading of a young spring,
-      // shorter than the step, makes the difference ∝ dt (perf/NOTES.md, issue 34).
-      const bool stiff = params_.integrator.stiffErrorModel();
-      redo(std::max(stiff ? kStepSafety * tol / error : factor, kStepShrink));
+      redo(verdict.redoFactor);
     }
     info.cgIterations = iterations;
   }
@@ -743,7 +740,7 @@ SimulationState Simulation::state() const {
     for (int d = 0; d < 3; ++d) s.x[3 * i + d] = x(i, d);
   s.radius = toHostVector(config_.radius);
   s.strain = strain_, s.time = time_, s.rate = rate_, s.steps = steps_;
-  s.nextStep = nextStep_, s.rejectedSteps = rejectedSteps_;
+  s.nextStep = control_.nextStep(), s.rejectedSteps = rejectedSteps_;
   s.redoCauses.assign(redoCounts_.n.begin(), redoCounts_.n.end());
   s.spectralRadius = integrator_->spectralRadius();
   s.rateChange = rateChange_;
@@ -789,7 +786,7 @@ void Simulation::restore(const SimulationState& s) {
   Kokkos::deep_copy(config_.x, x);
   fromHost(s.radius, config_.radius, "radius");
   strain_ = s.strain, time_ = s.time, rate_ = s.rate, steps_ = s.steps;
-  nextStep_ = s.nextStep, rejectedSteps_ = s.rejectedSteps;
+  control_.setNextStep(s.nextStep), rejectedSteps_ = s.rejectedSteps;
   redoCounts_ = RedoCounts{};
   // An older state's redos have no cause: the causes then sum to fewer than rejectedSteps_.
   if (s.redoCauses.size() == redoCounts_.n.size())

@@ -18,6 +18,7 @@
 #include "sim/PhaseTimes.hpp"
 #include "sim/RedoDiagnosis.hpp"
 #include "sim/SimulationState.hpp"
+#include "sim/StepController.hpp"
 #include "sim/StepInfo.hpp"
 
 namespace shearjam {
@@ -149,9 +150,8 @@ class Simulation {
   double stressUnit_ = 1;    ///< internal stress per unit of the reported stress
   double strain_ = 0, time_ = 0;
   long steps_ = 0;
-  /// step = "error": the next step the controller proposes (0 before the first), and the steps
-  /// it redid with a smaller dt.
-  double nextStep_ = 0;
+  /// step = "error": accepts, redoes and proposes steps; the steps it redid with a smaller dt.
+  StepController control_;
   long rejectedSteps_ = 0;
   RedoCounts redoCounts_;
   RedoDiagnosis redoDiagnosis_;
@@ -164,10 +164,6 @@ class Simulation {
   class StepStages;
   int lastStages_ = 0;  ///< rkc: the stages of the last step
   double largestRadius_ = 0;
-  /// step = "error": the next dt is dt·kStepSafety·(tol/error)^½, at most kStepGrowth·dt; a
-  /// rejected step is redone at that factor, at least kStepShrink, kMaxRejections times at most.
-  static constexpr double kStepSafety = 0.9, kStepGrowth = 2.0, kStepShrink = 0.2;
-  static constexpr int kMaxRejections = 20;
   double driftSinceBuild_ = 0, strainSinceBuild_ = 0, cutoffMax_ = 0;
   double strainAtAdaptation_ = 0, overlapInWindow_ = -1e300;
   double knFloor_ = 0;  ///< k_n "auto" never softens below this [internal]

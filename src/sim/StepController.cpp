@@ -1,0 +1,21 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "sim/StepController.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace shearjam {
+
+StepController::Verdict StepController::judge(double error, double dt) {
+  const double factor = error > 0 ? kSafety * std::sqrt(tolerance_ / error) : kGrowth;
+  Verdict v;
+  if (error <= tolerance_) {
+    v.accepted = true;
+    nextStep_ = dt * std::min(factor, kGrowth);
+    return v;
+  }
+  v.redoFactor = std::max(stiff_ ? kSafety * tolerance_ / error : factor, kShrink);
+  return v;
+}
+
+}  // namespace shearjam

@@ -1,0 +1,44 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#pragma once
+/// \file StepController.hpp
+/// integrator.step = "error": accepts or redoes a trial step by its local error estimate
+/// against integrator.tolerance, and proposes the next step's length (MODEL.md §Time stepping).
+/// The estimate is Euler's local error, O(dt²), so dt·(tol/error)^½ would meet the tolerance;
+/// with error_model = "stiff" a redo assumes O(dt) instead, as a young spring's loading,
+/// shorter than the step, gives (perf/NOTES.md, issue 34).
+#include "config/Params.hpp"
+
+namespace shearjam {
+
+class StepController {
+ public:
+  /// The next dt is dt·kSafety·(tol/error)^½, at most kGrowth·dt; a rejected step is redone at
+  /// its factor, at least kShrink, kMaxRejections times at most.
+  static constexpr double kSafety = 0.9, kGrowth = 2.0, kShrink = 0.2;
+  static constexpr int kMaxRejections = 20;
+
+  explicit StepController(const Params::Integrator& p)
+      : tolerance_(p.tolerance), stiff_(p.stiffErrorModel()) {}
+
+  /// A trial's verdict: accepted (and the next step proposed), or the factor to redo it with.
+  struct Verdict {
+    bool accepted = false;
+    double redoFactor = 1;
+  };
+  Verdict judge(double error, double dt);
+
+  /// The step the last accepted one proposes: at most this (0 before the first).
+  double limit(double dt) const { return nextStep_ > 0 && nextStep_ < dt ? nextStep_ : dt; }
+  double tolerance() const { return tolerance_; }
+
+  /// The proposal, for checkpoints.
+  double nextStep() const { return nextStep_; }
+  void setNextStep(double dt) { nextStep_ = dt; }
+
+ private:
+  double tolerance_;
+  bool stiff_;
+  double nextStep_ = 0;
+};
+
+}  // namespace shearjam
