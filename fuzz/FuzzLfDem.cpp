@@ -7,7 +7,7 @@
 #include <cstdlib>
 
 #include "FuzzInput.hpp"
-#include "sim/Configuration.hpp"
+#include "io/LfdemFile.hpp"
 
 extern "C" int LLVMFuzzerInitialize(int* argc, char*** argv) {
   Kokkos::initialize(*argc, *argv);

@@ -36,6 +36,8 @@ add_library(shearjam_core STATIC
   io/TextFile.cpp
   io/CorrelationTable.cpp
   io/EvaluationFiles.cpp
+  io/SeriesFile.cpp
+  io/LfdemFile.cpp
 )
 target_include_directories(shearjam_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}> $<INSTALL_INTERFACE:${SHEARJAM_INCLUDEDIR}>)

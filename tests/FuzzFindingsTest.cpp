@@ -10,6 +10,7 @@
 #include "Shell.hpp"
 #include "io/Checkpoint.hpp"
 #include "io/Hdf5.hpp"
+#include "io/LfdemFile.hpp"
 #include "sim/Configuration.hpp"
 
 using namespace shearjam;

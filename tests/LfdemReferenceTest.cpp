@@ -14,6 +14,7 @@
 #include <fmt/format.h>
 
 #include "Shell.hpp"
+#include "io/LfdemFile.hpp"
 #include "sim/Configuration.hpp"
 #include "sim/Simulation.hpp"
 

@@ -12,6 +12,7 @@
 
 #include "Shell.hpp"
 #include "TestSystems.hpp"
+#include "io/LfdemFile.hpp"
 #include "run/Run.hpp"
 #include "sim/Simulation.hpp"
 

@@ -14,6 +14,7 @@
 #include "app/Scheduler.hpp"
 #include "config/Params.hpp"
 #include "config/Sweep.hpp"
+#include "io/LfdemFile.hpp"
 #include "io/TextFile.hpp"
 #include "run/Evaluate.hpp"
 #include "run/FlowCurve.hpp"

@@ -17,6 +17,8 @@
 #include "VelocityCorrelation.hpp"
 #include "io/Checkpoint.hpp"
 #include "io/CorrelationTable.hpp"
+#include "io/LfdemFile.hpp"
+#include "io/SeriesFile.hpp"
 #include "io/TextFile.hpp"
 #include "io/Trajectory.hpp"
 #include "sim/Correlation.hpp"
@@ -61,11 +63,6 @@ class SignalGuard {
   struct sigaction oldInt_ {
   }, oldTerm_{};
 };
-
-std::string sym(const Sym3& s) {
-  return fmt::format("{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g}", s.xx, s.yy, s.zz, s.xy,
-                     s.xz, s.yz);
-}
 
 class Progress {
  public:
@@ -141,14 +138,6 @@ std::vector<double> sumRows(const std::vector<double>& rows, std::size_t bins,
 std::vector<double> tail(const std::vector<double>& v, std::size_t from) {
   return std::vector<double>(v.begin() + std::min(from, v.size()), v.end());
 }
-
-const char* kSeriesHeader =
-    "strain,time,shear_rate,eta_r,N1,N2,pressure,Z,contacts_per_particle,"
-    "frictional_fraction,sticking_fraction,rolling_capped_fraction,max_overlap,dt,"
-    "cg_iterations,kn,"
-    "hydro_xx,hydro_yy,hydro_zz,hydro_xy,hydro_xz,hydro_yz,"
-    "repulsion_xx,repulsion_yy,repulsion_zz,repulsion_xy,repulsion_xz,repulsion_yz,"
-    "contact_xx,contact_yy,contact_zz,contact_xy,contact_xz,contact_yz\n";
 
 /// Steady-state means and errors of a finished (or stopped) run, and whether it is steady.
 RunSummary summarize(const Simulation& sim, const RunState& st, const Params& params,
@@ -266,7 +255,7 @@ std::string summaryJson(const Params& params, const RunSummary& r, int rattlerTh
       "  \"stress_hydro\": [{}],\n  \"stress_repulsion\": [{}],\n"
       "  \"stress_contact\": [{}],\n  \"stress_components\": "
       "\"xx,yy,zz,xy,xz,yz (particle parts)\",\n",
-      sym(r.hydro), sym(r.repulsion), sym(r.contact));
+      csvComponents(r.hydro), csvComponents(r.repulsion), csvComponents(r.contact));
   field("max_overlap", r.maxOverlap), field("kn", r.kn);
   field("strain", r.strain), field("strain_averaged", r.strainAveraged);
   t += fmt::format("  \"samples\": {},\n  \"steps\": {},\n  \"rejected_steps\": {},\n", r.samples,
@@ -347,7 +336,7 @@ RunSummary runSimulation(const Params& params, const std::string& dir,
 
   RunState st;
   std::optional<Simulation> simHolder;
-  std::ofstream series;
+  std::optional<SeriesFile> series;
   std::optional<Trajectory> trajectory;
   if (!checkpoint.empty()) {
     Checkpoint c = readCheckpoint(checkpoint);
@@ -362,11 +351,7 @@ RunSummary runSimulation(const Params& params, const std::string& dir,
     st = c.run;
     // Drop what was written after the checkpoint: rows and frames follow on without gaps or
     // duplicates.
-    if (!fs::exists(seriesPath) || static_cast<long>(fs::file_size(seriesPath)) < st.seriesBytes)
-      throw std::runtime_error(fmt::format("{}: missing or shorter than at the checkpoint {}",
-                                           seriesPath.string(), checkpoint));
-    fs::resize_file(seriesPath, static_cast<uintmax_t>(st.seriesBytes));
-    series.open(seriesPath, std::ios::app);
+    series.emplace(SeriesFile::resume(seriesPath, st.seriesBytes, checkpoint));
     if (fs::exists(trajectoryPath)) {
       trajectory.emplace(Trajectory::resume(trajectoryPath.string(), st.frames));
     } else {
@@ -384,15 +369,12 @@ RunSummary runSimulation(const Params& params, const std::string& dir,
     st.startStrain = simHolder->strain();
     st.nextOutput = st.startStrain + params.run.output_strain;
     st.nextCheckpoint = st.startStrain + params.run.checkpoint_strain;
-    series.open(seriesPath, std::ios::trunc);
-    series << kSeriesHeader;
-    series.flush();
-    st.seriesBytes = static_cast<long>(fs::file_size(seriesPath));
+    series.emplace(SeriesFile::create(seriesPath));
+    st.seriesBytes = series->bytes();
     trajectory.emplace(
         Trajectory::create(trajectoryPath.string(), simHolder->state().radius, toToml(params)));
   }
   Simulation& sim = *simHolder;
-  if (!series) throw std::runtime_error(fmt::format("{}: cannot write", seriesPath.string()));
 
   // Non-rattlers need d + 1 = 4 contacts without friction, 2 with (MODEL.md §Observables).
   const int rattlerThreshold = params.run.rattler_threshold > 0
@@ -471,18 +453,18 @@ RunSummary runSimulation(const Params& params, const std::string& dir,
       const ContactCensus census = sim.census();
       const double N1 = t.xx - t.yy, N2 = t.yy - t.zz, P = -(t.xx + t.yy + t.zz) / 3;
       const double perParticle = 2.0 * net.contacts / sim.configuration().radius.extent(0);
-      series << fmt::format(
-                    "{:.8g},{:.8g},{:.8g},{:.8g},{:.8g},{:.8g},{:.8g},{:.6g},{:.6g},{:.6g},{:.6g},"
-                    "{:.6g},{:.6g},{:.4g},{:.6g},{:.6g},",
-                    sim.strain(), sim.time() * unitTime, iv.rate() / sim.rateUnit(), etaR, N1, N2,
-                    P, net.Z, perParticle, census.frictionalFraction(),
-                    census.share(census.sticking), census.share(census.rollingCapped),
-                    iv.maxOverlap, iv.time / iv.steps * unitTime,
-                    static_cast<double>(iv.cgIterations) / iv.steps, sim.kn() / sim.rateUnit())
-             << sym(s.hydro) << ',' << sym(s.repulsion) << ',' << sym(s.contact) << '\n';
-      series.flush();
-      if (!series) throw std::runtime_error(fmt::format("{}: cannot write", seriesPath.string()));
-      st.seriesBytes = static_cast<long>(fs::file_size(seriesPath));  // the length on disk
+      SeriesRow row;
+      row.strain = sim.strain(), row.time = sim.time() * unitTime;
+      row.shearRate = iv.rate() / sim.rateUnit(), row.etaR = etaR;
+      row.N1 = N1, row.N2 = N2, row.pressure = P, row.Z = net.Z;
+      row.contactsPerParticle = perParticle, row.frictionalFraction = census.frictionalFraction();
+      row.stickingFraction = census.share(census.sticking);
+      row.rollingCappedFraction = census.share(census.rollingCapped);
+      row.maxOverlap = iv.maxOverlap, row.dt = iv.time / iv.steps * unitTime;
+      row.cgIterations = static_cast<double>(iv.cgIterations) / iv.steps;
+      row.kn = sim.kn() / sim.rateUnit(), row.stress = s;
+      series->write(row);
+      st.seriesBytes = series->bytes();
       const View2<double> vbar = meanNonaffineVelocity(sim, iv.time);
       if (sim.strain() > transientEnd) addCorrelationSample(sim, vbar, st, autoTransient);
       sim.clearDisplacement();

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 /// \file Configuration.hpp
-/// Initial configurations: generated random bidisperse packings, or LF_DEM text files.
+/// Initial configurations: generated random bidisperse packings (LF_DEM files: io/LfdemFile.hpp).
 #include <string>
 #include <vector>
 
@@ -31,14 +31,8 @@ Configuration sortedByCell(const Configuration& c, double width);
 /// Particle m of the result is particle order[m] of c.
 Configuration permuted(const Configuration& c, const std::vector<int>& order);
 
-/// LF_DEM's text format: a header "# np1 np2 vf lx ly lz vf1 vf2 dispx dispy" (or LF_DEM's newer
-/// "... vf2 disp"), a line of those values (with or without a leading "# "), then
-/// "x y z radius" per particle. LF_DEM's gradient axis is z, ours y: (x, y, z) → (x, z, y).
-Configuration readLfDemConfiguration(const std::string& path);
-
-/// Writes a configuration in LF_DEM's text format, the values line after "# " as LF_DEM's reader
-/// wants it (readable by readLfDemConfiguration).
-void writeLfDemConfiguration(const std::string& path, const Configuration& c);
+/// N particles, their positions and radii allocated, the box unset.
+Configuration allocateConfiguration(int N);
 
 /// Largest overlap (a) of a configuration; negative means the smallest gap.
 double largestOverlap(const Configuration& c);
