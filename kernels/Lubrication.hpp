@@ -62,6 +62,13 @@ KOKKOS_INLINE_FUNCTION double resistanceCoefficient(Resistance f, double lambda)
 
 /// The off-diagonal block R_ij of a pair: PairResistance without YC_ii, 8 doubles (a cache
 /// line), which is all that the Gauss–Seidel sweeps and the factorization read.
+/// [d]× (the cross-product matrix): [d]× v = d × v.
+KOKKOS_INLINE_FUNCTION void crossProductMatrix(const Vec3& d, double dx[3][3]) {
+  dx[0][0] = 0, dx[0][1] = -d.z, dx[0][2] = d.y;
+  dx[1][0] = d.z, dx[1][1] = 0, dx[1][2] = -d.x;
+  dx[2][0] = -d.y, dx[2][1] = d.x, dx[2][2] = 0;
+}
+
 struct PairCoupling {
   Vec3 d;  ///< unit vector from i to j
   double XA = 0, YA = 0, YBi = 0, YBj = 0, YCij = 0;
@@ -78,8 +85,8 @@ struct PairCoupling {
   /// The (i, j) block of R: row i's response to (U_j, Ω_j), i.e. apply(−U_j, 0, Ω_j).
   KOKKOS_INLINE_FUNCTION void crossBlock(double m[6][6]) const {
     const double e[3] = {d.x, d.y, d.z};
-    // [d]× (cross-product matrix): [d]× v = d × v
-    const double dx[3][3] = {{0, -e[2], e[1]}, {e[2], 0, -e[0]}, {-e[1], e[0], 0}};
+    double dx[3][3];
+    crossProductMatrix(d, dx);
     for (int q = 0; q < 3; ++q)
       for (int s = 0; s < 3; ++s) {
         const double dd = e[q] * e[s], id = (q == s ? 1.0 : 0.0) - dd;
@@ -109,6 +116,21 @@ struct PairResistance {
     const double un = dot(dU, d);
     f = XA * un * d + YA * tangential(dU, d) - YBi * cross(wi, d) - YBj * cross(wj, d);
     t = YBi * cross(dU, d) + YCii * tangential(wi, d) + YCij * tangential(wj, d);
+  }
+
+  /// Adds the pair's share of the (i, i) block of R: row i's response to its own (U_i, Ω_i).
+  KOKKOS_INLINE_FUNCTION void addSelfBlock(double m[6][6]) const {
+    const double e[3] = {d.x, d.y, d.z};
+    double dx[3][3];
+    crossProductMatrix(d, dx);
+    for (int q = 0; q < 3; ++q)
+      for (int s = 0; s < 3; ++s) {
+        const double dd = e[q] * e[s], id = (q == s ? 1.0 : 0.0) - dd;
+        m[q][s] += XA * dd + YA * id;   // F from U_i
+        m[q][s + 3] += YBi * dx[q][s];  // F from Ω_i: −YB_i Ω×d = YB_i [d]× Ω
+        m[q + 3][s] -= YBi * dx[q][s];  // T from U_i: YB_i U×d = −YB_i [d]× U
+        m[q + 3][s + 3] += YCii * id;   // T from Ω_i
+      }
   }
 
   /// False beyond ξ_max (every coefficient zero): kernels skip such neighbor entries.

@@ -149,20 +149,7 @@ struct ResistanceOperator {
           const double ai = a(i);
           for (int q = 0; q < 3; ++q)
             m[q][q] = eta6 * ai, m[q + 3][q + 3] = (4.0 / 3) * eta6 * ai * ai * ai;
-          for (int k = offsets(i); k < offsets(i + 1); ++k) {
-            const PairResistance& r = p(k);
-            const double d[3] = {r.d.x, r.d.y, r.d.z};
-            // [d]× (cross-product matrix): [d]× v = d × v
-            const double dx[3][3] = {{0, -d[2], d[1]}, {d[2], 0, -d[0]}, {-d[1], d[0], 0}};
-            for (int q = 0; q < 3; ++q)
-              for (int s = 0; s < 3; ++s) {
-                const double dd = d[q] * d[s], id = (q == s ? 1.0 : 0.0) - dd;
-                m[q][s] += r.XA * dd + r.YA * id;  // F from U_i
-                m[q][s + 3] += r.YBi * dx[q][s];   // F from Ω_i: −YB_i Ω×d = YB_i [d]× Ω
-                m[q + 3][s] -= r.YBi * dx[q][s];   // T from U_i: YB_i U×d = −YB_i [d]× U
-                m[q + 3][s + 3] += r.YCii * id;    // T from Ω_i
-              }
-          }
+          for (int k = offsets(i); k < offsets(i + 1); ++k) p(k).addSelfBlock(m);
           for (int q = 0; q < 6; ++q)
             for (int s = 0; s < 6; ++s) blocks(i, q, s) = m[q][s];
         });
