@@ -50,6 +50,7 @@ void expectSameState(const SimulationState& a, const SimulationState& b) {
   EXPECT_EQ(a.steps, b.steps);
   EXPECT_EQ(a.nextStep, b.nextStep);
   EXPECT_EQ(a.rejectedSteps, b.rejectedSteps);
+  EXPECT_EQ(a.evaluations, b.evaluations);
   EXPECT_EQ(a.redoCauses, b.redoCauses);
   EXPECT_EQ(a.spectralRadius, b.spectralRadius);
   EXPECT_EQ(a.kn, b.kn);

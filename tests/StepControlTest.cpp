@@ -224,6 +224,34 @@ TEST(StepControl, RedoesAStepWhoseErrorExceedsTheTolerance) {
   EXPECT_LE(sim.rejectedSteps() - rejected, 5) << "the proposal after an accepted step holds";
 }
 
+TEST(StepControl, EachSchemeCountsItsVelocityEvaluations) {
+  // Euler solves once per step, the midpoint twice; rkc with 6 stages solves 6 times per step
+  // and 5 more per redone trial (the step's first solve is kept).
+  auto evaluations = [](Params p, long& steps, long& rejected) {
+    Simulation sim(p, generatePacking(p.system));
+    for (int k = 0; k < 12; ++k) sim.step();
+    steps = sim.steps(), rejected = sim.rejectedSteps();
+    return sim.evaluations();
+  };
+  long steps = 0, rejected = 0;
+  Params euler = frictionalRate();
+  euler.integrator.method = "euler";
+  euler.integrator.step = "displacement";
+  EXPECT_EQ(evaluations(euler, steps, rejected), steps);
+  Params midpoint = frictionalRate();
+  midpoint.integrator.step = "displacement";
+  EXPECT_EQ(evaluations(midpoint, steps, rejected), 2 * steps);
+  Params rkc = frictionalRate();
+  rkc.integrator.method = "rkc";
+  rkc.integrator.stages = 6;
+  rkc.integrator.step = "error";
+  rkc.integrator.disp_max = 0.05;
+  rkc.integrator.tolerance = 1e-5;
+  const long n = evaluations(rkc, steps, rejected);
+  EXPECT_GT(rejected, 0) << "the count of redone trials is tested too";
+  EXPECT_EQ(n, 6 * steps + 5 * rejected);
+}
+
 TEST(StepControl, TheControllerAcceptsProposesAndRedoesByEachErrorModel) {
   // Tolerance 1e-3. Accepted at error 2.5e-4: the next step may be 0.9·(1e-3/2.5e-4)^½ = 1.8
   // times longer (the O(dt²) estimate's factor), at most 2 (at error 1e-4: 0.9·√10 > 2).

@@ -175,6 +175,7 @@ void writeCheckpoint(const std::string& path, const Checkpoint& c) {
     sim.write("box", std::vector<double>{s.box.Lx, s.box.Ly, s.box.Lz, s.box.offset}, {4});
     sim.write("clock", std::vector<double>{s.strain, s.time, s.rate, s.rateChange}, {4});
     sim.writeScalar("steps", s.steps);
+    sim.writeScalar("velocity_evaluations", s.evaluations);
     sim.write(
         "step_control",
         std::vector<double>{s.nextStep, static_cast<double>(s.rejectedSteps), s.spectralRadius},
@@ -289,6 +290,11 @@ Checkpoint readCheckpoint(const std::string& path) {
     s.strain = clock[0], s.time = clock[1], s.rate = clock[2];
     s.rateChange = clock.size() == 4 ? clock[3] : -1;  // older checkpoints: no last change
     s.steps = sim.readScalar<long>("steps");
+    // Older checkpoints did not count them: the count then starts at the restart.
+    if (sim.has("velocity_evaluations")) {
+      s.evaluations = sim.readScalar<long>("velocity_evaluations");
+      if (s.evaluations < 0) throw std::runtime_error("malformed velocity_evaluations");
+    }
     if (sim.has("step_control")) {  // older checkpoints: no controller state (displacement steps)
       const auto control = sim.read<double>("step_control");
       // (dt proposed, steps redone[, spectral radius: older checkpoints lack it])

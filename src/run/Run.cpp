@@ -194,6 +194,9 @@ RunSummary summarize(const Simulation& sim, const RunState& st, const Params& pa
   r.wallSeconds = wallSeconds;
   r.cgIterationsMean =
       st.total.steps ? static_cast<double>(st.total.cgIterations) / st.total.steps : 0;
+  r.evaluations = sim.evaluations();
+  r.cgIterationsPerEvaluation =
+      r.evaluations ? static_cast<double>(st.total.cgIterations) / r.evaluations : 0;
   r.maxOverlap = st.total.maxOverlap;
   const std::size_t bins = correlationBins(sim.box());
   const std::vector<double> sums =
@@ -272,6 +275,8 @@ std::string summaryJson(const Params& params, const RunSummary& r, int rattlerTh
   t += fmt::format("  \"correlation_fit_points\": {},\n", r.correlationPoints);
   field("correlation_window_strain", params.run.output_strain);
   field("wall_seconds", r.wallSeconds), field("cg_iterations_mean", r.cgIterationsMean);
+  t += fmt::format("  \"velocity_evaluations\": {},\n", r.evaluations);
+  field("cg_iterations_per_evaluation", r.cgIterationsPerEvaluation);
   t += fmt::format("  \"threads\": {},\n  \"input\": {}\n}}\n", hostConcurrency(), toJson(params));
   return t;
 }

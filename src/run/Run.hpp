@@ -37,6 +37,9 @@ struct RunSummary {
   long rejectedSteps = 0;  ///< integrator.step = "error": steps redone smaller
   RedoCounts redoCauses;   ///< those by cause (sim/RedoDiagnosis.hpp)
   double wallSeconds = 0, cgIterationsMean = 0, maxOverlap = 0;
+  /// Velocity evaluations (solves) since the start, and the CG iterations per evaluation.
+  long evaluations = 0;
+  double cgIterationsPerEvaluation = 0;
   /// Non-affine velocity correlation c = α exp(−r/ξ) over the steady state (ξ in a).
   double correlationLength = 0, correlationLengthErr = 0, correlationAlpha = 0;
   int correlationPoints = 0;

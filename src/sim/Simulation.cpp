@@ -247,6 +247,7 @@ void Simulation::refreshNeighbors() {
 
 StepInfo Simulation::solve(double at, bool refactor) {
   ProfilingRegion region("Simulation::solve");
+  ++evaluations_;
   const auto& ph = params_.physics;
   {
     PhaseScope timed(timing_, Phase::Coefficients);
@@ -740,6 +741,7 @@ SimulationState Simulation::state() const {
     for (int d = 0; d < 3; ++d) s.x[3 * i + d] = x(i, d);
   s.radius = toHostVector(config_.radius);
   s.strain = strain_, s.time = time_, s.rate = rate_, s.steps = steps_;
+  s.evaluations = evaluations_;
   s.nextStep = control_.nextStep(), s.rejectedSteps = rejectedSteps_;
   s.redoCauses.assign(redoCounts_.n.begin(), redoCounts_.n.end());
   s.spectralRadius = integrator_->spectralRadius();
@@ -786,6 +788,7 @@ void Simulation::restore(const SimulationState& s) {
   Kokkos::deep_copy(config_.x, x);
   fromHost(s.radius, config_.radius, "radius");
   strain_ = s.strain, time_ = s.time, rate_ = s.rate, steps_ = s.steps;
+  evaluations_ = s.evaluations;
   control_.setNextStep(s.nextStep), rejectedSteps_ = s.rejectedSteps;
   redoCounts_ = RedoCounts{};
   // An older state's redos have no cause: the causes then sum to fewer than rejectedSteps_.

@@ -62,6 +62,9 @@ class Simulation {
   long steps() const { return steps_; }
   /// integrator.step = "error": steps redone with a smaller dt (each cost a corrector solve).
   long rejectedSteps() const { return rejectedSteps_; }
+  /// Velocity evaluations (solves) since the start: every step's, its redone trials' and the
+  /// spectral-radius probes'.
+  long evaluations() const { return evaluations_; }
   /// The redone steps by cause (RedoDiagnosis.hpp); they sum to rejectedSteps().
   const RedoCounts& redoCounts() const { return redoCounts_; }
   /// rkc: the stages of the last step, and (stages "auto") the last spectral radius estimate.
@@ -153,6 +156,7 @@ class Simulation {
   /// step = "error": accepts, redoes and proposes steps; the steps it redid with a smaller dt.
   StepController control_;
   long rejectedSteps_ = 0;
+  long evaluations_ = 0;
   RedoCounts redoCounts_;
   RedoDiagnosis redoDiagnosis_;
   /// step = "error": classifies the trial just rejected (or, with the redo log on, logs an
