@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 /// \file Contacts.hpp
-/// Frictional contacts (MODEL.md §Forces 3; the paper's SM after Luding 2008), with n = d the unit
+/// Frictional contacts (docs/model.md §Contacts; the paper's SM after Luding 2008), with n = d the unit
 /// vector from i to j and δ = −h > 0 the overlap:
 ///   normal   F_n,i = −k_n δ n
 ///   sliding  F_s,i = +k_t ξ,  |F_s| ≤ μ_s F_n;  dξ/dt = U_t = P_n[(U_j − U_i) − (a_iΩ_i + a_jΩ_j)
@@ -123,7 +123,7 @@ struct ContactLaw {
   }
 };
 
-/// Relative velocities of entry (i, j) from the velocities V = W + V∞ (MODEL.md §Forces 3):
+/// Relative velocities of entry (i, j) from the velocities V = W + V∞ (docs/model.md §Contacts):
 /// slip U_t of j's surface relative to i's, and rolling U_r. rij carries the Lees–Edwards jump.
 KOKKOS_INLINE_FUNCTION void contactVelocities(const PairGeometry& g, double ai, double aj,
                                               const Vec3& wi, const Vec3& wj, const Vec3& oi,
@@ -234,7 +234,7 @@ inline void advanceContacts(const NeighborList& list, const PairGeometries& geom
 }
 
 /// Largest sliding (if `sliding`) or rolling (if `rolling`) velocity over the active contacts
-/// (bounds the step, MODEL.md). Linear in (W, rate): of a velocity difference, the difference.
+/// (bounds the step, docs/model.md). Linear in (W, rate): of a velocity difference, the difference.
 /// Times dt, it is the largest change of a stretch; with `cones`, each change is taken at most
 /// as its cone's diameter 2μ(F_n − F_CL)/k: a spring held on its cone cannot be off by more.
 inline double largestContactSlip(const NeighborList& list, const PairGeometries& geom,

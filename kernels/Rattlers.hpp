@@ -2,7 +2,7 @@
 #pragma once
 /// \file Rattlers.hpp
 /// Contact number of the non-rattler network: repeatedly drop particles with fewer than
-/// `threshold` contacts among the remaining ones, until none changes (MODEL.md §Observables).
+/// `threshold` contacts among the remaining ones, until none changes (docs/model.md §Observables).
 #include "PairGeometry.hpp"
 
 namespace shearjam {

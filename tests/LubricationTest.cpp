@@ -56,7 +56,7 @@ TEST(Lubrication, TableMatchesEqualSphereValues) {
                {R::YH12_log, 1.0 / 10}, {R::XM11_inv, 3.0 / 20}, {R::XM12_inv, 3.0 / 20},
                {R::YM11_log, 3.0 / 25}, {R::YM12_log, 3.0 / 100}};
   for (const auto& k : known) EXPECT_NEAR(resistanceCoefficient(k.f, 1.0), k.v, 1e-15);
-  // One unequal value worked by hand from the MODEL.md formulas: X^A_11 at λ = 2: 8/27.
+  // One unequal value worked by hand from the docs/model.md coefficients: X^A_11 at λ = 2: 8/27.
   EXPECT_NEAR(resistanceCoefficient(R::XA_inv, 2.0), 8.0 / 27, 1e-15);
   EXPECT_NEAR(resistanceCoefficient(R::YB_log, 2.0), -0.2 * 2 * 6 / 9, 1e-15);
 }
@@ -125,7 +125,7 @@ TEST(Lubrication, PairBlockIsPositiveSemidefinite) {
 
 // The E∞ forcing and the stresslets follow from the A, B, C blocks (forcing = −R·V∞, stresslet
 // = force dipole). Check them against Jeffrey's independent G, H, M coefficients, summed over
-// both spheres with the symmetry rules f_αβ(λ) = ±f_{3−α,3−β}(1/λ) (MODEL.md).
+// both spheres with the symmetry rules f_αβ(λ) = ±f_{3−α,3−β}(1/λ) (docs/model.md).
 namespace {
 struct Affine {
   Vec3 Fi;  // lubrication force on i when both move affinely with strain E

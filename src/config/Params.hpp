@@ -116,7 +116,7 @@ struct Params {
     /// Largest non-affine displacement per step [a]; with step = "error" only a bound.
     double disp_max = 0.05;
     /// "displacement": dt = disp_max / (largest speed); "error": the step of the embedded
-    /// Euler–midpoint error estimate (MODEL.md §Time stepping; disp_max then bounds it).
+    /// Euler–midpoint error estimate (docs/model.md §Time integration; disp_max then bounds it).
     std::string step = "error";
     double tolerance = 1e-3;  ///< step = "error": largest local error per step [a]
     /// step = "error": "smooth" (every term in full; a redo assumes the error O(dt²)) or "stiff"

@@ -381,7 +381,7 @@ RunSummary runSimulation(const Params& params, const std::string& dir,
   }
   Simulation& sim = *simHolder;
 
-  // Non-rattlers need d + 1 = 4 contacts without friction, 2 with (MODEL.md §Observables).
+  // Non-rattlers need d + 1 = 4 contacts without friction, 2 with (docs/model.md §Observables).
   const int rattlerThreshold = params.run.rattler_threshold > 0
                                    ? static_cast<int>(params.run.rattler_threshold)
                                    : (params.physics.frictional() ? 2 : 4);

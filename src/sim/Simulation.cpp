@@ -129,7 +129,7 @@ void shiftColumn(const View2<double>& U, double base) {
       KOKKOS_LAMBDA(const int k) { U(k, 1) += base * U(k, 0); });
 }
 
-/// W(:,0) = rate · U(:,0) + U(:,1): the stress-controlled velocities (MODEL.md §Stress control).
+/// W(:,0) = rate · U(:,0) + U(:,1): the stress-controlled velocities (docs/model.md §Velocities).
 void combineColumns(const View2<double>& U, double rate, const View2<double>& W) {
   Kokkos::parallel_for(
       "Simulation::combine", RangePolicy(0, static_cast<int>(W.extent(0))),
@@ -147,10 +147,10 @@ Simulation::Simulation(const Params& p, Configuration c)
   const int N = static_cast<int>(config_.radius.extent(0));
   integrator_ = makeIntegrator(params_.integrator, 6 * N);
   strain_ = strainAtAdaptation_ = config_.strain;
-  // Units (MODEL.md): F0 > 0: force F0, rate γ̇0 = F0/(6πη0a²), stress σ0 = F0/(6πa²).
+  // Units (docs/model.md): F0 > 0: force F0, rate γ̇0 = F0/(6πη0a²), stress σ0 = F0/(6πa²).
   // F0 = 0: force 6πη0a²γ̇, the rate is the imposed one, stress η0γ̇ = γ̇/(6π).
-  // Under stress control γ̇ follows from the stress balance at every solve (MODEL.md §Stress
-  // control).
+  // Under stress control γ̇ follows from the stress balance at every solve (docs/model.md
+  // §Velocities).
   rateUnit_ = ph.F0 > 0 ? ph.F0 : params_.shear.rate;
   rate_ = params_.shear.rate * (ph.F0 > 0 ? ph.F0 : 1.0);
   const double forceUnit = rateUnit_;
@@ -479,7 +479,7 @@ double Simulation::stepSize(const View2<double>& W, double& wMax) const {
   PhaseScope timed(timing_, Phase::Advance);
   wMax = largestSpeed(W);
   // Largest non-affine displacement, contact slip (when friction acts) and strain per step
-  // ≤ disp_max (MODEL.md §Time stepping); the strain also ≤ run.output_strain, so that every
+  // ≤ disp_max (docs/model.md §Time integration); the strain also ≤ run.output_strain, so that every
   // output interval has a step of its own (error-controlled steps in a dilute flow outgrow it).
   // Under stress control γ̇ may approach zero (or turn negative) in a jammed state: the step is
   // then bounded by the rate of a suspension at the jamming viscosity (jamRate_).
