@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 /// \file Contacts.hpp
-/// Frictional contacts (docs/model.md §Contacts; the paper's SM after Luding 2008), with n = d the unit
-/// vector from i to j and δ = −h > 0 the overlap:
+/// Frictional contacts (docs/model.md §Contacts; the paper's SM after Luding 2008), with n = d the
+/// unit vector from i to j and δ = −h > 0 the overlap:
 ///   normal   F_n,i = −k_n δ n
 ///   sliding  F_s,i = +k_t ξ,  |F_s| ≤ μ_s F_n;  dξ/dt = U_t = P_n[(U_j − U_i) − (a_iΩ_i + a_jΩ_j)
 ///   × n] rolling  F_r = −k_r ψ,    |F_r| ≤ μ_r F_n;  dψ/dt = U_r = a_ij (Ω_i − Ω_j) × n,

@@ -5,7 +5,8 @@
 /// r̂_ij = (r_i − r_j)/|r_ij| (pushing i away from j) and the frictional contact (Contacts.hpp).
 ///   repulsion: |F_R| = F0 e^{-h/λ} (h > 0), F0 (h ≤ 0), optionally × c a_i a_j/(a_i + a_j):
 ///              c = 2 is the Derjaguin radius a_ij/a, c = 1 LF_DEM's reduced radius (F0/2 between
-///              two spheres of radius a); cut off with the lubrication range (docs/model.md §Screened repulsion)
+///              two spheres of radius a); cut off with the lubrication range (docs/model.md
+///              §Screened repulsion)
 #include "Contacts.hpp"
 
 namespace shearjam {

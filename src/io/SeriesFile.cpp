@@ -34,8 +34,8 @@ SeriesFile SeriesFile::create(const fs::path& path) {
 
 SeriesFile SeriesFile::resume(const fs::path& path, long bytes, const std::string& checkpoint) {
   if (!fs::exists(path) || static_cast<long>(fs::file_size(path)) < bytes)
-    throw std::runtime_error(fmt::format("{}: missing or shorter than at the checkpoint {}",
-                                         path.string(), checkpoint));
+    throw std::runtime_error(
+        fmt::format("{}: missing or shorter than at the checkpoint {}", path.string(), checkpoint));
   fs::resize_file(path, static_cast<uintmax_t>(bytes));
   SeriesFile f(path, std::ios::app);
   if (!f.out_) throw std::runtime_error(fmt::format("{}: cannot write", path.string()));

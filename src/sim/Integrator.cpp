@@ -35,7 +35,8 @@ class Midpoint final : public Integrator {
 }  // namespace
 
 std::unique_ptr<Integrator> makeIntegrator(const Params::Integrator& p, int rows) {
-  if (p.method == "rkc") return std::make_unique<RungeKuttaChebyshev>(static_cast<int>(p.stages), rows);
+  if (p.method == "rkc")
+    return std::make_unique<RungeKuttaChebyshev>(static_cast<int>(p.stages), rows);
   if (p.method == "midpoint") return std::make_unique<Midpoint>();
   return std::make_unique<Euler>();
 }

@@ -59,7 +59,7 @@ struct RedoRecord {
   char where = '-';    ///< 'x' a position, 's' a sliding slip, 'r' a rolling slip, 'g' the rate
   int i = -1, j = -1;  ///< the worst particle (j = −1) or pair; the pair the cause names
   int pi = -1, pj = -1;
-  double located = 0;  ///< the largest term found (equals the estimate's error)
+  double located = 0;          ///< the largest term found (equals the estimate's error)
   double h0 = 0, h1 = 0;       ///< gap of the named pair at the step's start and end [a]
   int flags0 = 0, flags1 = 0;  ///< its contact flags at the start and at the end (constrained)
   int onsets = 0, releases = 0, cones = 0;  ///< such pairs anywhere in the step

@@ -20,8 +20,8 @@ class RungeKuttaChebyshev final : public Integrator {
   double longestStableStep() const override;
   /// Fixed, or "auto": the fewest whose stability interval holds dt·ρ with the margin.
   int stages(double dt) const override;
-  SchemeResult trial(StageEvaluator& f, double dt, const StepInfo& first,
-                     const View2<double>& U0, int& iterations) override;
+  SchemeResult trial(StageEvaluator& f, double dt, const StepInfo& first, const View2<double>& U0,
+                     int& iterations) override;
   void scaleStiffness(double ratio) override { spectralRadius_ *= ratio; }
   double spectralRadius() const override { return spectralRadius_; }
   void setSpectralRadius(double rho) override { spectralRadius_ = rho; }

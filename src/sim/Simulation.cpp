@@ -479,9 +479,9 @@ double Simulation::stepSize(const View2<double>& W, double& wMax) const {
   PhaseScope timed(timing_, Phase::Advance);
   wMax = largestSpeed(W);
   // Largest non-affine displacement, contact slip (when friction acts) and strain per step
-  // ≤ disp_max (docs/model.md §Time integration); the strain also ≤ run.output_strain, so that every
-  // output interval has a step of its own (error-controlled steps in a dilute flow outgrow it).
-  // Under stress control γ̇ may approach zero (or turn negative) in a jammed state: the step is
+  // ≤ disp_max (docs/model.md §Time integration); the strain also ≤ run.output_strain, so that
+  // every output interval has a step of its own (error-controlled steps in a dilute flow outgrow
+  // it). Under stress control γ̇ may approach zero (or turn negative) in a jammed state: the step is
   // then bounded by the rate of a suspension at the jamming viscosity (jamRate_).
   const double dMax = params_.integrator.disp_max;
   const double strainMax = std::min(dMax, params_.run.output_strain);

@@ -19,9 +19,9 @@ struct SimulationState {
   double strain = 0, time = 0, rate = 0;
   double rateChange = -1;  ///< stress control: |Δγ̇| of the last evaluation; −1 before the first
   long steps = 0;
-  long evaluations = 0;          ///< velocity evaluations (solves) since the start; 0 in older states
-  double nextStep = 0;           ///< integrator.step = "error": the dt proposed next; 0 = none yet
-  long rejectedSteps = 0;        ///< integrator.step = "error": steps redone with a smaller dt
+  long evaluations = 0;    ///< velocity evaluations (solves) since the start; 0 in older states
+  double nextStep = 0;     ///< integrator.step = "error": the dt proposed next; 0 = none yet
+  long rejectedSteps = 0;  ///< integrator.step = "error": steps redone with a smaller dt
   std::vector<long> redoCauses;  ///< those by cause (RedoCause order); empty in older states
   double spectralRadius = 0;     ///< rkc, stages "auto": the last estimate; 0 = none yet
   double kn = 0;                 ///< current k_n (k_t, k_r follow from the ratios)

@@ -2,9 +2,9 @@
 #pragma once
 /// \file StepController.hpp
 /// integrator.step = "error": accepts or redoes a trial step by its local error estimate
-/// against integrator.tolerance, and proposes the next step's length (docs/model.md §Time integration).
-/// The estimate is Euler's local error, O(dt²), so dt·(tol/error)^½ would meet the tolerance;
-/// with error_model = "stiff" a redo assumes O(dt) instead, as a young spring's loading,
+/// against integrator.tolerance, and proposes the next step's length (docs/model.md §Time
+/// integration). The estimate is Euler's local error, O(dt²), so dt·(tol/error)^½ would meet the
+/// tolerance; with error_model = "stiff" a redo assumes O(dt) instead, as a young spring's loading,
 /// shorter than the step, gives (perf/NOTES.md, issue 34).
 #include "config/Params.hpp"
 
