@@ -10,11 +10,12 @@
 
 namespace shearjam {
 
-inline Params referenceParams(int N, double muR = 0, const std::string& method = "midpoint") {
+inline Params referenceParams(int N, double muR = 0,
+                              choice::Method method = choice::Method::Midpoint) {
   Params p;
   p.system.N = N;
   p.system.phi = 0.50;
-  p.shear.control = "stress";
+  p.shear.control = choice::Control::Stress;
   p.shear.stress = 10;
   p.physics.mu_s = 1;
   p.physics.mu_r = muR;

@@ -141,18 +141,19 @@ void timeWindow(Simulation& sim, const Options& o, Result& r) {
   r.bytes = peakResidentBytes();
 }
 
-/// The solver choices of the command line.
-void setSolver(const Options& o, Params& p) {
-  p.solver.preconditioner = o.preconditioner;
-  p.solver.sweep_order = o.sweepOrder;
-  p.solver.pcg = o.pcg;
-  p.solver.warm_start = o.warmStart;
-  p.solver.columns = o.columns;
+/// The method and solver choices of the command line, checked as input keys are.
+void setChoices(const Options& o, Params& p) {
+  applyOverride(p, "integrator.method=" + o.method);
+  applyOverride(p, "solver.preconditioner=" + o.preconditioner);
+  applyOverride(p, "solver.sweep_order=" + o.sweepOrder);
+  applyOverride(p, "solver.pcg=" + o.pcg);
+  applyOverride(p, "solver.warm_start=" + o.warmStart);
+  applyOverride(p, "solver.columns=" + o.columns);
 }
 
 Result fresh(int N, const Options& o) {
-  Params p = referenceParams(N, o.muR, o.method);
-  setSolver(o, p);
+  Params p = referenceParams(N, o.muR);
+  setChoices(o, p);
   Simulation sim(p, generatePacking(p.system));
   const auto t0 = std::chrono::steady_clock::now();
   while (sim.strain() < o.warmup) sim.step();
@@ -166,8 +167,7 @@ Result fresh(int N, const Options& o) {
 Result fromCheckpoint(const std::string& path, const Options& o) {
   const Checkpoint c = readCheckpoint(path);
   Params p = parseParams(c.input, path);
-  setSolver(o, p);
-  p.integrator.method = o.method;
+  setChoices(o, p);
   const SimulationState state = tiled(c.sim, o.tile);
   p.system.N = state.particles();
   Simulation sim(p, configurationOf(state));

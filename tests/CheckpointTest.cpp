@@ -32,12 +32,12 @@ Params frictionalParams(const std::string& control) {
   Params p;
   p.system.N = 100;
   p.system.phi = 0.45;
-  p.shear.control = control;
+  p.shear.control = *choice::parse<choice::Control>(control);
   p.shear.stress = 10;
   p.shear.rate = 10;
   p.physics.mu_s = 1;
   p.physics.mu_r = 0.5;
-  test::displacementSteps(p, "midpoint");
+  test::displacementSteps(p, choice::Method::Midpoint);
   p.run.output_strain = 0.01;  // k_n "auto" adapts every 0.001 of strain: it must carry over
   return p;
 }
@@ -124,14 +124,14 @@ TEST(Checkpoint, RestartContinuesBitIdentically) {
     const std::string how =
         variant.find('/') == std::string::npos ? "" : variant.substr(variant.find('/') + 1);
     Params p = frictionalParams(control);
-    if (how == "team") p.solver.columns = "team";
+    if (how == "team") p.solver.columns = choice::Columns::Team;
     const bool rkc = how == "rkc" || how == "rkcauto";
     if (how == "error" || rkc) {
-      p.integrator.step = "error";
+      p.integrator.step = choice::StepRule::Error;
       p.integrator.tolerance = 1e-5;
       p.integrator.disp_max = 0.05;
     }
-    if (rkc) p.integrator.method = "rkc", p.integrator.stages = how == "rkc" ? 4 : 0;
+    if (rkc) p.integrator.method = choice::Method::Rkc, p.integrator.stages = how == "rkc" ? 4 : 0;
     // rkc's steps are longer: fewer of them end while k_n "auto" still adapts.
     const int n = rkc ? 20 : 60;
     Simulation straight(p, generatePacking(p.system));

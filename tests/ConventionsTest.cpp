@@ -241,16 +241,18 @@ namespace {
 /// rolling_lever, repulsion_scaling, in that order.
 void expectConventions(const Params& p, const std::vector<std::string>& want) {
   const Params::Physics& ph = p.physics;
-  const std::vector<std::string> got = {
-      ph.one_body_stresslet, ph.squeeze_log_term, ph.stresslet_lever,  ph.stresslet,
-      ph.spring_scaling,     ph.rolling_lever,    ph.repulsion_scaling};
+  using choice::name;
+  const std::vector<std::string> got = {name(ph.one_body_stresslet), name(ph.squeeze_log_term),
+                                        name(ph.stresslet_lever),    name(ph.stresslet),
+                                        name(ph.spring_scaling),     name(ph.rolling_lever),
+                                        name(ph.repulsion_scaling)};
   EXPECT_EQ(got, want);
 }
 }  // namespace
 
 TEST(Conventions, LfdemPresetSetsEveryConventionAndGivenKeysWin) {
   const Params plain = parseParams("", "t");
-  EXPECT_EQ(plain.physics.conventions, "shearjam");
+  EXPECT_EQ(plain.physics.conventions, choice::Conventions::Shearjam);
   expectConventions(plain,
                     {"einstein", "included", "separation", "dipole", "none", "reduced", "plain"});
   const Params lf = parseParams("[physics]\nconventions = \"lfdem\"\n", "t");
@@ -260,13 +262,13 @@ TEST(Conventions, LfdemPresetSetsEveryConventionAndGivenKeysWin) {
   // One convention switched back, in the file or on the command line.
   const Params one =
       parseParams("[physics]\nconventions = \"lfdem\"\none_body_stresslet = \"einstein\"\n", "t");
-  EXPECT_EQ(one.physics.one_body_stresslet, "einstein");
-  EXPECT_EQ(one.physics.squeeze_log_term, "dropped");
+  EXPECT_EQ(one.physics.one_body_stresslet, choice::OneBodyStresslet::Einstein);
+  EXPECT_EQ(one.physics.squeeze_log_term, choice::SqueezeLogTerm::Dropped);
   const Params set =
       parseParams("[physics]\nconventions = \"lfdem\"\n", "t",
                   {"physics.stresslet_lever=separation", "physics.stresslet=dipole"});
-  EXPECT_EQ(set.physics.stresslet_lever, "separation");
-  EXPECT_EQ(set.physics.stresslet, "dipole");
+  EXPECT_EQ(set.physics.stresslet_lever, choice::StressletLever::Separation);
+  EXPECT_EQ(set.physics.stresslet, choice::Stresslet::Dipole);
 
   // The resolved input keeps every convention: it reads back the same without the preset.
   const Params again = parseParams(toToml(lf), "resolved");
@@ -285,7 +287,7 @@ TEST(Conventions, ContactLeverNeedsTheResistanceStresslet) {
   }
   // Given alone, the contact lever brings its stresslet route.
   EXPECT_EQ(parseParams("[physics]\nstresslet_lever = \"contact\"\n", "t").physics.stresslet,
-            "resistance");
+            choice::Stresslet::Resistance);
   try {
     parseParams("[physics]\nconventions = \"LF_DEM\"\n", "in.toml");
     FAIL() << "accepted an unknown convention";

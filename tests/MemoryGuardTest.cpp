@@ -69,7 +69,8 @@ Params paramsOf(std::int64_t N, double phi) {
 /// The three kinds of step state: Euler's none, the midpoint's step start, and rkc's (the
 /// default) step start, stages and what a redone step restarts from.
 void useScheme(Params& p, const std::string& method) {
-  if (method != "rkc") test::displacementSteps(p, method);
+  const choice::Method m = *choice::parse<choice::Method>(method);
+  if (m != choice::Method::Rkc) test::displacementSteps(p, m);
 }
 }  // namespace
 
@@ -84,7 +85,7 @@ TEST(MemoryGuard, EstimateCoversTheLiveAllocationsOfAPackingAndARun) {
       Params p = paramsOf(N, phi);
       useScheme(p, method);
       p.physics.mu_s = 1, p.physics.mu_r = 0.5;
-      p.shear.control = "stress", p.shear.stress = 10;
+      p.shear.control = choice::Control::Stress, p.shear.stress = 10;
       double views = 0, copy = 0;
       {
         AllocationMeter meter;

@@ -7,8 +7,10 @@
 #include <filesystem>
 #include <fstream>
 #include <memory>
+#include <set>
 
 #include "Shell.hpp"
+#include "config/KeyTable.hpp"
 #include "config/Params.hpp"
 #include "config/Sweep.hpp"
 
@@ -71,7 +73,7 @@ TEST(Params, DefaultsAreValidAndAutoStiffness) {
   EXPECT_EQ(p.system.N, 500);
   EXPECT_TRUE(p.physics.knAuto());
   // Issue 22's default: rkc with its stages chosen per step, error-controlled steps at 1e-3 a.
-  EXPECT_EQ(p.integrator.method, "rkc");
+  EXPECT_EQ(p.integrator.method, choice::Method::Rkc);
   EXPECT_TRUE(p.integrator.autoStages());
   EXPECT_TRUE(p.integrator.errorControlled());
   EXPECT_DOUBLE_EQ(p.integrator.tolerance, 1e-3);
@@ -94,13 +96,13 @@ TEST(Params, AnInputThatNamesItsMethodOrStepRuleKeepsWhatItRanWithBeforeRkcBecam
   };
   for (const Case& c : cases) {
     const Params p = parseParams(c.text, "in.toml");
-    EXPECT_EQ(p.integrator.method, c.method) << c.text;
-    EXPECT_EQ(p.integrator.step, c.step) << c.text;
+    EXPECT_EQ(choice::name(p.integrator.method), c.method) << c.text;
+    EXPECT_EQ(choice::name(p.integrator.step), c.step) << c.text;
     EXPECT_DOUBLE_EQ(p.integrator.disp_max, c.dispMax) << c.text;
   }
   // --set overrides count as given, like the file's keys.
   const Params p = parseParams("", "in.toml", {"integrator.method=midpoint"});
-  EXPECT_EQ(p.integrator.step, "displacement");
+  EXPECT_EQ(p.integrator.step, choice::StepRule::Displacement);
   EXPECT_DOUBLE_EQ(p.integrator.disp_max, 1e-3);
 }
 
@@ -199,6 +201,26 @@ TEST(Params, ResolvedInputRoundTrips) {
 TEST(Params, EveryKeyIsDescribed) {
   const std::string help = describeKeys();
   for (const auto& k : knownKeys()) EXPECT_NE(help.find(k), std::string::npos) << k;
+}
+
+TEST(Params, EveryChoiceRoundTripsThroughItsWord) {
+  // Each word of a choice key sets its own enum value: read back, written to TOML and parsed
+  // again, it is the same word; and no two words of a key coincide.
+  int words = 0;
+  for (const auto& k : shearjam::keys::keySpecs()) {
+    std::set<std::string> seen;
+    for (const auto& c : k.choices) {
+      EXPECT_TRUE(seen.insert(c.name).second) << k.full() << ": " << c.name << " twice";
+      EXPECT_FALSE(c.help.empty()) << k.full() << " = " << c.name << " has no help";
+      Params p;
+      applyOverride(p, k.full() + "=" + c.name);
+      EXPECT_EQ(k.getWord(p), c.name) << k.full();
+      // (Not parsed back: some words need a partner key, which validate() asks for.)
+      EXPECT_NE(toToml(p).find(k.name + " = '" + c.name + "'"), std::string::npos) << k.full();
+      ++words;
+    }
+  }
+  EXPECT_GE(words, 40);  // 18 choice keys, 2 to 5 words each
 }
 
 TEST(Params, ShippedInputsAreValid) {

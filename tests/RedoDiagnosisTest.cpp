@@ -36,7 +36,7 @@ struct Pair {
   }
   static Params params(double muS) {
     Params q;
-    q.shear.control = "rate";
+    q.shear.control = choice::Control::Rate;
     q.physics.F0 = 0;
     q.physics.mu_s = muS;
     q.physics.mu_r = 0;

@@ -68,7 +68,7 @@ Params base() {
   Params p;
   p.system.N = 100;
   p.system.phi = 0.45;
-  p.shear.control = "stress";
+  p.shear.control = choice::Control::Stress;
   p.shear.stress = 10;
   p.physics.mu_s = 1;
   p.physics.kn = 1e4;
@@ -79,29 +79,32 @@ const std::map<std::string, std::function<void(Params&)>>& cases() {
   static const std::map<std::string, std::function<void(Params&)>> c = {
       {"euler_displacement_rate_frictionless",
        [](Params& p) {
-         p.integrator.method = "euler", p.integrator.step = "displacement";
+         p.integrator.method = choice::Method::Euler,
+         p.integrator.step = choice::StepRule::Displacement;
          p.integrator.disp_max = 1e-3;
-         p.shear.control = "rate", p.physics.F0 = 0, p.physics.mu_s = 0;
+         p.shear.control = choice::Control::Rate, p.physics.F0 = 0, p.physics.mu_s = 0;
        }},
       {"midpoint_displacement_stress_sliding",
        [](Params& p) {
-         p.integrator.method = "midpoint", p.integrator.step = "displacement";
+         p.integrator.method = choice::Method::Midpoint,
+         p.integrator.step = choice::StepRule::Displacement;
          p.integrator.disp_max = 1e-3;
        }},
       {"midpoint_error_stress_rolling",
-       [](Params& p) { p.integrator.method = "midpoint", p.physics.mu_r = 0.5; }},
+       [](Params& p) { p.integrator.method = choice::Method::Midpoint, p.physics.mu_r = 0.5; }},
       {"rkc_auto_stress_rolling", [](Params& p) { p.physics.mu_r = 0.5; }},
       {"rkc_6_rate_infinite_sliding",
        [](Params& p) {
          p.integrator.stages = 6;
-         p.shear.control = "rate", p.physics.F0 = 0, p.physics.mu_s = kInfinity;
+         p.shear.control = choice::Control::Rate, p.physics.F0 = 0, p.physics.mu_s = kInfinity;
        }},
       {"rkc_auto_kn_auto_critical_load",
        [](Params& p) { p.physics.kn = 0, p.physics.critical_load = 0.5; }},
-      {"block_jacobi", [](Params& p) { p.solver.preconditioner = "block_jacobi"; }},
-      {"dilu", [](Params& p) { p.solver.preconditioner = "dilu"; }},
+      {"block_jacobi",
+       [](Params& p) { p.solver.preconditioner = choice::Preconditioner::BlockJacobi; }},
+      {"dilu", [](Params& p) { p.solver.preconditioner = choice::Preconditioner::Dilu; }},
       {"lfdem_conventions_rolling",
-       [](Params& p) { p.physics.conventions = "lfdem", p.physics.mu_r = 0.5; }},
+       [](Params& p) { p.physics.conventions = choice::Conventions::Lfdem, p.physics.mu_r = 0.5; }},
   };
   return c;
 }

@@ -25,7 +25,7 @@ constexpr double kPi = 3.14159265358979323846;
 
 Params rateParams() {
   Params p;
-  p.shear.control = "rate";
+  p.shear.control = choice::Control::Rate;
   p.physics.mu_s = 0;
   p.physics.F0 = 1;
   return p;
@@ -295,7 +295,7 @@ TEST(Simulation, FrictionalRunKeepsSpringsOnTheConesAndIsDeterministic) {
   p.physics.mu_r = 0.5;
   p.system.N = 120;
   p.system.phi = 0.5;
-  test::displacementSteps(p, "midpoint");
+  test::displacementSteps(p, choice::Method::Midpoint);
   p.integrator.disp_max = 2e-3;
   Simulation a(p, randomPacking(120, 0.5, 2));
   Simulation b(p, randomPacking(120, 0.5, 2));
@@ -369,7 +369,7 @@ TEST(Simulation, AutoStiffnessSoftensOnlyDuringTheTransientWhenAsked) {
     p.physics.F0 = 0;
     p.physics.mu_s = kInfinity;
     p.physics.mu_r = kInfinity;
-    p.physics.kn_softening = mode;
+    p.physics.kn_softening = *choice::parse<choice::KnSoftening>(mode);
     p.system.N = 100;
     p.system.phi = 0.25;
     p.run.output_strain = 0.005;
@@ -398,7 +398,7 @@ TEST(Simulation, PivotsAreRefactoredEveryRefactorInterval) {
     Params p;
     p.system.N = 100;
     p.system.phi = 0.45;
-    p.shear.control = "stress";
+    p.shear.control = choice::Control::Stress;
     p.shear.stress = 10;
     p.physics.F0 = 1;
     p.physics.mu_s = 1;

@@ -27,12 +27,12 @@ Params frictionalRate() {
   p.system.N = 80;
   p.system.phi = 0.45;
   p.system.seed = 3;
-  p.shear.control = "rate";
+  p.shear.control = choice::Control::Rate;
   p.shear.rate = 10;
   p.physics.mu_s = 1;
   p.physics.mu_r = 0.5;
   p.physics.kn = 1e4;
-  p.integrator.method = "midpoint";
+  p.integrator.method = choice::Method::Midpoint;
   return p;
 }
 
@@ -83,12 +83,12 @@ void expectApproachesTheFineTrajectory(const std::string& method, std::int64_t s
   const Trajectory reference = runTo(fine, until);
 
   Params loose = frictionalRate();
-  loose.integrator.method = method;
+  loose.integrator.method = *choice::parse<choice::Method>(method);
   loose.integrator.stages = stages;
-  loose.integrator.step = "error";
+  loose.integrator.step = choice::StepRule::Error;
   loose.integrator.disp_max = 0.05;
   loose.integrator.tolerance = 1e-5;
-  loose.integrator.error_model = errorModel;
+  loose.integrator.error_model = *choice::parse<choice::ErrorModel>(errorModel);
   Params tight = loose;
   tight.integrator.tolerance = 1e-7;
   const Trajectory a = runTo(loose, until), b = runTo(tight, until);
@@ -135,12 +135,12 @@ namespace {
 /// Rate control, frictionless, rkc with stages "auto" at tolerance 1e-3.
 Params autoStagesRate() {
   Params p;
-  p.shear.control = "rate";
+  p.shear.control = choice::Control::Rate;
   p.physics.mu_s = 0;
   p.physics.mu_r = 0;
-  p.integrator.method = "rkc";
+  p.integrator.method = choice::Method::Rkc;
   p.integrator.stages = 0;
-  p.integrator.step = "error";
+  p.integrator.step = choice::StepRule::Error;
   p.integrator.disp_max = 0.05;
   p.integrator.tolerance = 1e-3;
   return p;
@@ -209,7 +209,7 @@ TEST(StepControl, RedoesAStepWhoseErrorExceedsTheTolerance) {
   // A bound of 0.05 a per step with a tolerance of 1e-8 a: the first step tried (the bound's)
   // is far too long, so it is redone smaller, and the controller's proposal then holds it.
   Params p = frictionalRate();
-  p.integrator.step = "error";
+  p.integrator.step = choice::StepRule::Error;
   p.integrator.disp_max = 0.05;
   p.integrator.tolerance = 1e-8;
   Params bound = p;
@@ -235,16 +235,16 @@ TEST(StepControl, EachSchemeCountsItsVelocityEvaluations) {
   };
   long steps = 0, rejected = 0;
   Params euler = frictionalRate();
-  euler.integrator.method = "euler";
-  euler.integrator.step = "displacement";
+  euler.integrator.method = choice::Method::Euler;
+  euler.integrator.step = choice::StepRule::Displacement;
   EXPECT_EQ(evaluations(euler, steps, rejected), steps);
   Params midpoint = frictionalRate();
-  midpoint.integrator.step = "displacement";
+  midpoint.integrator.step = choice::StepRule::Displacement;
   EXPECT_EQ(evaluations(midpoint, steps, rejected), 2 * steps);
   Params rkc = frictionalRate();
-  rkc.integrator.method = "rkc";
+  rkc.integrator.method = choice::Method::Rkc;
   rkc.integrator.stages = 6;
-  rkc.integrator.step = "error";
+  rkc.integrator.step = choice::StepRule::Error;
   rkc.integrator.disp_max = 0.05;
   rkc.integrator.tolerance = 1e-5;
   const long n = evaluations(rkc, steps, rejected);
@@ -260,7 +260,7 @@ TEST(StepControl, TheControllerAcceptsProposesAndRedoesByEachErrorModel) {
   Params::Integrator p;
   p.tolerance = 1e-3;
   StepController smooth(p);
-  p.error_model = "stiff";
+  p.error_model = choice::ErrorModel::Stiff;
   StepController stiff(p);
   EXPECT_EQ(smooth.limit(0.3), 0.3) << "no proposal before the first accepted step";
   EXPECT_TRUE(smooth.judge(2.5e-4, 0.1).accepted);
@@ -289,13 +289,13 @@ TEST(StepControl, ATrialStageBeyondTheOverlapAbortIsRedoneNotFatal) {
   Params p;
   p.system.N = 100;
   p.system.phi = 0.54;
-  p.shear.control = "rate";
+  p.shear.control = choice::Control::Rate;
   p.physics.F0 = 0;
   p.physics.mu_s = kInfinity;
   p.physics.mu_r = 0;
   p.physics.kn = 1e6;
-  p.integrator.method = "rkc";
-  p.integrator.step = "error";
+  p.integrator.method = choice::Method::Rkc;
+  p.integrator.step = choice::StepRule::Error;
   p.integrator.disp_max = 0.05;
   p.integrator.tolerance = 3e-3;
   Simulation sim(p, generatePacking(p.system));

@@ -23,7 +23,7 @@ Params stressParams(int N, double phi, double sigma) {
   Params p;
   p.system.N = N;
   p.system.phi = phi;
-  p.shear.control = "stress";
+  p.shear.control = choice::Control::Stress;
   p.shear.stress = sigma;
   p.physics.F0 = 1;
   return p;
@@ -93,7 +93,7 @@ TEST(StressControl, EveryStepHoldsTheImposedStress) {
   // Frictional with repulsion, both integrators: σ_xy (solvent + particles) = σ after combining.
   // The reported stress is γ̇ σ_A + σ_B by linearity; the stress of the velocities, from a pass
   // of their own (Rebuilt), must hold σ too, and equal the reported one part by part.
-  for (const char* method : {"euler", "midpoint"}) {
+  for (const choice::Method method : {choice::Method::Euler, choice::Method::Midpoint}) {
     Params p = stressParams(100, 0.45, 10);
     p.physics.mu_s = 1;
     p.physics.mu_r = 0.5;
@@ -102,20 +102,21 @@ TEST(StressControl, EveryStepHoldsTheImposedStress) {
     for (int n = 0; n < 60; ++n) {
       const StepInfo s = sim.step();
       ASSERT_GT(s.rate, 0) << "flowing forward at σ = 10";
-      ASSERT_NEAR(sim.shearStress(s.stress.total(), s.rate), 10.0, 1e-9) << method << n;
+      ASSERT_NEAR(sim.shearStress(s.stress.total(), s.rate), 10.0, 1e-9)
+          << choice::name(method) << n;
       if (n % 10 != 9) continue;
       const StepInfo e = sim.evaluate();  // at the step's end, where the state is rebuilt
       const StressReport own = Rebuilt(sim, p).stress();
-      EXPECT_NEAR(sim.shearStress(own.total(), e.rate), 10.0, 1e-9) << method << n;
+      EXPECT_NEAR(sim.shearStress(own.total(), e.rate), 10.0, 1e-9) << choice::name(method) << n;
       const std::pair<Sym3, Sym3> parts[3] = {{e.stress.hydro, own.hydro},
                                               {e.stress.repulsion, own.repulsion},
                                               {e.stress.contact, own.contact}};
       for (const auto& [reported, passed] : parts) {
         const double tol = 1e-9 * (1 + std::fabs(passed.xy));
-        EXPECT_NEAR(reported.xx, passed.xx, tol) << method << n;
-        EXPECT_NEAR(reported.yy, passed.yy, tol) << method << n;
-        EXPECT_NEAR(reported.xy, passed.xy, tol) << method << n;
-        EXPECT_NEAR(reported.yz, passed.yz, tol) << method << n;
+        EXPECT_NEAR(reported.xx, passed.xx, tol) << choice::name(method) << n;
+        EXPECT_NEAR(reported.yy, passed.yy, tol) << choice::name(method) << n;
+        EXPECT_NEAR(reported.xy, passed.xy, tol) << choice::name(method) << n;
+        EXPECT_NEAR(reported.yz, passed.yz, tol) << choice::name(method) << n;
       }
     }
     EXPECT_GT(sim.strain(), 0);
@@ -185,7 +186,7 @@ TEST(StressControl, ReproducesTheRateOfARateControlledRun) {
   test::displacementSteps(p);
   p.integrator.disp_max = 2e-3;
   Params rate = p;
-  rate.shear.control = "rate";
+  rate.shear.control = choice::Control::Rate;
   rate.shear.rate = 1;
   runSimulation(rate, (base / "rate").string());
   const std::string r = slurp(base / "rate" / "summary.json");
@@ -224,7 +225,7 @@ TEST(StressControl, RateControlledRunAlsoStopsBeyondTheJammingViscosity) {
   // Under imposed rate the first row with η_r > η_jam ends the run as jammed.
   const fs::path dir = test::scratchDir("jammed_rate");
   Params p = stressParams(80, 0.45, 1);
-  p.shear.control = "rate";
+  p.shear.control = choice::Control::Rate;
   p.shear.jam_viscosity = 1.5;
   p.run.strain = 1;
   p.run.transient_strain = 0;

@@ -11,11 +11,11 @@
 
 namespace shearjam::test {
 
-/// Steps of `method` ("euler" or "midpoint") under the displacement rule at its default
+/// Steps of `method` (Euler or midpoint) under the displacement rule at its default
 /// disp_max: what a test written before rkc became the default ran with.
-inline void displacementSteps(Params& p, const std::string& method = "euler") {
+inline void displacementSteps(Params& p, choice::Method method = choice::Method::Euler) {
   p.integrator.method = method;
-  p.integrator.step = "displacement";
+  p.integrator.step = choice::StepRule::Displacement;
   p.integrator.disp_max = Params::Integrator::kDisplacementRuleMax;
 }
 
@@ -24,7 +24,7 @@ inline Params frictionalStressParams(int N, double phi) {
   Params p;
   p.system.N = N;
   p.system.phi = phi;
-  p.shear.control = "stress";
+  p.shear.control = choice::Control::Stress;
   p.shear.stress = 10;
   p.physics.mu_s = 1;
   p.physics.mu_r = 0.5;

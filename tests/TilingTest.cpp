@@ -128,7 +128,7 @@ TEST(Tiling, EveryCopyKeepsItsNeighborhoodAndItsVelocities) {
 // original: the same rate, stress and time step (intensive quantities), to solver precision.
 TEST(Tiling, ATiledStateStepsLikeTheOriginal) {
   Params p = test::frictionalStressParams(100, 0.45);
-  test::displacementSteps(p, "midpoint");
+  test::displacementSteps(p, choice::Method::Midpoint);
   Simulation original(p, generatePacking(p.system));
   for (int k = 0; k < 40; ++k) original.step();
   const SimulationState t = tiled(original.state(), 2);

@@ -25,15 +25,34 @@ KeySpec numberKey(S Params::*sec, T S::*member, std::string section, std::string
 
 template <class S>
 KeySpec wordKey(S Params::*sec, std::string S::*member, std::string section, std::string name,
-                std::vector<std::string> choices, std::string doc) {
+                std::string doc) {
   KeySpec k;
   k.section = std::move(section);
   k.name = std::move(name);
   k.kind = Kind::Word;
-  k.choices = std::move(choices);
   k.doc = std::move(doc);
   k.setWord = [sec, member](Params& p, const std::string& v) { (p.*sec).*member = v; };
   k.getWord = [sec, member](const Params& p) { return (p.*sec).*member; };
+  return k;
+}
+
+/// A key whose words are the enum E's, from its table in config/Choices.hpp.
+template <class S, class E>
+KeySpec choiceKey(S Params::*sec, E S::*member, std::string section, std::string name,
+                  std::string doc) {
+  KeySpec k;
+  k.section = std::move(section);
+  k.name = std::move(name);
+  k.kind = Kind::Word;
+  for (const auto& e : choice::Table<E>::entries) k.choices.push_back({e.name, e.help});
+  k.doc = std::move(doc);
+  // The parser admits only the table's words (KeySpec::allows) before it calls setWord.
+  k.setWord = [sec, member](Params& p, const std::string& v) {
+    (p.*sec).*member = *choice::parse<E>(v);
+  };
+  k.getWord = [sec, member](const Params& p) {
+    return std::string(choice::name((p.*sec).*member));
+  };
   return k;
 }
 
@@ -52,7 +71,7 @@ const std::vector<KeySpec>& keySpecs() {
                 {0, 1}, "share of the solid volume in small particles"),
       numberKey(&P::system, &P::System::seed, "system", "seed", {0, 9.0e15},
                 "random seed of the initial configuration"),
-      wordKey(&P::system, &P::System::configuration, "system", "configuration", {},
+      wordKey(&P::system, &P::System::configuration, "system", "configuration",
               "start from this file (our checkpoint.h5 or LF_DEM text); \"\" = generate"),
 
       numberKey(&P::physics, &P::Physics::mu_s, "physics", "mu_s", {0, inf},
@@ -73,49 +92,33 @@ const std::vector<KeySpec>& keySpecs() {
                 "lubrication range xi_max of 2h/(a_i+a_j)"),
       numberKey(&P::physics, &P::Physics::lub_regularization, "physics", "lub_regularization",
                 {0, 1, true, true}, "lubrication regularization delta"),
-      wordKey(&P::physics, &P::Physics::repulsion_scaling, "physics", "repulsion_scaling",
-              {"plain", "derjaguin", "lfdem"},
-              "repulsion amplitude: plain F0; derjaguin F0 a_ij/a, a_ij = 2 a_i a_j/(a_i+a_j); "
-              "lfdem F0 a_i a_j/((a_i+a_j) a), LF_DEM's (F0/2 between two radius-a spheres)"),
-      wordKey(&P::physics, &P::Physics::stresslet, "physics", "stresslet", {"dipole", "resistance"},
-              "lubrication stresslet: dipole -sym(r_ij (x) F_lub), lever a_i+a_j+h; resistance "
-              "Jeffrey's X^G..Y^M 1/xi and log terms, lever a_i+a_j (LF_DEM's route)"),
-      wordKey(&P::physics, &P::Physics::conventions, "physics", "conventions",
-              {"shearjam", "lfdem"},
-              "model conventions: shearjam (the complete model) or lfdem (LF_DEM's); sets the "
-              "defaults of one_body_stresslet, squeeze_log_term, stresslet_lever, stresslet, "
-              "spring_scaling, rolling_lever and repulsion_scaling (given keys win)"),
-      wordKey(&P::physics, &P::Physics::one_body_stresslet, "physics", "one_body_stresslet",
-              {"einstein", "none"},
-              "each sphere's own stresslet (20/3) pi eta a^3 E_inf (+2.5 phi in eta_r), or none "
-              "(LF_DEM)"),
-      wordKey(&P::physics, &P::Physics::squeeze_log_term, "physics", "squeeze_log_term",
-              {"included", "dropped"},
-              "the log(1/xi) term of the squeeze resistance X^A (and so of X^G, X^M): included "
-              "(Jeffrey-Onishi), or dropped (LF_DEM: 1/xi alone)"),
-      wordKey(&P::physics, &P::Physics::stresslet_lever, "physics", "stresslet_lever",
-              {"separation", "contact"},
-              "lever of the E_inf forcing and the lubrication stresslet: separation |r_ij|, or "
-              "contact a_i+a_j (LF_DEM: Jeffrey's G, H, M; needs stresslet = resistance)"),
-      wordKey(&P::physics, &P::Physics::spring_scaling, "physics", "spring_scaling",
-              {"none", "mean_radius"},
-              "contact springs k_n, k_t, k_r per pair: none, or times (a_i+a_j)/(2a) (LF_DEM)"),
-      wordKey(&P::physics, &P::Physics::rolling_lever, "physics", "rolling_lever",
-              {"reduced", "radii"},
-              "rolling couple: reduced a_ij n x F_r on i and -a_ij n x F_r on j, or radii a_i "
-              "and -a_j (LF_DEM)"),
+      choiceKey(&P::physics, &P::Physics::repulsion_scaling, "physics", "repulsion_scaling",
+                "repulsion amplitude"),
+      choiceKey(&P::physics, &P::Physics::stresslet, "physics", "stresslet",
+                "lubrication stresslet"),
+      choiceKey(&P::physics, &P::Physics::conventions, "physics", "conventions",
+                "model conventions; they set the defaults of one_body_stresslet, "
+                "squeeze_log_term, stresslet_lever, stresslet, spring_scaling, rolling_lever "
+                "and repulsion_scaling (given keys win)"),
+      choiceKey(&P::physics, &P::Physics::one_body_stresslet, "physics", "one_body_stresslet",
+                "each sphere's own stresslet"),
+      choiceKey(&P::physics, &P::Physics::squeeze_log_term, "physics", "squeeze_log_term",
+                "the log(1/xi) term of the squeeze resistance X^A (and so of X^G, X^M)"),
+      choiceKey(&P::physics, &P::Physics::stresslet_lever, "physics", "stresslet_lever",
+                "lever of the E_inf forcing and the lubrication stresslet"),
+      choiceKey(&P::physics, &P::Physics::spring_scaling, "physics", "spring_scaling",
+                "contact springs k_n, k_t, k_r per pair"),
+      choiceKey(&P::physics, &P::Physics::rolling_lever, "physics", "rolling_lever",
+                "lever of the rolling couple"),
       numberKey(&P::physics, &P::Physics::critical_load, "physics", "critical_load", {0, 1e12},
                 "critical-load friction: only beyond F_CL [force unit], cap mu(F_n - F_CL); "
                 "0 = friction in every contact (the paper)"),
       numberKey(&P::physics, &P::Physics::overlap_target, "physics", "overlap_target",
                 {0, 0.5, true, false}, "largest overlap/a that kn = \"auto\" holds"),
-      wordKey(&P::physics, &P::Physics::kn_softening, "physics", "kn_softening",
-              {"always", "transient"},
-              "when kn = \"auto\" may soften: always, or only during run.transient_strain "
-              "(then it only stiffens)"),
+      choiceKey(&P::physics, &P::Physics::kn_softening, "physics", "kn_softening",
+                "when kn = \"auto\" may soften"),
 
-      wordKey(&P::shear, &P::Shear::control, "shear", "control", {"stress", "rate"},
-              "imposed shear stress or imposed shear rate"),
+      choiceKey(&P::shear, &P::Shear::control, "shear", "control", "what is imposed"),
       numberKey(&P::shear, &P::Shear::stress, "shear", "stress", {0, 1e12, true, false},
                 "imposed shear stress [sigma0]"),
       numberKey(&P::shear, &P::Shear::rate, "shear", "rate", {0, 1e12, true, false},
@@ -149,8 +152,8 @@ const std::vector<KeySpec>& keySpecs() {
       numberKey(&P::run, &P::Run::overlap_abort, "run", "overlap_abort", {0, 2, true, false},
                 "stop with a diagnostic when an overlap exceeds this [a]"),
 
-      wordKey(&P::integrator, &P::Integrator::method, "integrator", "method",
-              {"euler", "midpoint", "rkc"}, "time stepping scheme"),
+      choiceKey(&P::integrator, &P::Integrator::method, "integrator", "method",
+                "time stepping scheme"),
       numberKey(&P::integrator, &P::Integrator::stages, "integrator", "stages", {2, 64},
                 "method = \"rkc\": stages (solves) per step; stable for |lambda dt| up to "
                 "~0.65 stages^2; auto = the fewest that hold the step's dt times an estimate "
@@ -160,48 +163,28 @@ const std::vector<KeySpec>& keySpecs() {
                 {0, 0.1, true, false},
                 "largest non-affine displacement per step [a] (step = \"error\": its bound; "
                 "step = \"displacement\": 0.001 unless given)"),
-      wordKey(&P::integrator, &P::Integrator::step, "integrator", "step", {"displacement", "error"},
-              "step size: displacement (disp_max over the largest speed or contact slip) or "
-              "error (the Euler-midpoint difference held below integrator.tolerance); unless "
-              "given, the method's: error for rkc, displacement for euler and midpoint (and "
-              "displacement alone means euler)"),
+      choiceKey(&P::integrator, &P::Integrator::step, "integrator", "step",
+                "step size; unless given, the method's: error for rkc, displacement for euler "
+                "and midpoint (and displacement alone means euler)"),
       numberKey(&P::integrator, &P::Integrator::tolerance, "integrator", "tolerance",
                 {0, 0.1, true, false},
                 "step = \"error\": largest local error of a step, on positions and contact "
                 "springs [a]"),
-      wordKey(&P::integrator, &P::Integrator::error_model, "integrator", "error_model",
-              {"smooth", "stiff"},
-              "step = \"error\": smooth (every term in full, a redo assumes the error O(dt^2)) "
-              "or stiff (a contact spring's stretch term at most its Coulomb cone's diameter "
-              "2 mu F_n / k, a redo assumes O(dt))"),
+      choiceKey(&P::integrator, &P::Integrator::error_model, "integrator", "error_model",
+                "step = \"error\": how the error of contact springs is estimated"),
 
       numberKey(&P::solver, &P::Solver::tolerance, "solver", "tolerance", {0, 1e-2, true, false},
                 "PCG relative residual (stress control: of the combined velocities, shared "
                 "by the two right-hand sides)"),
       numberKey(&P::solver, &P::Solver::max_iterations, "solver", "max_iterations", {1, 1e7},
                 "PCG iteration cap"),
-      wordKey(&P::solver, &P::Solver::preconditioner, "solver", "preconditioner",
-              {"auto", "block_jacobi", "sgs", "dilu"},
-              "PCG preconditioner (auto: the one perf/NOTES.md measured best on this backend)"),
-      wordKey(&P::solver, &P::Solver::sweep_order, "solver", "sweep_order",
-              {"auto", "colors", "domains", "pipeline"},
-              "sgs/dilu order (auto: the one columns asks for on host backends, colors on "
-              "GPUs; domains: one per thread, then a colored interface; pipeline: one per "
-              "thread, swept at once, each row waiting for its partners in the others)"),
-      wordKey(&P::solver, &P::Solver::columns, "solver", "columns",
-              {"auto", "fused", "sequential", "threads", "team"},
-              "split PCG right-hand sides: fused (all in every kernel), sequential (one after "
-              "the other), threads (one per host thread, each swept over one domain, no "
-              "launches, whatever sweep_order says), team (every host thread on each in turn, "
-              "one pipelined domain each, one launch per solve, whatever sweep_order says); "
-              "auto: threads on one thread or below 2000 particles per thread, else team, on "
-              "host backends; fused on GPUs and with an explicit sweep_order"),
-      wordKey(&P::solver, &P::Solver::pcg, "solver", "pcg", {"auto", "eisenstat", "plain"},
-              "sgs/dilu PCG form (auto, eisenstat: Eisenstat's trick, no operator pass per "
-              "iteration; plain: textbook PCG)"),
-      wordKey(&P::solver, &P::Solver::warm_start, "solver", "warm_start",
-              {"extrapolate", "previous"},
-              "PCG initial guess: the line through the last two solutions, or the last one"),
+      choiceKey(&P::solver, &P::Solver::preconditioner, "solver", "preconditioner",
+                "PCG preconditioner"),
+      choiceKey(&P::solver, &P::Solver::sweep_order, "solver", "sweep_order",
+                "sgs/dilu sweep order"),
+      choiceKey(&P::solver, &P::Solver::columns, "solver", "columns", "split PCG right-hand sides"),
+      choiceKey(&P::solver, &P::Solver::pcg, "solver", "pcg", "sgs/dilu PCG form"),
+      choiceKey(&P::solver, &P::Solver::warm_start, "solver", "warm_start", "PCG initial guess"),
       numberKey(&P::solver, &P::Solver::refactor_interval, "solver", "refactor_interval", {1, 1e6},
                 "sgs/dilu: steps between factorizations of the pivots (also at each new sweep "
                 "order); the solves between keep them"),

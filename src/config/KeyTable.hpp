@@ -35,8 +35,12 @@ struct KeySpec {
   std::string section, name;
   Kind kind;
   Range range{0, 0};
+  /// An allowed word and what it means (config/Choices.hpp).
+  struct Choice {
+    std::string name, help;
+  };
   std::vector<std::pair<std::string, double>> words;  // Real: words standing for values
-  std::vector<std::string> choices;                   // Word: allowed values
+  std::vector<Choice> choices;                        // Word: allowed values; none = any string
   std::string doc;
   std::function<void(Params&, double)> setNumber;
   std::function<double(const Params&)> getNumber;
@@ -45,11 +49,18 @@ struct KeySpec {
 
   std::string full() const { return section + "." + name; }
 
+  bool allows(const std::string& word) const {
+    if (choices.empty()) return true;
+    for (const auto& c : choices)
+      if (c.name == word) return true;
+    return false;
+  }
+
   std::string allowed() const {
     if (kind == Kind::Word) {
       if (choices.empty()) return "a string";
       std::string s = "one of";
-      for (const auto& c : choices) s += " \"" + c + "\"";
+      for (const auto& c : choices) s += " \"" + c.name + "\"";
       return s;
     }
     std::string s =

@@ -71,8 +71,7 @@ void assign(Params& p, const KeySpec& k, const toml::node& node, const std::stri
   if (k.kind == Kind::Word) {
     if (!node.is_string()) throw bad("expected a string");
     const std::string v = node.as_string()->get();
-    if (!k.choices.empty() && std::find(k.choices.begin(), k.choices.end(), v) == k.choices.end())
-      throw bad("not an allowed value");
+    if (!k.allows(v)) throw bad("not an allowed value");
     k.setWord(p, v);
     return;
   }
@@ -163,8 +162,11 @@ void applyOverride(Params& p, const std::string& assignment) {
 /// alone is Euler's, and that rule's disp_max is its own default.
 void completeIntegrator(Params& p, const std::function<bool(const std::string&)>& given) {
   Params::Integrator& in = p.integrator;
-  if (given("method") && !given("step")) in.step = in.method == "rkc" ? "error" : "displacement";
-  if (given("step") && !given("method") && !in.errorControlled()) in.method = "euler";
+  using choice::Method;
+  using choice::StepRule;
+  if (given("method") && !given("step"))
+    in.step = in.method == Method::Rkc ? StepRule::Error : StepRule::Displacement;
+  if (given("step") && !given("method") && !in.errorControlled()) in.method = Method::Euler;
   if (!in.errorControlled() && !given("disp_max"))
     in.disp_max = Params::Integrator::kDisplacementRuleMax;
 }
@@ -173,26 +175,34 @@ void completeIntegrator(Params& p, const std::function<bool(const std::string&)>
 /// contact-lever stresslet is the resistance route.
 void completeConventions(Params& p, const std::function<bool(const std::string&)>& given) {
   Params::Physics& ph = p.physics;
-  const bool lfdem = ph.conventions == "lfdem";
-  auto preset = [&](const char* key, std::string& value, const char* shearjam, const char* lf) {
+  using namespace choice;
+  const bool lfdem = ph.conventions == Conventions::Lfdem;
+  auto preset = [&](const char* key, auto& value, auto shearjam, auto lf) {
     if (!given(key)) value = lfdem ? lf : shearjam;
   };
-  preset("one_body_stresslet", ph.one_body_stresslet, "einstein", "none");
-  preset("squeeze_log_term", ph.squeeze_log_term, "included", "dropped");
-  preset("stresslet_lever", ph.stresslet_lever, "separation", "contact");
-  preset("spring_scaling", ph.spring_scaling, "none", "mean_radius");
-  preset("rolling_lever", ph.rolling_lever, "reduced", "radii");
-  preset("repulsion_scaling", ph.repulsion_scaling, "plain", "lfdem");
-  if (!given("stresslet") && ph.stresslet_lever == "contact") ph.stresslet = "resistance";
+  preset("one_body_stresslet", ph.one_body_stresslet, OneBodyStresslet::Einstein,
+         OneBodyStresslet::None);
+  preset("squeeze_log_term", ph.squeeze_log_term, SqueezeLogTerm::Included,
+         SqueezeLogTerm::Dropped);
+  preset("stresslet_lever", ph.stresslet_lever, StressletLever::Separation,
+         StressletLever::Contact);
+  preset("spring_scaling", ph.spring_scaling, SpringScaling::None, SpringScaling::MeanRadius);
+  preset("rolling_lever", ph.rolling_lever, RollingLever::Reduced, RollingLever::Radii);
+  preset("repulsion_scaling", ph.repulsion_scaling, RepulsionScaling::Plain,
+         RepulsionScaling::Lfdem);
+  if (!given("stresslet") && ph.stresslet_lever == StressletLever::Contact)
+    ph.stresslet = Stresslet::Resistance;
 }
 
 void validate(const Params& p, const std::string& origin) {
+  using namespace choice;
   auto fail = [&](const std::string& what) {
     return InputError(fmt::format("{}: {}", origin, what));
   };
   if (p.physics.F0 == 0 && p.shear.stressControlled())
     throw fail("physics.F0 = 0 needs shear.control = \"rate\" (the stress unit F0/6pi a^2 is 0)");
-  if (p.physics.stresslet_lever == "contact" && p.physics.stresslet != "resistance")
+  if (p.physics.stresslet_lever == StressletLever::Contact &&
+      p.physics.stresslet != Stresslet::Resistance)
     throw fail(
         "physics.stresslet_lever = \"contact\" needs physics.stresslet = \"resistance\" (the "
         "contact-lever stresslet is Jeffrey's G, H, M; the dipole's lever is |r_ij|)");
@@ -209,15 +219,15 @@ void validate(const Params& p, const std::string& origin) {
   if (p.run.output_strain > p.run.strain)
     throw fail(fmt::format("run.output_strain = {:g} must be <= run.strain = {:g}",
                            p.run.output_strain, p.run.strain));
-  if (p.integrator.method == "rkc" && !p.integrator.errorControlled())
+  if (p.integrator.method == Method::Rkc && !p.integrator.errorControlled())
     throw fail(
         "integrator.method = \"rkc\" needs integrator.step = \"error\" (its long steps are "
         "held by the error estimate, not by disp_max)");
-  if (p.integrator.errorControlled() && p.integrator.method == "euler")
+  if (p.integrator.errorControlled() && p.integrator.method == Method::Euler)
     throw fail(
         "integrator.step = \"error\" needs integrator.method = \"midpoint\" or \"rkc\" (the "
         "error is the difference between an Euler step and the method's)");
-  if (p.physics.kn_softening == "transient" && p.run.transientAuto())
+  if (p.physics.kn_softening == KnSoftening::Transient && p.run.transientAuto())
     throw fail(
         "physics.kn_softening = \"transient\" needs a numeric run.transient_strain (with "
         "\"auto\" the transient is known only after the run)");
@@ -292,6 +302,7 @@ std::string describeKeys() {
   for (const auto& k : keySpecs()) {
     out += fmt::format("  {:<34} {:<10} {}; {}\n", k.full(),
                        describeNode(*table.at_path(k.full()).node()), k.doc, k.allowed());
+    for (const auto& c : k.choices) out += fmt::format("{:<48}{}: {}\n", "", c.name, c.help);
   }
   return out;
 }

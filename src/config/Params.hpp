@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include "config/Choices.hpp"
+
 namespace shearjam {
 
 /// Bad input: the message names the file, the key and the allowed values.
@@ -39,23 +41,22 @@ struct Params {
     double kr_ratio = 0.5;             ///< k_r / k_n
     double lub_cutoff = 0.5;           ///< ξ_max: lubrication acts for 2h/(a_i+a_j) < ξ_max
     double lub_regularization = 1e-3;  ///< δ in 1/(ξ+δ) and log(1/(ξ+δ))
-    /// "plain" F0 e^{-h/λ}, "derjaguin" (× a_ij/a) or "lfdem" (× a_i a_j/((a_i+a_j) a), LF_DEM's)
-    std::string repulsion_scaling = "plain";
-    /// lubrication stresslet: "dipole" −sym(r_ij ⊗ F^lub) or "resistance" (Jeffrey's G, H, M)
-    std::string stresslet = "dipole";
-    /// Model conventions (docs/conventions.md): "shearjam" (the complete model) or
-    /// "lfdem" (LF_DEM's choices); it sets the defaults of the keys below, which win when given.
-    std::string conventions = "shearjam";
-    std::string one_body_stresslet = "einstein";  ///< "einstein" (20/3)πη a³ E∞ or "none"
-    std::string squeeze_log_term = "included";    ///< X^A's log(1/ξ): "included" or "dropped"
-    /// lever of the E∞ forcing and the stresslet: "separation" |r_ij| or "contact" a_i + a_j
-    std::string stresslet_lever = "separation";
-    std::string spring_scaling = "none";    ///< "none" or "mean_radius" (k × (a_i + a_j)/2)
-    std::string rolling_lever = "reduced";  ///< rolling couple: "reduced" a_ij or "radii" a_i
-    double overlap_target = 0.03;           ///< largest overlap/a that kn = "auto" aims to hold
-    /// when kn = "auto" may soften: "always", or "transient" (only before run.transient_strain;
-    /// after it k_n only rises, so the averaged window keeps one contact model)
-    std::string kn_softening = "always";
+    /// The words of these choices and what each means: config/Choices.hpp.
+    choice::RepulsionScaling repulsion_scaling = choice::RepulsionScaling::Plain;
+    choice::Stresslet stresslet = choice::Stresslet::Dipole;  ///< lubrication stresslet
+    /// Model conventions (docs/conventions.md); they set the defaults of the keys below,
+    /// which win when given.
+    choice::Conventions conventions = choice::Conventions::Shearjam;
+    choice::OneBodyStresslet one_body_stresslet = choice::OneBodyStresslet::Einstein;
+    choice::SqueezeLogTerm squeeze_log_term = choice::SqueezeLogTerm::Included;  ///< X^A's log(1/ξ)
+    /// lever of the E∞ forcing and the stresslet
+    choice::StressletLever stresslet_lever = choice::StressletLever::Separation;
+    choice::SpringScaling spring_scaling = choice::SpringScaling::None;
+    choice::RollingLever rolling_lever = choice::RollingLever::Reduced;  ///< rolling couple
+    double overlap_target = 0.03;  ///< largest overlap/a that kn = "auto" aims to hold
+    /// when kn = "auto" may soften (transient: after run.transient_strain k_n only rises, so
+    /// the averaged window keeps one contact model)
+    choice::KnSoftening kn_softening = choice::KnSoftening::Always;
     double critical_load = 0.0;  ///< F_CL [force unit]: friction only beyond it; 0 = always
 
     bool frictional() const { return mu_s > 0 || mu_r > 0; }
@@ -64,13 +65,13 @@ struct Params {
   } physics;
 
   struct Shear {
-    std::string control = "stress";  ///< "stress" or "rate"
-    double stress = 10.0;            ///< imposed σ_xy [σ0] (stress control)
-    double rate = 1.0;               ///< imposed γ̇ [γ̇0] (rate control)
+    choice::Control control = choice::Control::Stress;
+    double stress = 10.0;  ///< imposed σ_xy [σ0] (stress control)
+    double rate = 1.0;     ///< imposed γ̇ [γ̇0] (rate control)
 
     double jam_viscosity = 1e6;  ///< η_r beyond which a run is shear-jammed (stops)
 
-    bool stressControlled() const { return control == "stress"; }
+    bool stressControlled() const { return control == choice::Control::Stress; }
   } shear;
 
   /// Physical scales, only to report σ in Pa and γ̇ in 1/s beside the reduced units.
@@ -105,44 +106,40 @@ struct Params {
     /// disp_max of the "displacement" rule, its default (what Euler and midpoint ran with).
     static constexpr double kDisplacementRuleMax = 1e-3;
 
-    /// "euler", "midpoint" (predictor–corrector) or "rkc" (Runge–Kutta–Chebyshev, `stages`).
+    /// Euler, midpoint (predictor–corrector) or Runge–Kutta–Chebyshev (`stages`).
     /// The defaults are rkc's (issue 22: 3–20× fewer steps than the displacement rule at
     /// the same answers); an input that names a method or a step rule without the other keys
     /// gets what it ran with before them (parseParams).
-    std::string method = "rkc";
+    choice::Method method = choice::Method::Rkc;
     /// method = "rkc": solves per step (its stability ≈ 0.65 s²); 0 = "auto" (each step's
     /// fewest for its dt and the estimated spectral radius)
     std::int64_t stages = 0;
     /// Largest non-affine displacement per step [a]; with step = "error" only a bound.
     double disp_max = 0.05;
-    /// "displacement": dt = disp_max / (largest speed); "error": the step of the embedded
+    /// displacement: dt = disp_max / (largest speed); error: the step of the embedded
     /// Euler–midpoint error estimate (docs/model.md §Time integration; disp_max then bounds it).
-    std::string step = "error";
+    choice::StepRule step = choice::StepRule::Error;
     double tolerance = 1e-3;  ///< step = "error": largest local error per step [a]
-    /// step = "error": "smooth" (every term in full; a redo assumes the error O(dt²)) or "stiff"
-    /// (a spring's stretch term at most its Coulomb cone's diameter, which a capped force cannot
-    /// exceed; a redo assumes O(dt), as a young spring's loading gives; perf/NOTES.md, issue 34)
-    std::string error_model = "smooth";
+    /// step = error: stiff bounds a spring's stretch term by its Coulomb cone's diameter, which
+    /// a capped force cannot exceed, and a redo assumes O(dt), as a young spring's loading gives
+    /// (perf/NOTES.md, issue 34)
+    choice::ErrorModel error_model = choice::ErrorModel::Smooth;
 
-    bool errorControlled() const { return step == "error"; }
-    bool stiffErrorModel() const { return error_model == "stiff"; }
+    bool errorControlled() const { return step == choice::StepRule::Error; }
+    bool stiffErrorModel() const { return error_model == choice::ErrorModel::Stiff; }
     bool autoStages() const { return stages == 0; }
   } integrator;
 
   struct Solver {
     double tolerance = 1e-8;             ///< relative residual of the PCG solve
     std::int64_t max_iterations = 2000;  ///< PCG iteration cap (error beyond it)
-    /// "auto" (per backend, kernels/SolverTraits.hpp), "block_jacobi", "sgs" or "dilu"
-    std::string preconditioner = "auto";
-    /// Gauss–Seidel/DILU sweep order: "auto" (per backend), "colors" or "domains" (one per thread)
-    std::string sweep_order = "auto";
-    /// Split PCG right-hand sides: "auto" (per backend), "fused", "sequential" or "threads"
-    /// (kernels/SolverTraits.hpp, ColumnSolve)
-    std::string columns = "auto";
-    /// Gauss–Seidel/DILU PCG form: "auto" (per backend), "eisenstat" (split) or "plain"
-    std::string pcg = "auto";
-    /// PCG initial guess: "extrapolate" (the line through the last two solutions) or "previous"
-    std::string warm_start = "extrapolate";
+    /// auto: per backend (kernels/SolverTraits.hpp)
+    choice::Preconditioner preconditioner = choice::Preconditioner::Auto;
+    choice::SweepOrder sweep_order = choice::SweepOrder::Auto;  ///< Gauss–Seidel/DILU order
+    /// split PCG right-hand sides (kernels/SolverTraits.hpp, ColumnSolve)
+    choice::Columns columns = choice::Columns::Auto;
+    choice::Pcg pcg = choice::Pcg::Auto;  ///< Gauss–Seidel/DILU PCG form
+    choice::WarmStart warm_start = choice::WarmStart::Extrapolate;  ///< PCG initial guess
     /// Gauss–Seidel/DILU: refactor the pivots D̃ at every this many steps (and at each new sweep
     /// order); the solves between keep them (perf/NOTES.md: the same iterations up to 20)
     std::int64_t refactor_interval = 10;

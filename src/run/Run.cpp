@@ -219,8 +219,8 @@ std::string summaryJson(const Params& params, const RunSummary& r, int rattlerTh
   auto flag = [&](const char* name, bool v) {
     t += fmt::format("  \"{}\": {},\n", name, v ? "true" : "false");
   };
-  t += fmt::format("  \"control\": \"{}\",\n  \"jammed\": {},\n", params.shear.control,
-                   r.jammed ? "true" : "false");
+  t += fmt::format("  \"control\": \"{}\",\n  \"jammed\": {},\n",
+                   choice::name(params.shear.control), r.jammed ? "true" : "false");
   t += fmt::format("  \"steady\": {},\n  \"steady_reason\": \"{}\",\n", r.steady ? "true" : "false",
                    r.steadyReason);
   field("drift_sigmas", r.drift);
@@ -313,7 +313,8 @@ void requireSameInput(const Params& params, const std::string& checkpointInput,
   old.run.checkpoint_strain = params.run.checkpoint_strain;
   old.run.strain_max = params.run.strain_max;
   // Keys the run never reads may differ (a default that changed since the checkpoint).
-  if (old.integrator.method != "rkc") old.integrator.stages = params.integrator.stages;
+  if (old.integrator.method != choice::Method::Rkc)
+    old.integrator.stages = params.integrator.stages;
   if (!old.integrator.errorControlled()) old.integrator.tolerance = params.integrator.tolerance;
   std::istringstream a(toToml(old)), b(toToml(params));
   std::string lineA, lineB, section;

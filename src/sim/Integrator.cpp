@@ -35,9 +35,14 @@ class Midpoint final : public Integrator {
 }  // namespace
 
 std::unique_ptr<Integrator> makeIntegrator(const Params::Integrator& p, int rows) {
-  if (p.method == "rkc")
-    return std::make_unique<RungeKuttaChebyshev>(static_cast<int>(p.stages), rows);
-  if (p.method == "midpoint") return std::make_unique<Midpoint>();
+  switch (p.method) {
+    case choice::Method::Rkc:
+      return std::make_unique<RungeKuttaChebyshev>(static_cast<int>(p.stages), rows);
+    case choice::Method::Midpoint:
+      return std::make_unique<Midpoint>();
+    case choice::Method::Euler:
+      break;
+  }
   return std::make_unique<Euler>();
 }
 

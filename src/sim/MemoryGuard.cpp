@@ -77,7 +77,7 @@ MemoryNeed estimateMemory(const Params& p, bool separateDevice) {
   if (p.integrator.errorControlled())
     perParticle +=
         kRedoBytes + kDiagnosisBytes + (kRedoBytesPerPhi + kDiagnosisBytesPerPhi) * system.phi;
-  else if (p.integrator.method != "euler")
+  else if (p.integrator.method != choice::Method::Euler)
     perParticle += kStepStartBytes + kStepStartBytesPerPhi * system.phi;
   const double views = perParticle * n;
   const double copy = (kHostCopyBytes + kHostCopyBytesPerPhi * system.phi) * n;

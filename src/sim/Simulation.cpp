@@ -15,12 +15,36 @@ namespace shearjam {
 namespace {
 constexpr double kSixPi = 18.849555921538759;
 
-/// solver.preconditioner → kind ("auto": SolverTraits; Params admits only these names).
-PreconditionerKind preconditionerKind(const std::string& name) {
-  if (name == "block_jacobi") return PreconditionerKind::BlockJacobi;
-  if (name == "sgs") return PreconditionerKind::SymmetricGaussSeidel;
-  if (name == "dilu") return PreconditionerKind::Dilu;
+/// solver.preconditioner → kind ("auto": SolverTraits).
+PreconditionerKind preconditionerKind(choice::Preconditioner choice) {
+  switch (choice) {
+    case choice::Preconditioner::BlockJacobi:
+      return PreconditionerKind::BlockJacobi;
+    case choice::Preconditioner::Sgs:
+      return PreconditionerKind::SymmetricGaussSeidel;
+    case choice::Preconditioner::Dilu:
+      return PreconditionerKind::Dilu;
+    case choice::Preconditioner::Auto:
+      break;
+  }
   return SolverTraits<ExecSpace>::preconditioner;
+}
+
+/// solver.columns → column solve ("auto": the one given).
+ColumnSolve columnSolve(choice::Columns choice, ColumnSolve automatic) {
+  switch (choice) {
+    case choice::Columns::Fused:
+      return ColumnSolve::Fused;
+    case choice::Columns::Sequential:
+      return ColumnSolve::Sequential;
+    case choice::Columns::Threads:
+      return ColumnSolve::Threads;
+    case choice::Columns::Team:
+      return ColumnSolve::Team;
+    case choice::Columns::Auto:
+      break;
+  }
+  return automatic;
 }
 
 // Kernels in free functions (nvcc: no extended lambdas in private member functions).
@@ -164,9 +188,9 @@ Simulation::Simulation(const Params& p, Configuration c)
   forceModel_.F0 = ph.F0;
   forceModel_.debyeLength = ph.debye_length;
   // The force and stress units stay F0 and F0/(6πa²) in every convention (LF_DEM's too).
-  forceModel_.radiusFactor = ph.repulsion_scaling == "derjaguin" ? 2.0
-                             : ph.repulsion_scaling == "lfdem"   ? 1.0
-                                                                 : 0.0;
+  forceModel_.radiusFactor = ph.repulsion_scaling == choice::RepulsionScaling::Derjaguin ? 2.0
+                             : ph.repulsion_scaling == choice::RepulsionScaling::Lfdem   ? 1.0
+                                                                                         : 0.0;
   forceModel_.xiMax = ph.lub_cutoff;
   // k_n "auto": start where the typical force (the larger of F0 and the shear force scale)
   // overlaps by the target, then adapt (adaptStiffness).
@@ -181,28 +205,25 @@ Simulation::Simulation(const Params& p, Configuration c)
   forceModel_.contact.muS = ph.mu_s;
   forceModel_.contact.muR = ph.mu_r;
   forceModel_.contact.criticalLoad = ph.critical_load * forceUnit;
-  forceModel_.contact.meanRadiusSprings = ph.spring_scaling == "mean_radius";
-  forceModel_.contact.rollingOverRadii = ph.rolling_lever == "radii";
+  forceModel_.contact.meanRadiusSprings = ph.spring_scaling == choice::SpringScaling::MeanRadius;
+  forceModel_.contact.rollingOverRadii = ph.rolling_lever == choice::RollingLever::Radii;
   op_.radius = config_.radius;
   op_.sixPiEta = 1.0;
-  op_.squeezeLog = ph.squeeze_log_term == "included";
-  op_.contactLever = ph.stresslet_lever == "contact";
-  if (params_.solver.sweep_order == "colors") precond_.setDomains(0);
-  if (params_.solver.sweep_order == "domains" || params_.solver.sweep_order == "pipeline")
+  op_.squeezeLog = ph.squeeze_log_term == choice::SqueezeLogTerm::Included;
+  op_.contactLever = ph.stresslet_lever == choice::StressletLever::Contact;
+  const choice::SweepOrder order = params_.solver.sweep_order;
+  if (order == choice::SweepOrder::Colors) precond_.setDomains(0);
+  if (order == choice::SweepOrder::Domains || order == choice::SweepOrder::Pipeline)
     precond_.setDomains(ExecSpace().concurrency());
-  precond_.setPipelined(params_.solver.sweep_order == "pipeline");
+  precond_.setPipelined(order == choice::SweepOrder::Pipeline);
   // "auto" keeps an explicit sweep order (threads would sweep one domain) with fused columns.
-  const std::string& cs = params_.solver.columns;
-  const ColumnSolve automatic = params_.solver.sweep_order == "auto"
-                                    ? SolverTraits<ExecSpace>::columnSolve(N)
-                                    : ColumnSolve::Fused;
-  precond_.setColumnSolve(cs == "fused"        ? ColumnSolve::Fused
-                          : cs == "sequential" ? ColumnSolve::Sequential
-                          : cs == "threads"    ? ColumnSolve::Threads
-                          : cs == "team"       ? ColumnSolve::Team
-                                               : automatic);
+  precond_.setColumnSolve(
+      columnSolve(params_.solver.columns, order == choice::SweepOrder::Auto
+                                              ? SolverTraits<ExecSpace>::columnSolve(N)
+                                              : ColumnSolve::Fused));
   const int columns = stressControl_ ? 2 : 1;
-  if (params_.solver.pcg != "auto") precond_.setSplit(params_.solver.pcg == "eisenstat");
+  if (params_.solver.pcg != choice::Pcg::Auto)
+    precond_.setSplit(params_.solver.pcg == choice::Pcg::Eisenstat);
   forces_ = PartForces("Simulation::forces", N);
   W_ = View2<double>("Simulation::W", 6 * N, 1);
   rhs_ = View2<double>("Simulation::rhs", 6 * N, columns);
@@ -364,7 +385,8 @@ void extrapolate(const View2<double>& x, const View2<double>& prev, double ratio
 }  // namespace
 
 void Simulation::warmStart(const View2<double>& x, double at) {
-  if (params_.solver.warm_start != "extrapolate" || solveHistory_ == 0 || at == lastSolveTime_)
+  if (params_.solver.warm_start != choice::WarmStart::Extrapolate || solveHistory_ == 0 ||
+      at == lastSolveTime_)
     return;  // nothing to extrapolate from, or the same time again
   if (previousSolution_.extent(0) != x.extent(0) || previousSolution_.extent(1) != x.extent(1)) {
     previousSolution_ = View2<double>("Simulation::previousSolution", x.extent(0), x.extent(1));
@@ -415,10 +437,11 @@ StressSum Simulation::stressSum(const View2<double>& W, int column, double rate,
   sum.rate = rate;
   sum.sixPiEta = op_.sixPiEta;
   sum.nonHydro = nonHydro;
-  sum.oneBody = params_.physics.one_body_stresslet == "einstein";
+  sum.oneBody = params_.physics.one_body_stresslet == choice::OneBodyStresslet::Einstein;
   sum.touchingAsDipoles = op_.contactLever;
-  sum.route = params_.physics.stresslet == "resistance" ? StressletRoute::Resistance
-                                                        : StressletRoute::Dipole;
+  sum.route = params_.physics.stresslet == choice::Stresslet::Resistance
+                  ? StressletRoute::Resistance
+                  : StressletRoute::Dipole;
   return sum;
 }
 

@@ -114,7 +114,8 @@ class Simulation {
   void adaptStiffness(double overlap);
   /// k_n "auto" may soften: always, or (kn_softening "transient") before the averaged window.
   bool mayStillSoften() const {
-    return params_.physics.kn_softening == "always" || strain_ < params_.run.transient_strain;
+    return params_.physics.kn_softening == choice::KnSoftening::Always ||
+           strain_ < params_.run.transient_strain;
   }
   /// Solves at time `at` (the predictor at time_, the corrector at time_ + dt/2). With
   /// refactor false (the corrector) the preconditioner keeps the predictor's DILU pivots:

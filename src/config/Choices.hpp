@@ -1,0 +1,216 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#pragma once
+/// \file Choices.hpp
+/// Every input key that takes one of a few words is an enum here, with one table of
+/// {value, name, help}. The parser, --help, toToml/toJson and the error messages read the table
+/// (config/KeyTable.cpp); the code compares enum values, never strings.
+#include <optional>
+#include <string>
+
+namespace shearjam::choice {
+
+template <class E>
+struct Entry {
+  E value;
+  const char* name;  ///< the word in an input file
+  const char* help;  ///< one line for --help
+};
+
+/// Table<E>::entries lists every value of E; each enum below specializes it.
+template <class E>
+struct Table;
+
+/// The input word of a value.
+template <class E>
+const char* name(E value) {
+  for (const auto& e : Table<E>::entries)
+    if (e.value == value) return e.name;
+  return "?";
+}
+
+/// The value of an input word, or nothing when the word is not one of E's.
+template <class E>
+std::optional<E> parse(const std::string& word) {
+  for (const auto& e : Table<E>::entries)
+    if (word == e.name) return e.value;
+  return std::nullopt;
+}
+
+// ---- physics ----------------------------------------------------------------------------------
+
+enum class RepulsionScaling { Plain, Derjaguin, Lfdem };
+template <>
+struct Table<RepulsionScaling> {
+  static constexpr Entry<RepulsionScaling> entries[] = {
+      {RepulsionScaling::Plain, "plain", "F0 e^(-h/lambda)"},
+      {RepulsionScaling::Derjaguin, "derjaguin",
+       "F0 a_ij/a e^(-h/lambda), a_ij = 2 a_i a_j/(a_i+a_j)"},
+      {RepulsionScaling::Lfdem, "lfdem",
+       "F0 a_i a_j/((a_i+a_j) a) e^(-h/lambda), LF_DEM's (F0/2 between two radius-a spheres)"}};
+};
+
+enum class Stresslet { Dipole, Resistance };
+template <>
+struct Table<Stresslet> {
+  static constexpr Entry<Stresslet> entries[] = {
+      {Stresslet::Dipole, "dipole", "-sym(r_ij (x) F_lub), lever a_i+a_j+h"},
+      {Stresslet::Resistance, "resistance",
+       "Jeffrey's X^G..Y^M 1/xi and log terms, lever a_i+a_j (LF_DEM's route)"}};
+};
+
+enum class Conventions { Shearjam, Lfdem };
+template <>
+struct Table<Conventions> {
+  static constexpr Entry<Conventions> entries[] = {
+      {Conventions::Shearjam, "shearjam", "the complete model (docs/model.md)"},
+      {Conventions::Lfdem, "lfdem", "LF_DEM's choices (docs/conventions.md)"}};
+};
+
+enum class OneBodyStresslet { Einstein, None };
+template <>
+struct Table<OneBodyStresslet> {
+  static constexpr Entry<OneBodyStresslet> entries[] = {
+      {OneBodyStresslet::Einstein, "einstein",
+       "(20/3) pi eta a^3 E_inf per sphere (+2.5 phi in eta_r)"},
+      {OneBodyStresslet::None, "none", "none (LF_DEM)"}};
+};
+
+enum class SqueezeLogTerm { Included, Dropped };
+template <>
+struct Table<SqueezeLogTerm> {
+  static constexpr Entry<SqueezeLogTerm> entries[] = {
+      {SqueezeLogTerm::Included, "included", "Jeffrey-Onishi's 1/xi and log(1/xi)"},
+      {SqueezeLogTerm::Dropped, "dropped", "1/xi alone (LF_DEM)"}};
+};
+
+enum class StressletLever { Separation, Contact };
+template <>
+struct Table<StressletLever> {
+  static constexpr Entry<StressletLever> entries[] = {
+      {StressletLever::Separation, "separation", "|r_ij|"},
+      {StressletLever::Contact, "contact",
+       "a_i+a_j (LF_DEM: Jeffrey's G, H, M; needs stresslet = resistance)"}};
+};
+
+enum class SpringScaling { None, MeanRadius };
+template <>
+struct Table<SpringScaling> {
+  static constexpr Entry<SpringScaling> entries[] = {
+      {SpringScaling::None, "none", "k_n, k_t, k_r as given"},
+      {SpringScaling::MeanRadius, "mean_radius", "times (a_i+a_j)/(2a) (LF_DEM)"}};
+};
+
+enum class RollingLever { Reduced, Radii };
+template <>
+struct Table<RollingLever> {
+  static constexpr Entry<RollingLever> entries[] = {
+      {RollingLever::Reduced, "reduced", "a_ij n x F_r on i and -a_ij n x F_r on j"},
+      {RollingLever::Radii, "radii", "a_i n x F_r on i and -a_j n x F_r on j (LF_DEM)"}};
+};
+
+enum class KnSoftening { Always, Transient };
+template <>
+struct Table<KnSoftening> {
+  static constexpr Entry<KnSoftening> entries[] = {
+      {KnSoftening::Always, "always", "k_n follows the overlaps both ways"},
+      {KnSoftening::Transient, "transient",
+       "softens only during run.transient_strain, then only stiffens"}};
+};
+
+// ---- shear ------------------------------------------------------------------------------------
+
+enum class Control { Stress, Rate };
+template <>
+struct Table<Control> {
+  static constexpr Entry<Control> entries[] = {
+      {Control::Stress, "stress", "imposed shear stress shear.stress"},
+      {Control::Rate, "rate", "imposed shear rate shear.rate"}};
+};
+
+// ---- integrator -------------------------------------------------------------------------------
+
+enum class Method { Euler, Midpoint, Rkc };
+template <>
+struct Table<Method> {
+  static constexpr Entry<Method> entries[] = {
+      {Method::Euler, "euler", "explicit Euler"},
+      {Method::Midpoint, "midpoint", "predictor-corrector (LF_DEM's)"},
+      {Method::Rkc, "rkc", "Runge-Kutta-Chebyshev with integrator.stages"}};
+};
+
+enum class StepRule { Displacement, Error };
+template <>
+struct Table<StepRule> {
+  static constexpr Entry<StepRule> entries[] = {
+      {StepRule::Displacement, "displacement", "disp_max over the largest speed or contact slip"},
+      {StepRule::Error, "error", "the Euler-midpoint difference held below integrator.tolerance"}};
+};
+
+enum class ErrorModel { Smooth, Stiff };
+template <>
+struct Table<ErrorModel> {
+  static constexpr Entry<ErrorModel> entries[] = {
+      {ErrorModel::Smooth, "smooth", "every term in full; a redo assumes the error O(dt^2)"},
+      {ErrorModel::Stiff, "stiff",
+       "a contact spring's stretch term at most its Coulomb cone's diameter 2 mu F_n / k; a "
+       "redo assumes O(dt)"}};
+};
+
+// ---- solver -----------------------------------------------------------------------------------
+
+enum class Preconditioner { Auto, BlockJacobi, Sgs, Dilu };
+template <>
+struct Table<Preconditioner> {
+  static constexpr Entry<Preconditioner> entries[] = {
+      {Preconditioner::Auto, "auto", "the one perf/NOTES.md measured best on this backend"},
+      {Preconditioner::BlockJacobi, "block_jacobi", "the 6x6 diagonal blocks"},
+      {Preconditioner::Sgs, "sgs", "symmetric block Gauss-Seidel"},
+      {Preconditioner::Dilu, "dilu", "block diagonal-ILU"}};
+};
+
+enum class SweepOrder { Auto, Colors, Domains, Pipeline };
+template <>
+struct Table<SweepOrder> {
+  static constexpr Entry<SweepOrder> entries[] = {
+      {SweepOrder::Auto, "auto",
+       "the one solver.columns asks for on host backends, colors on GPUs"},
+      {SweepOrder::Colors, "colors", "one color after the other"},
+      {SweepOrder::Domains, "domains", "one domain per thread, then a colored interface"},
+      {SweepOrder::Pipeline, "pipeline",
+       "one domain per thread, swept at once, each row waiting for its partners in the others"}};
+};
+
+enum class Columns { Auto, Fused, Sequential, Threads, Team };
+template <>
+struct Table<Columns> {
+  static constexpr Entry<Columns> entries[] = {
+      {Columns::Auto, "auto",
+       "threads on one thread or below 2000 particles per thread, else team, on host backends; "
+       "fused on GPUs and with an explicit sweep_order"},
+      {Columns::Fused, "fused", "all right-hand sides in every kernel"},
+      {Columns::Sequential, "sequential", "one after the other"},
+      {Columns::Threads, "threads",
+       "one per host thread, each swept over one domain, no launches (whatever sweep_order says)"},
+      {Columns::Team, "team",
+       "every host thread on each in turn, one pipelined domain each, one launch per solve "
+       "(whatever sweep_order says)"}};
+};
+
+enum class Pcg { Auto, Eisenstat, Plain };
+template <>
+struct Table<Pcg> {
+  static constexpr Entry<Pcg> entries[] = {
+      {Pcg::Auto, "auto", "per backend"},
+      {Pcg::Eisenstat, "eisenstat", "Eisenstat's trick: no operator pass per iteration"},
+      {Pcg::Plain, "plain", "textbook PCG"}};
+};
+
+enum class WarmStart { Extrapolate, Previous };
+template <>
+struct Table<WarmStart> {
+  static constexpr Entry<WarmStart> entries[] = {
+      {WarmStart::Extrapolate, "extrapolate", "the line through the last two solutions"},
+      {WarmStart::Previous, "previous", "the last solution"}};
+};
+
+}  // namespace shearjam::choice
