@@ -30,7 +30,9 @@ set(SHEARJAM_ANALYSIS_INSTALL_DIR ${CMAKE_INSTALL_DATADIR}/shearjam/analysis)
 add_library(shearjam_kernels INTERFACE)
 target_include_directories(shearjam_kernels INTERFACE
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/kernels> $<INSTALL_INTERFACE:${SHEARJAM_KERNELS_INCLUDEDIR}>)
-target_link_libraries(shearjam_kernels INTERFACE Kokkos::kokkos ${SHEARJAM_KOKKOSKERNELS_TARGET})
+# Kokkos Kernels is linked only where it is used (perf/AlternativeBenchmarks.cpp, which measures
+# its sparse matrix-vector product against our matrix-free operator).
+target_link_libraries(shearjam_kernels INTERFACE Kokkos::kokkos)
 target_compile_options(shearjam_kernels INTERFACE
   $<BUILD_INTERFACE:$<$<COMPILE_LANG_AND_ID:CXX,GNU,Clang>:-Wall -Wextra -Wshadow>>)
 if(SHEARJAM_NATIVE)

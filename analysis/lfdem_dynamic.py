@@ -4,7 +4,7 @@
 
     analysis/lfdem_dynamic.py LFDEM_CSV RUN [RUN ...] [--from STRAIN] [--to STRAIN]
 
-LFDEM_CSV: LF_DEM's data rows as CSV ('#' lines are comments) with the columns strain, eta_r, N1,
+LFDEM_CSV: LF_DEM's data rows as CSV ('#' lines are comments) with the columns strain, shear_rate, eta_r, N1,
 N2, pressure, contact_number (e.g. docs/validation/lfdem/dynamic/lfdem_B_data.csv). LF_DEM's rows
 are instantaneous values at the output strain; shearjam's series.csv rows are averages over each
 output interval of every step (contacts_per_particle alone is instantaneous, at the row's end).
@@ -32,6 +32,7 @@ from paired import blocked_error  # noqa: E402
 # quantity: (LF_DEM column, shearjam series.csv column)
 QUANTITIES = {
     "eta_r": ("eta_r", "eta_r"),
+    "shear rate": ("shear_rate", "shear_rate"),
     "N1": ("N1", "N1"),
     "N2": ("N2", "N2"),
     "pressure": ("pressure", "pressure"),

@@ -1,6 +1,7 @@
 # SPDX-License-Identifier: BSD-3-Clause
 # The layering check (ctest `layering`): includes point down the plan only,
-#   app -> run -> io -> sim -> config,   kernels/ below (header-only device code),
+#   app -> run -> io -> sim -> config,   kernels/ below (header-only device code, in folders
+#   that are layers of their own: see below),
 # so the engine never reaches its storage or its workflows, nor storage the command line.
 # Usage: cmake -DROOT=<tree holding src/ and kernels/> -P CheckLayers.cmake
 # Prints every offending include as "file:line: ..." and fails when there is one.
@@ -10,7 +11,8 @@ if(NOT ROOT)
 endif()
 
 # What each folder may include besides itself. "kernels" stands for kernels/ headers, which are
-# included without a folder ("Box.hpp"). config/ stays free of Kokkos (it is built without it:
+# included by their kernels/ folder ("core/Box.hpp"), or bare for the few at its top
+# ("KokkosCompat.hpp"). config/ stays free of Kokkos (it is built without it:
 # src/CMakeLists.txt), so a kernel header there is an upward arrow too.
 set(layers app run io sim config)
 set(below_app run io sim config kernels)
@@ -18,7 +20,15 @@ set(below_run io sim config kernels)
 set(below_io sim config kernels)
 set(below_sim config kernels)
 set(below_config "")
-set(below_kernels "")
+# Inside kernels/, the folders are layers too (any may include the top's headers):
+#   solver -> physics, host -> neighbors -> core;   observables -> physics.
+set(kernel_layers core neighbors host physics solver observables)
+set(below_core "")
+set(below_neighbors core)
+set(below_host neighbors core)
+set(below_physics neighbors core)
+set(below_solver physics host neighbors core)
+set(below_observables physics neighbors core)
 
 file(GLOB kernel_headers RELATIVE ${ROOT}/kernels ${ROOT}/kernels/*.hpp ${ROOT}/kernels/*.h)
 set(violations 0)
@@ -45,8 +55,15 @@ function(check_file file layer)
     elseif(target MATCHES "^([A-Za-z0-9_]+)/")
       if(CMAKE_MATCH_1 IN_LIST layers)
         set(to ${CMAKE_MATCH_1})
+      elseif(CMAKE_MATCH_1 IN_LIST kernel_layers AND EXISTS ${ROOT}/kernels/${target})
+        # A kernels/ folder: "kernels" from src/, the folder itself from inside kernels/.
+        if(layer IN_LIST kernel_layers)
+          set(to ${CMAKE_MATCH_1})
+        else()
+          set(to kernels)
+        endif()
       endif()
-    elseif(NOT layer STREQUAL "kernels" AND target IN_LIST kernel_headers)
+    elseif(NOT layer IN_LIST kernel_layers AND target IN_LIST kernel_headers)
       set(to kernels)
     endif()
     if(to STREQUAL "" OR to IN_LIST allowed)
@@ -69,13 +86,32 @@ foreach(folder IN LISTS folders)
   endif()
 endforeach()
 
-foreach(layer IN LISTS layers ITEMS kernels)
-  if(layer STREQUAL "kernels")
-    set(dir ${ROOT}/kernels)
-  else()
-    set(dir ${ROOT}/src/${layer})
+# Likewise every folder of kernels/.
+file(GLOB folders RELATIVE ${ROOT}/kernels ${ROOT}/kernels/*)
+foreach(folder IN LISTS folders)
+  if(IS_DIRECTORY ${ROOT}/kernels/${folder} AND NOT folder IN_LIST kernel_layers)
+    message("kernels/${folder}/: a folder outside the layer plan; give it a place in "
+            "cmake/CheckLayers.cmake")
+    math(EXPR violations "${violations} + 1")
   endif()
-  file(GLOB_RECURSE files ${dir}/*.hpp ${dir}/*.cpp ${dir}/*.h ${dir}/*.cc)
+endforeach()
+
+foreach(layer IN LISTS layers)
+  file(GLOB_RECURSE files ${ROOT}/src/${layer}/*.hpp ${ROOT}/src/${layer}/*.cpp
+       ${ROOT}/src/${layer}/*.h ${ROOT}/src/${layer}/*.cc)
+  foreach(file IN LISTS files)
+    check_file(${file} ${layer})
+  endforeach()
+endforeach()
+# The headers at the top of kernels/ (KokkosCompat.hpp) sit below every folder: nothing else.
+foreach(layer IN LISTS kernel_layers ITEMS "")
+  if(layer STREQUAL "")
+    file(GLOB files ${ROOT}/kernels/*.hpp ${ROOT}/kernels/*.h)
+    set(layer core)  # as low as core: no folder of kernels/
+    set(below_core "")
+  else()
+    file(GLOB_RECURSE files ${ROOT}/kernels/${layer}/*.hpp ${ROOT}/kernels/${layer}/*.h)
+  endif()
   foreach(file IN LISTS files)
     check_file(${file} ${layer})
   endforeach()

@@ -10,14 +10,14 @@
 #include <map>
 #include <memory>
 
-#include "ConjugateGradient.hpp"
-#include "ContactRecords.hpp"
-#include "PairForces.hpp"
-#include "Preconditioner.hpp"
 #include "ReferenceCase.hpp"
-#include "ResistanceOperator.hpp"
-#include "Stress.hpp"
+#include "observables/Stress.hpp"
+#include "physics/ContactRecords.hpp"
+#include "physics/PairForces.hpp"
+#include "physics/ResistanceOperator.hpp"
 #include "sim/Simulation.hpp"
+#include "solver/ConjugateGradient.hpp"
+#include "solver/Preconditioner.hpp"
 
 namespace shearjam::bench {
 

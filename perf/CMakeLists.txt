@@ -3,6 +3,7 @@
 #   shearjam_kernel_bench  Google Benchmark micro-benchmarks of each kernel
 #   shearjam_throughput    end-to-end seconds per unit strain of the reference case
 add_executable(shearjam_kernel_bench KernelBenchmarks.cpp AlternativeBenchmarks.cpp)
-target_link_libraries(shearjam_kernel_bench PRIVATE shearjam_core benchmark::benchmark)
+target_link_libraries(shearjam_kernel_bench PRIVATE shearjam_core benchmark::benchmark
+  ${SHEARJAM_KOKKOSKERNELS_TARGET})
 add_executable(shearjam_throughput Throughput.cpp)
 target_link_libraries(shearjam_throughput PRIVATE shearjam_core)

@@ -66,13 +66,13 @@ endif()
 
 # Includes point down the layer plan only (app -> run -> io -> sim -> config, kernels below):
 # cmake/CheckLayers.cmake names every offending file and line. Its own test runs it on a fixture
-# tree with one violation of each kind and expects all five named.
+# tree with one violation of each kind and expects all six named.
 add_test(NAME layering COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR}
                                -P ${PROJECT_SOURCE_DIR}/cmake/CheckLayers.cmake)
 add_test(NAME layering.catches_upward_includes COMMAND ${CMAKE_COMMAND}
          -DROOT=${CMAKE_CURRENT_SOURCE_DIR}/layering -P ${PROJECT_SOURCE_DIR}/cmake/CheckLayers.cmake)
 set_tests_properties(layering.catches_upward_includes PROPERTIES
-  PASS_REGULAR_EXPRESSION "src/io/Upward.hpp:10: #include \"run/Run.hpp\" reaches run.*layering: 5 violation")
+  PASS_REGULAR_EXPRESSION "src/io/Upward.hpp:10: #include \"run/Run.hpp\" reaches run.*physics/Pair.hpp\" reaches physics.*layering: 6 violation")
 
 # The installed package: cmake --install into a fresh prefix, then a project outside this tree
 # finds it, compiles against its headers and links its libraries.

@@ -6,7 +6,7 @@
 
 #include "KokkosCompat.hpp"
 #include "Shell.hpp"
-#include "Spaces.hpp"
+#include "core/Spaces.hpp"
 #include "sim/Version.hpp"
 
 using namespace shearjam;

@@ -7,10 +7,10 @@
 #include <limits>
 #include <random>
 
-#include "PairForces.hpp"
-#include "Rattlers.hpp"
-#include "Stress.hpp"
 #include "TestSystems.hpp"
+#include "observables/Rattlers.hpp"
+#include "observables/Stress.hpp"
+#include "physics/PairForces.hpp"
 
 using namespace shearjam;
 

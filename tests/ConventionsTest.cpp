@@ -9,10 +9,10 @@
 #include <utility>
 #include <vector>
 
-#include "PairForces.hpp"
-#include "ResistanceOperator.hpp"
-#include "Stress.hpp"
 #include "config/Params.hpp"
+#include "observables/Stress.hpp"
+#include "physics/PairForces.hpp"
+#include "physics/ResistanceOperator.hpp"
 
 using namespace shearjam;
 using R = Resistance;

@@ -6,7 +6,7 @@
 #include <cmath>
 #include <random>
 
-#include "VelocityCorrelation.hpp"
+#include "observables/VelocityCorrelation.hpp"
 #include "sim/Correlation.hpp"
 
 using namespace shearjam;

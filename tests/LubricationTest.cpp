@@ -5,7 +5,7 @@
 #include <cmath>
 #include <random>
 
-#include "Lubrication.hpp"
+#include "physics/Lubrication.hpp"
 
 using namespace shearjam;
 using R = Resistance;

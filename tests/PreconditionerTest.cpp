@@ -3,9 +3,14 @@
 // iteration counts against block Jacobi.
 #include <gtest/gtest.h>
 
-#include "ConjugateGradient.hpp"
-#include "Preconditioner.hpp"
+#include <atomic>
+#include <chrono>
+#include <thread>
+#include <vector>
+
 #include "ResistanceFixture.hpp"
+#include "solver/ConjugateGradient.hpp"
+#include "solver/Preconditioner.hpp"
 
 using namespace shearjam;
 using test::Fixture;
@@ -498,6 +503,47 @@ TEST(Preconditioner, PipelinedSweepsAreTheSequentialSweepsInRankOrder) {
     std::printf("%d pipelined domains (%s)\n", domains,
                 S.pipeline.concurrent() ? "a thread each" : "in rank order");
   }
+}
+
+// The pipeline's waits cannot hang and hold whatever the threads' timing: with one domain's
+// thread stalled (a sleep every 8 rows, each way), a sweep still ends, visits every row once,
+// and visits each row after all of its partners that come before it in the sweep's rank order.
+// (Why it cannot hang: kernels/host/SweepPipeline.hpp, "Forward progress".)
+TEST(SweepPipeline, StalledThreadsNeitherHangNorBreakTheRankOrder) {
+  Fixture f(300, 0.33);
+  const int N = f.n / 6;
+  const SweepOrder order = pipelinedOrdering(f.op.list, N, 2);
+  const SweepPipeline pipeline(order, f.op.list);
+  const auto items = Kokkos::create_mirror_view_and_copy(HostSpace(), order.items);
+  const auto position = Kokkos::create_mirror_view_and_copy(HostSpace(), order.position);
+  const auto rank = Kokkos::create_mirror_view_and_copy(HostSpace(), order.rank);
+  const auto offsets = Kokkos::create_mirror_view_and_copy(HostSpace(), f.op.list.offsets);
+  const auto nbr = Kokkos::create_mirror_view_and_copy(HostSpace(), f.op.list.neighbors);
+  for (const int stalled : {0, 1})
+    for (const bool ascending : {true, false}) {
+      std::atomic<int> clock{0};
+      std::vector<std::atomic<int>> visitedAt(N);
+      for (auto& v : visitedAt) v = -1;
+      pipeline.sweep(ascending, "stalled sweep", [&](int n) {
+        const bool inStalled = n >= pipeline.first(stalled) && n < pipeline.first(stalled + 1);
+        if (inStalled && n % 8 == 0) std::this_thread::sleep_for(std::chrono::microseconds(200));
+        EXPECT_EQ(visitedAt[n].exchange(clock++), -1) << "row " << n << " visited twice";
+      });
+      int late = 0;
+      for (int n = 0; n < N; ++n) {
+        ASSERT_GE(visitedAt[n].load(), 0) << "row " << n << " never visited";
+        const int i = items(n);
+        for (int k = offsets(i); k < offsets(i + 1); ++k) {
+          const int m = position(nbr(k));
+          const bool before = ascending ? rank(m) < rank(n) : rank(m) > rank(n);
+          if (before && visitedAt[m].load() > visitedAt[n].load()) ++late;
+        }
+      }
+      EXPECT_EQ(late, 0) << "rows visited before a partner that precedes them, stalled domain "
+                         << stalled << (ascending ? " forward" : " backward");
+      std::printf("stalled domain %d, %s: %s\n", stalled, ascending ? "forward" : "backward",
+                  pipeline.concurrent() ? "a thread each" : "in rank order");
+    }
 }
 
 // Every thread on each column (Team, pipelined domains, one launch) runs the iterations of

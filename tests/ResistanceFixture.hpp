@@ -5,8 +5,8 @@
 #include <random>
 #include <vector>
 
-#include "ResistanceOperator.hpp"
 #include "TestSystems.hpp"
+#include "physics/ResistanceOperator.hpp"
 
 namespace shearjam::test {
 struct Fixture {

@@ -4,9 +4,9 @@
 
 #include <random>
 
-#include "BlockJacobi.hpp"
-#include "ConjugateGradient.hpp"
 #include "ResistanceFixture.hpp"
+#include "solver/BlockJacobi.hpp"
+#include "solver/ConjugateGradient.hpp"
 
 using namespace shearjam;
 using test::Fixture;

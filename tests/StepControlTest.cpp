@@ -11,9 +11,9 @@
 #include <string>
 #include <vector>
 
-#include "Lubrication.hpp"
 #include "TestSystems.hpp"
 #include "config/Params.hpp"
+#include "physics/Lubrication.hpp"
 #include "sim/Chebyshev.hpp"
 #include "sim/Simulation.hpp"
 

@@ -1,16 +1,16 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// The pair lubrication stresslet, both routes (kernels/Stress.hpp), against Jeffrey's (1992)
-// near-field G, H, M functions with their 1/ξ and log(1/ξ) terms, summed over both spheres.
+// The pair lubrication stresslet, both routes (kernels/observables/Stress.hpp), against Jeffrey's
+// (1992) near-field G, H, M functions with their 1/ξ and log(1/ξ) terms, summed over both spheres.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstdio>
 
-#include "Lubrication.hpp"
-#include "NeighborList.hpp"
-#include "PairGeometry.hpp"
-#include "ResistanceOperator.hpp"
-#include "Stress.hpp"
+#include "neighbors/NeighborList.hpp"
+#include "neighbors/PairGeometry.hpp"
+#include "observables/Stress.hpp"
+#include "physics/Lubrication.hpp"
+#include "physics/ResistanceOperator.hpp"
 
 using namespace shearjam;
 using R = Resistance;

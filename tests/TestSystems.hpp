@@ -5,8 +5,8 @@
 #include <string>
 #include <vector>
 
-#include "NeighborList.hpp"
 #include "config/Params.hpp"
+#include "neighbors/NeighborList.hpp"
 #include "sim/Configuration.hpp"
 
 namespace shearjam::test {

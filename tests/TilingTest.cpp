@@ -8,9 +8,9 @@
 #include <array>
 #include <vector>
 
-#include "NeighborList.hpp"
 #include "TestSystems.hpp"
 #include "io/Checkpoint.hpp"
+#include "neighbors/NeighborList.hpp"
 #include "sim/Simulation.hpp"
 #include "sim/Tiling.hpp"
 

@@ -8,29 +8,33 @@
 
 namespace shearjam::keys {
 namespace {
-template <class S, class T>
-KeySpec numberKey(S Params::*sec, T S::*member, std::string section, std::string name, Range range,
-                  std::string doc, std::vector<std::pair<std::string, double>> words = {}) {
+/// What every key has: its place, kind and documentation.
+KeySpec keyOf(std::string section, std::string name, Kind kind, std::string doc) {
   KeySpec k;
   k.section = std::move(section);
   k.name = std::move(name);
-  k.kind = std::is_integral<T>::value ? Kind::Integer : Kind::Real;
+  k.kind = kind;
+  k.doc = std::move(doc);
+  return k;
+}
+
+template <class S, class T>
+KeySpec numberKey(S Params::*sec, T S::*member, std::string section, std::string name, Range range,
+                  std::string doc, std::vector<std::pair<std::string, double>> words = {}) {
+  KeySpec k = keyOf(std::move(section), std::move(name),
+                    std::is_integral<T>::value ? Kind::Integer : Kind::Real, std::move(doc));
   k.range = range;
   k.words = std::move(words);
-  k.doc = std::move(doc);
   k.setNumber = [sec, member](Params& p, double v) { (p.*sec).*member = static_cast<T>(v); };
   k.getNumber = [sec, member](const Params& p) { return static_cast<double>((p.*sec).*member); };
   return k;
 }
 
+/// A key that takes any string.
 template <class S>
 KeySpec wordKey(S Params::*sec, std::string S::*member, std::string section, std::string name,
                 std::string doc) {
-  KeySpec k;
-  k.section = std::move(section);
-  k.name = std::move(name);
-  k.kind = Kind::Word;
-  k.doc = std::move(doc);
+  KeySpec k = keyOf(std::move(section), std::move(name), Kind::Word, std::move(doc));
   k.setWord = [sec, member](Params& p, const std::string& v) { (p.*sec).*member = v; };
   k.getWord = [sec, member](const Params& p) { return (p.*sec).*member; };
   return k;
@@ -40,12 +44,8 @@ KeySpec wordKey(S Params::*sec, std::string S::*member, std::string section, std
 template <class S, class E>
 KeySpec choiceKey(S Params::*sec, E S::*member, std::string section, std::string name,
                   std::string doc) {
-  KeySpec k;
-  k.section = std::move(section);
-  k.name = std::move(name);
-  k.kind = Kind::Word;
+  KeySpec k = keyOf(std::move(section), std::move(name), Kind::Word, std::move(doc));
   for (const auto& e : choice::Table<E>::entries) k.choices.push_back({e.name, e.help});
-  k.doc = std::move(doc);
   // The parser admits only the table's words (KeySpec::allows) before it calls setWord.
   k.setWord = [sec, member](Params& p, const std::string& v) {
     (p.*sec).*member = *choice::parse<E>(v);

@@ -133,10 +133,10 @@ struct Params {
   struct Solver {
     double tolerance = 1e-8;             ///< relative residual of the PCG solve
     std::int64_t max_iterations = 2000;  ///< PCG iteration cap (error beyond it)
-    /// auto: per backend (kernels/SolverTraits.hpp)
+    /// auto: per backend (kernels/solver/SolverTraits.hpp)
     choice::Preconditioner preconditioner = choice::Preconditioner::Auto;
     choice::SweepOrder sweep_order = choice::SweepOrder::Auto;  ///< Gauss–Seidel/DILU order
-    /// split PCG right-hand sides (kernels/SolverTraits.hpp, ColumnSolve)
+    /// split PCG right-hand sides (kernels/solver/SolverTraits.hpp, ColumnSolve)
     choice::Columns columns = choice::Columns::Auto;
     choice::Pcg pcg = choice::Pcg::Auto;  ///< Gauss–Seidel/DILU PCG form
     choice::WarmStart warm_start = choice::WarmStart::Extrapolate;  ///< PCG initial guess

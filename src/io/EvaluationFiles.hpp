@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "Vec3.hpp"
+#include "core/Vec3.hpp"
 
 namespace shearjam {
 

@@ -10,8 +10,8 @@
 #include <iostream>
 #include <limits>
 
-#include "ContactRecords.hpp"
 #include "io/TextFile.hpp"
+#include "physics/ContactRecords.hpp"
 #include "sim/HostCopy.hpp"
 #include "sim/Version.hpp"
 

@@ -14,13 +14,13 @@
 #include <sstream>
 #include <vector>
 
-#include "VelocityCorrelation.hpp"
 #include "io/Checkpoint.hpp"
 #include "io/CorrelationTable.hpp"
 #include "io/LfdemFile.hpp"
 #include "io/SeriesFile.hpp"
 #include "io/TextFile.hpp"
 #include "io/Trajectory.hpp"
+#include "observables/VelocityCorrelation.hpp"
 #include "sim/Correlation.hpp"
 #include "sim/HostCopy.hpp"
 #include "sim/RunState.hpp"

@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
-#include "Vec3.hpp"
 #include "config/Params.hpp"
+#include "core/Vec3.hpp"
 #include "sim/Configuration.hpp"
 #include "sim/RedoDiagnosis.hpp"
 

@@ -13,7 +13,7 @@
 #include <stdexcept>
 #include <vector>
 
-#include "Packing.hpp"
+#include "physics/Packing.hpp"
 
 namespace shearjam {
 

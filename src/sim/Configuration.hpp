@@ -5,9 +5,9 @@
 #include <string>
 #include <vector>
 
-#include "Box.hpp"
-#include "NeighborList.hpp"
 #include "config/Params.hpp"
+#include "core/Box.hpp"
+#include "neighbors/NeighborList.hpp"
 
 namespace shearjam {
 

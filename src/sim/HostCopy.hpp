@@ -4,7 +4,7 @@
 /// Host copies of device Views as plain vectors (for files and checkpoints).
 #include <vector>
 
-#include "Spaces.hpp"
+#include "core/Spaces.hpp"
 
 namespace shearjam {
 

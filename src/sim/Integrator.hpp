@@ -8,8 +8,8 @@
 #include <limits>
 #include <memory>
 
-#include "GeneralizedVector.hpp"
 #include "config/Params.hpp"
+#include "core/GeneralizedVector.hpp"
 #include "sim/StepInfo.hpp"
 
 namespace shearjam {

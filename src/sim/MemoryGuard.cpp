@@ -9,7 +9,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "Spaces.hpp"
+#include "core/Spaces.hpp"
 
 #if defined(KOKKOS_ENABLE_CUDA)
 #include <cuda_runtime_api.h>

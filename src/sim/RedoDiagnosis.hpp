@@ -12,8 +12,8 @@
 #include <utility>
 #include <vector>
 
-#include "Contacts.hpp"
-#include "PairGeometry.hpp"
+#include "neighbors/PairGeometry.hpp"
+#include "physics/Contacts.hpp"
 
 namespace shearjam {
 

@@ -5,7 +5,7 @@
 #include <cmath>
 #include <limits>
 
-#include "ColumnSums.hpp"
+#include "core/ColumnSums.hpp"
 
 namespace shearjam {
 namespace {

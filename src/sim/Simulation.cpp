@@ -6,10 +6,10 @@
 #include <cmath>
 #include <limits>
 
-#include "ConjugateGradient.hpp"
-#include "Rattlers.hpp"
+#include "observables/Rattlers.hpp"
 #include "sim/HostCopy.hpp"
 #include "sim/StepKernels.hpp"
+#include "solver/ConjugateGradient.hpp"
 
 namespace shearjam {
 namespace {

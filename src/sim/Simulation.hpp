@@ -7,12 +7,10 @@
 #include <stdexcept>
 #include <string>
 
-#include "ConjugateGradient.hpp"
-#include "ContactRecords.hpp"
-#include "Preconditioner.hpp"
-#include "Rattlers.hpp"
-#include "Stress.hpp"
 #include "config/Params.hpp"
+#include "observables/Rattlers.hpp"
+#include "observables/Stress.hpp"
+#include "physics/ContactRecords.hpp"
 #include "sim/Configuration.hpp"
 #include "sim/Integrator.hpp"
 #include "sim/PhaseTimes.hpp"
@@ -20,6 +18,8 @@
 #include "sim/SimulationState.hpp"
 #include "sim/StepController.hpp"
 #include "sim/StepInfo.hpp"
+#include "solver/ConjugateGradient.hpp"
+#include "solver/Preconditioner.hpp"
 
 namespace shearjam {
 

@@ -8,7 +8,7 @@
 #include <array>
 #include <vector>
 
-#include "Box.hpp"
+#include "core/Box.hpp"
 
 namespace shearjam {
 

@@ -2,7 +2,7 @@
 #pragma once
 /// \file StepInfo.hpp
 /// What a velocity evaluation and a step measure: the stress by part, the rate, the solve.
-#include "Stress.hpp"
+#include "observables/Stress.hpp"
 
 namespace shearjam {
 

@@ -3,9 +3,9 @@
 /// \file StepKernels.hpp
 /// The position advance of a step, shared by the step itself and by the redo diagnosis (which
 /// must see the same end-of-step geometry as the step would have made).
-#include "Box.hpp"
-#include "GeneralizedVector.hpp"
-#include "NeighborList.hpp"
+#include "core/Box.hpp"
+#include "core/GeneralizedVector.hpp"
+#include "neighbors/NeighborList.hpp"
 
 namespace shearjam {
 

@@ -4,7 +4,7 @@
 #include <fmt/format.h>
 
 #include "KokkosCompat.hpp"
-#include "Spaces.hpp"
+#include "core/Spaces.hpp"
 
 #ifndef SHEARJAM_VERSION
 #define SHEARJAM_VERSION "unknown"

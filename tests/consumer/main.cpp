@@ -5,7 +5,7 @@
 #include <cmath>
 #include <cstdio>
 
-#include "Box.hpp"
+#include "core/Box.hpp"
 #include "sim/Configuration.hpp"
 
 int main(int argc, char* argv[]) {

@@ -1,3 +1,3 @@
 #pragma once
 // Fixture: config/ is built without Kokkos; a kernel header there points up.
-#include "Box.hpp"
+#include "core/Box.hpp"

@@ -5,6 +5,6 @@ inline int a[2] = {1, 2}; int b;
 auto f = [&](int i) { return a[i]; };
 // [ unbalanced
 #include <vector>
-#include "Box.hpp"
+#include "core/Box.hpp"
 #include "sim/Simulation.hpp"
 #include "run/Run.hpp"

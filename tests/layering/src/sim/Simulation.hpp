@@ -1,5 +1,5 @@
 #pragma once
 // Fixture: the engine including kernels and config, as it may.
-#include "Box.hpp"
 #include "config/Params.hpp"
+#include "core/Box.hpp"
 #include "sim/../run/Run.hpp"

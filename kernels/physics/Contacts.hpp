@@ -14,8 +14,8 @@
 /// U_t is the slip of j's surface relative to i's, so +k_t ξ on i is restoring; seen from j
 /// (n → −n) U_t changes sign and U_r does not: ξ_ji = −ξ_ij, ψ_ji = ψ_ij.
 /// A pair's stretches are stored once, on the list entry of the smaller index (i < j).
-#include "GeneralizedVector.hpp"
-#include "PairGeometry.hpp"
+#include "core/GeneralizedVector.hpp"
+#include "neighbors/PairGeometry.hpp"
 
 namespace shearjam {
 

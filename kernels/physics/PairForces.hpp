@@ -7,7 +7,7 @@
 ///              c = 2 is the Derjaguin radius a_ij/a, c = 1 LF_DEM's reduced radius (F0/2 between
 ///              two spheres of radius a); cut off with the lubrication range (docs/model.md
 ///              §Screened repulsion)
-#include "Contacts.hpp"
+#include "physics/Contacts.hpp"
 
 namespace shearjam {
 

@@ -3,7 +3,7 @@
 /// \file Packing.hpp
 /// One relaxation sweep of soft spheres (harmonic overlap energy): each particle moves by half
 /// its summed overlaps along r̂_ij, capped, so that a few hundred sweeps remove every overlap.
-#include "PairGeometry.hpp"
+#include "neighbors/PairGeometry.hpp"
 
 namespace shearjam {
 

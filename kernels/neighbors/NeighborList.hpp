@@ -3,9 +3,9 @@
 /// \file NeighborList.hpp
 /// Lees–Edwards-aware cell list and full CSR neighbor list (count → scan → fill), deterministic:
 /// each row lists its neighbors in a fixed order whatever the thread count.
-#include "Box.hpp"
-#include "CountsToOffsets.hpp"
-#include "Spaces.hpp"
+#include "core/Box.hpp"
+#include "core/CountsToOffsets.hpp"
+#include "core/Spaces.hpp"
 
 namespace shearjam {
 

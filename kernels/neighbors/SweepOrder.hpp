@@ -17,7 +17,7 @@
 /// run, which restores the list, gets the same order).
 #include <algorithm>
 
-#include "NeighborList.hpp"
+#include "neighbors/NeighborList.hpp"
 
 namespace shearjam {
 

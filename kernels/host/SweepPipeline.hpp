@@ -10,12 +10,20 @@
 /// threads reach at the same pace before it: at equal speeds nobody waits.
 /// Host memory spaces only (the counters are std::atomic); with fewer threads than domains the
 /// sweep runs in rank order in the calling thread.
+///
+/// Forward progress. A thread spins on another's counter, which Kokkos does not promise to end
+/// in general; here it ends because (1) a sweep runs only where a team of domains() host threads
+/// fits (concurrent()), and its team_barrier, before any wait, returns only once every member
+/// runs: the members are then OS threads, which the OS schedules (the spin yields after 1000
+/// tries, for an oversubscribed host); (2) a row waits only for rows earlier in one strict total
+/// order (the ranks; backward: the reverse), so the earliest row not yet swept waits for none,
+/// and some thread always advances. tests/PreconditionerTest.cpp stalls each thread in turn.
 #include <algorithm>
 #include <atomic>
 #include <memory>
 #include <thread>
 
-#include "SweepOrder.hpp"
+#include "neighbors/SweepOrder.hpp"
 
 namespace shearjam {
 
@@ -23,6 +31,9 @@ class SweepPipeline {
  public:
   using HostTeam = Kokkos::TeamPolicy<Kokkos::DefaultHostExecutionSpace>;
   using Member = HostTeam::member_type;
+  static_assert(
+      Kokkos::SpaceAccessibility<Kokkos::DefaultHostExecutionSpace, HostSpace>::accessible,
+      "the progress counters and the waits live in HostSpace: host threads only");
 
   SweepPipeline() = default;
 

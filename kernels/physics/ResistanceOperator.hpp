@@ -4,10 +4,10 @@
 /// The 6N×6N resistance R_FU = Stokes drag (6πη a, 8πη a³ on the diagonal) + pair lubrication,
 /// applied matrix-free from per-entry coefficients; each particle writes only its own rows.
 /// Generalized vectors are 6N-long columns: (U_x, U_y, U_z, Ω_x, Ω_y, Ω_z) per particle.
-#include "ColumnSums.hpp"
-#include "GeneralizedVector.hpp"
-#include "Lubrication.hpp"
-#include "PairGeometry.hpp"
+#include "core/ColumnSums.hpp"
+#include "core/GeneralizedVector.hpp"
+#include "neighbors/PairGeometry.hpp"
+#include "physics/Lubrication.hpp"
 
 namespace shearjam {
 

@@ -3,7 +3,7 @@
 /// \file SolverTraits.hpp
 /// What perf/ measured best per backend (perf/NOTES.md), in one place: the choices that
 /// "auto" settings resolve to.
-#include "Spaces.hpp"
+#include "core/Spaces.hpp"
 
 namespace shearjam {
 

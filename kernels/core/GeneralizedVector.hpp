@@ -3,8 +3,8 @@
 /// \file GeneralizedVector.hpp
 /// Generalized velocity/force vectors: 6N-long columns of a View2, per particle
 /// (U_x, U_y, U_z, Ω_x, Ω_y, Ω_z) or (F, T); one column per right-hand side.
-#include "Spaces.hpp"
-#include "Vec3.hpp"
+#include "core/Spaces.hpp"
+#include "core/Vec3.hpp"
 
 namespace shearjam {
 

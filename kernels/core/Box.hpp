@@ -4,7 +4,7 @@
 /// The Lees–Edwards sheared periodic box: flow x, gradient y, vorticity z, u∞ = γ̇ y e_x.
 /// The periodic image above the box (y + Ly) is shifted by +offset in x, offset = γ Ly mod Lx,
 /// and moves with +γ̇ Ly e_x relative to the primary cell.
-#include "Vec3.hpp"
+#include "core/Vec3.hpp"
 
 namespace shearjam {
 

@@ -8,7 +8,7 @@
 /// Scaling: every coefficient here is in "sphere-α scaling": the row-α functions multiply
 /// 6πη a_α (A), 4πη a_α² (B, G), 8πη a_α³ (C, H), (20/3)πη a_α³ (M). Jeffrey & Onishi scale the
 /// αβ block by (a_α + a_β) instead; the two differ by powers of (1+λ)/2 for α ≠ β.
-#include "Vec3.hpp"
+#include "core/Vec3.hpp"
 
 namespace shearjam {
 

@@ -3,7 +3,7 @@
 /// \file Rattlers.hpp
 /// Contact number of the non-rattler network: repeatedly drop particles with fewer than
 /// `threshold` contacts among the remaining ones, until none changes (docs/model.md §Observables).
-#include "PairGeometry.hpp"
+#include "neighbors/PairGeometry.hpp"
 
 namespace shearjam {
 

@@ -17,8 +17,8 @@
 /// the calling thread (eisenstatByColumns: no barrier inside a solve); or every thread on each
 /// right-hand side in turn, in one launch, over a pipelined order (eisenstatByTeam: two
 /// barriers per iteration).
-#include "ConjugateGradient.hpp"
-#include "SymmetricGaussSeidel.hpp"
+#include "solver/ConjugateGradient.hpp"
+#include "solver/SymmetricGaussSeidel.hpp"
 
 namespace shearjam {
 

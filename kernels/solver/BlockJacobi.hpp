@@ -3,7 +3,7 @@
 /// \file BlockJacobi.hpp
 /// Block-Jacobi preconditioner: each particle's 6×6 diagonal block, inverted once per step by a
 /// small Cholesky factorization (the blocks are symmetric positive definite).
-#include "ResistanceOperator.hpp"
+#include "physics/ResistanceOperator.hpp"
 
 namespace shearjam {
 

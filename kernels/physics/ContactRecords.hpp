@@ -5,7 +5,7 @@
 /// the pair, its branch vector, normal force, tangential force and rolling torque on i, and its
 /// state flags. The springs are constrained on a copy (the forces the next solve will apply here),
 /// so writing a network never changes the trajectory. Compacted by a scan over the rows.
-#include "Contacts.hpp"
+#include "physics/Contacts.hpp"
 
 namespace shearjam {
 

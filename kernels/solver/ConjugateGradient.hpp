@@ -6,9 +6,9 @@
 /// has converged. Each iteration is four launches and two host synchronizations: the operator
 /// apply with pᵀAp, the x/r update, the preconditioner with rᵀr and rᵀz, the direction.
 /// Operator and Preconditioner provide apply(x, y) and applyDot(x, y, sums) (ColumnSums.hpp).
-#include "ColumnSums.hpp"
 #include "KokkosCompat.hpp"
-#include "Spaces.hpp"
+#include "core/ColumnSums.hpp"
+#include "core/Spaces.hpp"
 
 namespace shearjam {
 

@@ -3,7 +3,7 @@
 /// \file PairGeometry.hpp
 /// Per neighbor-list entry (i, j): the minimum-image separation r_ij = r_i − r_j, the unit
 /// vector d from i to j, the surface gap h = |r_ij| − a_i − a_j (negative in contact).
-#include "NeighborList.hpp"
+#include "neighbors/NeighborList.hpp"
 
 namespace shearjam {
 

@@ -14,8 +14,8 @@
 /// log(1/ξ) terms, whose pair sums are the dipole's with the lever a_i + a_j: the non-affine
 /// part scales by (a_i + a_j)/|r_ij|, the strain part (its velocity is E∞·r_ij too) by its
 /// square.
-#include "PairForces.hpp"
-#include "ResistanceOperator.hpp"
+#include "physics/PairForces.hpp"
+#include "physics/ResistanceOperator.hpp"
 
 namespace shearjam {
 

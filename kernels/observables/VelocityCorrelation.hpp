@@ -4,8 +4,8 @@
 /// The pair sums of the velocity correlation (paper eq. for c(r)): for every pair i < j with
 /// Lees–Edwards minimum-image distance r < bins·width, bin ⌊r/width⌋ gains v_i·v_j and one count.
 /// c(r) = sum/count per bin. All pairs, O(N²): a few ms at N = 2000 per sample.
-#include "Box.hpp"
-#include "NeighborList.hpp"
+#include "core/Box.hpp"
+#include "neighbors/NeighborList.hpp"
 
 namespace shearjam {
 

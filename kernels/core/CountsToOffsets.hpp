@@ -2,7 +2,7 @@
 #pragma once
 /// \file CountsToOffsets.hpp
 /// The scan step of the count → scan → fill pattern (CSR rows built in parallel).
-#include "Spaces.hpp"
+#include "core/Spaces.hpp"
 
 namespace shearjam {
 

@@ -5,11 +5,11 @@
 /// update(op) → blocks that are not positive definite, apply(r, z) → z = M⁻¹ r, and
 /// solve(op, b, x, …): PCG with M, split by Eisenstat's trick where M is a Gauss–Seidel/DILU
 /// one and split() is on (the default: SolverTraits).
-#include "BlockJacobi.hpp"
-#include "ConjugateGradient.hpp"
-#include "EisenstatCg.hpp"
-#include "SolverTraits.hpp"
-#include "SymmetricGaussSeidel.hpp"
+#include "solver/BlockJacobi.hpp"
+#include "solver/ConjugateGradient.hpp"
+#include "solver/EisenstatCg.hpp"
+#include "solver/SolverTraits.hpp"
+#include "solver/SymmetricGaussSeidel.hpp"
 
 namespace shearjam {
 

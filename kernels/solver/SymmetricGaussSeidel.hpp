@@ -10,11 +10,11 @@
 /// either pipelined (SweepPipeline.hpp) or an interior followed by the colored interface
 /// (SolverTraits). The sweeps work on copies of r and z in that order, so a class writes
 /// contiguous rows.
-#include "BlockJacobi.hpp"
-#include "CountsToOffsets.hpp"
-#include "SolverTraits.hpp"
-#include "SweepOrder.hpp"
-#include "SweepPipeline.hpp"
+#include "core/CountsToOffsets.hpp"
+#include "host/SweepPipeline.hpp"
+#include "neighbors/SweepOrder.hpp"
+#include "solver/BlockJacobi.hpp"
+#include "solver/SolverTraits.hpp"
 
 namespace shearjam {
 

@@ -3,7 +3,7 @@
 /// \file ColumnSums.hpp
 /// A parallel_reduce over rows into `count` sums at once (the per-column dot products that PCG
 /// fuses into its kernels), written once for every backend: row(i, sums) adds its terms.
-#include "Spaces.hpp"
+#include "core/Spaces.hpp"
 
 namespace shearjam {
 
