@@ -20,6 +20,7 @@ add_library(shearjam_core STATIC
   sim/Integrator.cpp
   sim/RungeKuttaChebyshev.cpp
   sim/StepController.cpp
+  sim/StiffnessAdapter.cpp
   sim/RedoDiagnosis.cpp
   sim/Statistics.cpp
   sim/SteadyState.cpp

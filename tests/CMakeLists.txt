@@ -20,6 +20,7 @@ add_executable(shearjam_tests
   PictureTest.cpp
   SimulationTest.cpp
   StepControlTest.cpp
+  StiffnessAdapterTest.cpp
   RedoDiagnosisTest.cpp
   ChebyshevTest.cpp
   StatisticsTest.cpp

@@ -166,11 +166,17 @@ Simulation::Simulation(const Params& p, Configuration c)
     : params_(p),
       config_(std::move(c)),
       control_(p.integrator),
+      // The softest spring "auto" may use holds one force unit (F0, or the hydrodynamic
+      // 6πη0a²γ̇) at the target overlap. Without this floor, a dilute flow whose few contacts
+      // stay shallow (lubrication keeps them so) softens k_n without bound until the
+      // contacts, and their friction, vanish.
+      stiffness_(p, (p.physics.F0 > 0 ? p.physics.F0 : p.shear.rate) / p.physics.overlap_target,
+                 config_.strain),
       precond_(preconditionerKind(p.solver.preconditioner)) {
   const auto& ph = params_.physics;
   const int N = static_cast<int>(config_.radius.extent(0));
   integrator_ = makeIntegrator(params_.integrator, 6 * N);
-  strain_ = strainAtAdaptation_ = config_.strain;
+  strain_ = config_.strain;
   // Units (docs/model.md): F0 > 0: force F0, rate γ̇0 = F0/(6πη0a²), stress σ0 = F0/(6πa²).
   // F0 = 0: force 6πη0a²γ̇, the rate is the imposed one, stress η0γ̇ = γ̇/(6π).
   // Under stress control γ̇ follows from the stress balance at every solve (docs/model.md
@@ -193,15 +199,10 @@ Simulation::Simulation(const Params& p, Configuration c)
                                                                                          : 0.0;
   forceModel_.xiMax = ph.lub_cutoff;
   // k_n "auto": start where the typical force (the larger of F0 and the shear force scale)
-  // overlaps by the target, then adapt (adaptStiffness).
+  // overlaps by the target, then adapt (StiffnessAdapter).
   const double forceScale = stressControl_ ? ph.F0 * std::max(1.0, params_.shear.stress)
                                            : (ph.F0 > 0 ? std::max(ph.F0, 10 * rate_) : 10 * rate_);
   setStiffness(ph.knAuto() ? forceScale / ph.overlap_target : ph.kn * forceUnit);
-  // The softest spring "auto" may use holds one force unit (F0, or the hydrodynamic 6πη0a²γ̇)
-  // at the target overlap. Without this floor, a dilute flow whose few contacts stay shallow
-  // (lubrication keeps them so) softens k_n without bound until the contacts, and their
-  // friction, vanish.
-  knFloor_ = forceUnit / ph.overlap_target;
   forceModel_.contact.muS = ph.mu_s;
   forceModel_.contact.muR = ph.mu_r;
   forceModel_.contact.criticalLoad = ph.critical_load * forceUnit;
@@ -672,7 +673,8 @@ StepInfo Simulation::step() {
   info.rate = stepRate;
   time_ += dt;
   strain_ += stepRate * dt;
-  adaptStiffness(info.maxOverlap);
+  const double kn = stiffness_.next(forceModel_.contact.kn, info.maxOverlap, strain_);
+  if (kn != forceModel_.contact.kn) setStiffness(kn);
   strainSinceBuild_ += std::fabs(stepRate) * dt;
   driftSinceBuild_ += wMax * dt;
   ++steps_;
@@ -699,25 +701,6 @@ void Simulation::clearDisplacement() {
 ContactRecords Simulation::forceNetwork() {
   computePairGeometry(config_.box, config_.x, config_.radius, op_.list, geom_);
   return contactRecords(forceModel_.contact, op_.list, geom_, config_.radius, contacts_.state);
-}
-
-void Simulation::adaptStiffness(double overlap) {
-  // k_n "auto", every tenth of an output interval, from the largest overlap of that window:
-  // above the target stiffen by the excess (at most ×2; in a flowing suspension the forces do
-  // not depend on k_n, so overlap ∝ 1/k_n); below half the target soften by 10% (slowly: a
-  // network still building up would otherwise be softened into deep overlaps), never below
-  // knFloor_, and with kn_softening "transient" only before the averaged window; no contacts,
-  // no change.
-  if (!params_.physics.knAuto()) return;
-  overlapInWindow_ = std::max(overlapInWindow_, overlap);
-  if (std::fabs(strain_ - strainAtAdaptation_) < 0.1 * params_.run.output_strain) return;
-  const double ratio = overlapInWindow_ / params_.physics.overlap_target;
-  if (ratio > 1)
-    setStiffness(forceModel_.contact.kn * std::min(ratio, 2.0));
-  else if (ratio > 0 && ratio < 0.5 && mayStillSoften())
-    setStiffness(std::max(forceModel_.contact.kn * 0.9, knFloor_));
-  strainAtAdaptation_ = strain_;
-  overlapInWindow_ = -1e300;
 }
 
 }  // namespace shearjam
@@ -770,7 +753,8 @@ SimulationState Simulation::state() const {
   s.spectralRadius = integrator_->spectralRadius();
   s.rateChange = rateChange_;
   s.kn = forceModel_.contact.kn;
-  s.strainAtAdaptation = strainAtAdaptation_, s.overlapInWindow = overlapInWindow_;
+  s.strainAtAdaptation = stiffness_.window().start;
+  s.overlapInWindow = stiffness_.window().overlap;
   s.driftSinceBuild = driftSinceBuild_, s.strainSinceBuild = strainSinceBuild_;
   s.needBuild = needBuild_ ? 1 : 0;
   if (!needBuild_) {
@@ -820,7 +804,7 @@ void Simulation::restore(const SimulationState& s) {
   rateChange_ = s.rateChange;
   setStiffness(s.kn);
   integrator_->setSpectralRadius(s.spectralRadius);  // after setStiffness, which rescales it
-  strainAtAdaptation_ = s.strainAtAdaptation, overlapInWindow_ = s.overlapInWindow;
+  stiffness_.setWindow({s.strainAtAdaptation, s.overlapInWindow});
   driftSinceBuild_ = s.driftSinceBuild, strainSinceBuild_ = s.strainSinceBuild;
   needBuild_ = s.needBuild != 0;
   if (!needBuild_) {

@@ -18,6 +18,7 @@
 #include "sim/SimulationState.hpp"
 #include "sim/StepController.hpp"
 #include "sim/StepInfo.hpp"
+#include "sim/StiffnessAdapter.hpp"
 #include "solver/ConjugateGradient.hpp"
 #include "solver/Preconditioner.hpp"
 
@@ -75,7 +76,7 @@ class Simulation {
   /// Accumulate per-phase wall times into `times` (null: off, the default; fences when on).
   void timePhases(PhaseTimes* times) { timing_ = times; }
   /// k_n "auto": the softest stiffness it may reach (one force unit at the target overlap).
-  double knFloor() const { return knFloor_; }
+  double knFloor() const { return stiffness_.floor(); }
   const ContactLaw& contactLaw() const { return forceModel_.contact; }
   /// Spring history (valid on entries i < j of neighborList()).
   const ContactHistory& contacts() const { return contacts_; }
@@ -109,14 +110,8 @@ class Simulation {
 
  private:
   void refreshNeighbors();
+  /// k_n, and k_t, k_r in their ratios; the integrator's stiff rates scale with it.
   void setStiffness(double kn);
-  /// k_n "auto": called every step with its largest overlap.
-  void adaptStiffness(double overlap);
-  /// k_n "auto" may soften: always, or (kn_softening "transient") before the averaged window.
-  bool mayStillSoften() const {
-    return params_.physics.kn_softening == choice::KnSoftening::Always ||
-           strain_ < params_.run.transient_strain;
-  }
   /// Solves at time `at` (the predictor at time_, the corrector at time_ + dt/2). With
   /// refactor false (the corrector) the preconditioner keeps the predictor's DILU pivots:
   /// measured, the same CG iterations per solve and no sequential factorization pass.
@@ -170,8 +165,7 @@ class Simulation {
   int lastStages_ = 0;  ///< rkc: the stages of the last step
   double largestRadius_ = 0;
   double driftSinceBuild_ = 0, strainSinceBuild_ = 0, cutoffMax_ = 0;
-  double strainAtAdaptation_ = 0, overlapInWindow_ = -1e300;
-  double knFloor_ = 0;  ///< k_n "auto" never softens below this [internal]
+  StiffnessAdapter stiffness_;  ///< k_n "auto"
   bool needBuild_ = true;
   PairForceModel forceModel_;
   ResistanceOperator op_;
