@@ -21,6 +21,7 @@ add_library(shearjam_core STATIC
   sim/RungeKuttaChebyshev.cpp
   sim/StepController.cpp
   sim/StiffnessAdapter.cpp
+  sim/WarmStart.cpp
   sim/RedoDiagnosis.cpp
   sim/Statistics.cpp
   sim/SteadyState.cpp

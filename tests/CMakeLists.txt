@@ -21,6 +21,7 @@ add_executable(shearjam_tests
   SimulationTest.cpp
   StepControlTest.cpp
   StiffnessAdapterTest.cpp
+  WarmStartTest.cpp
   RedoDiagnosisTest.cpp
   ChebyshevTest.cpp
   StatisticsTest.cpp

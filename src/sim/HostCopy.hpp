@@ -1,7 +1,11 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 /// \file HostCopy.hpp
-/// Host copies of device Views as plain vectors (for files and checkpoints).
+/// Host copies of device Views as plain vectors, and back (for files and checkpoints).
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <stdexcept>
 #include <vector>
 
 #include "core/Spaces.hpp"
@@ -23,6 +27,18 @@ std::vector<T> rowMajor(const View2<T>& v) {
   for (size_t i = 0; i < h.extent(0); ++i)
     for (size_t j = 0; j < h.extent(1); ++j) out[i * h.extent(1) + j] = h(i, j);
   return out;
+}
+
+/// The inverse of toHostVector: `data` into v, which must hold as many values (`what` names
+/// them in the error).
+template <class V>
+void fromHost(const std::vector<typename V::value_type>& data, const V& v, const char* what) {
+  if (data.size() != v.size())
+    throw std::runtime_error(
+        fmt::format("state: {} holds {} values, expected {}", what, data.size(), v.size()));
+  auto h = Kokkos::create_mirror_view(v);
+  std::copy(data.begin(), data.end(), h.data());
+  Kokkos::deep_copy(v, h);
 }
 
 }  // namespace shearjam

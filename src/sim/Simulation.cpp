@@ -172,7 +172,8 @@ Simulation::Simulation(const Params& p, Configuration c)
       // contacts, and their friction, vanish.
       stiffness_(p, (p.physics.F0 > 0 ? p.physics.F0 : p.shear.rate) / p.physics.overlap_target,
                  config_.strain),
-      precond_(preconditionerKind(p.solver.preconditioner)) {
+      precond_(preconditionerKind(p.solver.preconditioner)),
+      warmStart_(p.solver.warm_start) {
   const auto& ph = params_.physics;
   const int N = static_cast<int>(config_.radius.extent(0));
   integrator_ = makeIntegrator(params_.integrator, 6 * N);
@@ -297,7 +298,7 @@ StepInfo Simulation::solve(double at, bool refactor) {
     // b = R_FE:E∞ + F_R + F_C
     op_.affineForcing(geom_, rate_, rhs_, 0);
     setPairForces(forces_, rhs_, 0, true);
-    warmStart(W_, at);
+    warmStart_.guess(W_, at);
     info.cgIterations = solveVelocities(W_, at, info.cgResidual);
     PhaseScope timed(timing_, Phase::Stress);
     stress = computeStress(stressSum(W_, 0, rate_, true));
@@ -318,7 +319,7 @@ StepInfo Simulation::solve(double at, bool refactor) {
     double change = rateChange_ >= 0 ? kRateChangeMargin * rateChange_ : std::fabs(rate_);
     info.cgIterations = 0;
     StressParts a, b;
-    warmStart(parts_, at);
+    warmStart_.guess(parts_, at);
     for (int pass = 1;; ++pass) {
       const ColumnScalars unit =
           columnUnits(g, rate_, base, change, base != 0 ? kAroundRateShare : 0.5);
@@ -368,41 +369,6 @@ StepInfo Simulation::solve(double at, bool refactor) {
   return info;
 }
 
-namespace {
-/// x ← x + ratio (x − prev), prev ← the old x. (A free function: nvcc takes no device lambda in
-/// a private member.)
-void extrapolate(const View2<double>& x, const View2<double>& prev, double ratio) {
-  const int ncol = static_cast<int>(x.extent(1));
-  Kokkos::parallel_for(
-      "Simulation::warmStart", RangePolicy(0, static_cast<int>(x.extent(0))),
-      KOKKOS_LAMBDA(const int k) {
-        for (int c = 0; c < ncol; ++c) {
-          const double last = x(k, c);
-          x(k, c) = last + ratio * (last - prev(k, c));
-          prev(k, c) = last;
-        }
-      });
-}
-}  // namespace
-
-void Simulation::warmStart(const View2<double>& x, double at) {
-  if (params_.solver.warm_start != choice::WarmStart::Extrapolate || solveHistory_ == 0 ||
-      at == lastSolveTime_)
-    return;  // nothing to extrapolate from, or the same time again
-  if (previousSolution_.extent(0) != x.extent(0) || previousSolution_.extent(1) != x.extent(1)) {
-    previousSolution_ = View2<double>("Simulation::previousSolution", x.extent(0), x.extent(1));
-    solveHistory_ = 1;
-  }
-  // Clamped at 2: a step that grows sharply between solves would otherwise extrapolate far.
-  const double ratio =
-      solveHistory_ == 2
-          ? std::min(2.0, (at - lastSolveTime_) / (lastSolveTime_ - previousSolveTime_))
-          : 0.0;
-  extrapolate(x, previousSolution_, ratio);
-  previousSolveTime_ = lastSolveTime_;
-  solveHistory_ = 2;
-}
-
 int Simulation::solveVelocities(const View2<double>& x, double at, double& residual,
                                 const ColumnScalars& unit, bool again) {
   PhaseScope timed(timing_, Phase::Solve);
@@ -417,8 +383,7 @@ int Simulation::solveVelocities(const View2<double>& x, double at, double& resid
                     cg.residual),
         cg.iterations);
   residual = cg.residual;
-  lastSolveTime_ = at;
-  solveHistory_ = std::max(solveHistory_, 1);
+  warmStart_.solved(at);
   if (timing_)
     (again ? ++timing_->resolves : ++timing_->solves), timing_->iterations += cg.iterations;
   return cg.iterations;
@@ -485,8 +450,7 @@ void Simulation::restoreStepStart(double rate, double rateChange) {
   Kokkos::deep_copy(W_, W0_);
   if (stressControl_) Kokkos::deep_copy(parts_, parts0_);
   rate_ = rate, rateChange_ = rateChange;
-  lastSolveTime_ = time_;
-  solveHistory_ = std::min(solveHistory_, 1);
+  warmStart_.restart(time_);
 }
 
 void Simulation::advance(const View2<double>& W, double rate, double dt,
@@ -707,16 +671,6 @@ ContactRecords Simulation::forceNetwork() {
 
 namespace shearjam {
 namespace {
-template <class V>
-void fromHost(const std::vector<typename V::value_type>& data, const V& v, const char* what) {
-  if (data.size() != v.size())
-    throw std::runtime_error(
-        fmt::format("state: {} holds {} values, expected {}", what, data.size(), v.size()));
-  auto h = Kokkos::create_mirror_view(v);
-  std::copy(data.begin(), data.end(), h.data());
-  Kokkos::deep_copy(v, h);
-}
-
 /// Blocks as (n, row, column) host values, whatever the View's layout.
 std::vector<double> blocksToHost(const BlockMatrices& m) {
   const auto h = Kokkos::create_mirror_view_and_copy(HostSpace(), m);
@@ -772,9 +726,9 @@ SimulationState Simulation::state() const {
   s.W = toHostVector(W_);
   if (stressControl_) s.parts = toHostVector(parts_);
   s.displacement = toHostVector(displacement_);
-  s.solveHistory = solveHistory_;
-  s.solveTimes = {previousSolveTime_, lastSolveTime_};
-  if (solveHistory_ == 2) s.previousSolution = toHostVector(previousSolution_);
+  const WarmStart::History history = warmStart_.history();
+  s.solveHistory = history.held, s.solveTimes = history.times;
+  s.previousSolution = history.previous;
   if (precond_.keptInverse().extent(0) > 0 && !needBuild_) {
     s.pivotInverse = blocksToHost(precond_.keptInverse());
     s.pivots = blocksToHost(precond_.keptPivots());
@@ -832,14 +786,8 @@ void Simulation::restore(const SimulationState& s) {
   fromHost(s.W, W_, "velocities");
   fromHost(s.displacement, displacement_, "non-affine displacement");
   if (stressControl_) fromHost(s.parts, parts_, "stress-control velocities");
-  const View2<double>& target = stressControl_ ? parts_ : W_;
-  solveHistory_ = s.solveHistory, previousSolveTime_ = s.solveTimes[0],
-  lastSolveTime_ = s.solveTimes[1];
-  if (solveHistory_ == 2) {
-    previousSolution_ =
-        View2<double>("Simulation::previousSolution", target.extent(0), target.extent(1));
-    fromHost(s.previousSolution, previousSolution_, "previous solution");
-  }
+  warmStart_.setHistory({s.solveHistory, s.solveTimes, s.previousSolution},
+                        stressControl_ ? parts_ : W_);
   const size_t blocks = 36 * static_cast<size_t>(N);
   if (!needBuild_ && s.pivotInverse.size() == blocks &&
       (s.pivots.empty() || s.pivots.size() == blocks))

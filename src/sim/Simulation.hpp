@@ -19,6 +19,7 @@
 #include "sim/StepController.hpp"
 #include "sim/StepInfo.hpp"
 #include "sim/StiffnessAdapter.hpp"
+#include "sim/WarmStart.hpp"
 #include "solver/ConjugateGradient.hpp"
 #include "solver/Preconditioner.hpp"
 
@@ -116,14 +117,11 @@ class Simulation {
   /// refactor false (the corrector) the preconditioner keeps the predictor's DILU pivots:
   /// measured, the same CG iterations per solve and no sequential factorization pass.
   StepInfo solve(double at, bool refactor = true);
-  /// PCG on rhs_ into x (its initial guess: see warmStart) for time `at`; throws when it does
+  /// PCG on rhs_ into x (its initial guess: warmStart_) for time `at`; throws when it does
   /// not converge. `unit`: the columns' residual units (Preconditioner::
   /// solve's scale); `again`: the same solve continued (counted as a re-solve, not a solve).
   int solveVelocities(const View2<double>& x, double at, double& residual,
                       const ColumnScalars& unit = {}, bool again = false);
-  /// solver.warm_start = "extrapolate": x ← x + (x − x_prev)(at − t_last)/(t_last − t_prev),
-  /// the line through the last two solutions (x holds the last one).
-  void warmStart(const View2<double>& x, double at);
   StressSum stressSum(const View2<double>& W, int column, double rate, bool nonHydro) const;
   double stepSize(const View2<double>& W, double& wMax) const;
   /// step = "error": dt·|U½ − U₀| (Euler's local error) of the midpoint step just solved,
@@ -194,10 +192,8 @@ class Simulation {
   /// N = 500 on 1 thread, 5–8% less on 2 (A's thread is idle anyway), and 3–18% less at 2000.
   static constexpr double kAroundRateShare = 0.9;
   HostSums gramSums_{"Simulation::gramSums", 3};
-  View2<double> parts_;             ///< stress control: velocities of columns A (unit rate) and B
-  View2<double> previousSolution_;  ///< the solution of the solve before the last
-  double previousSolveTime_ = 0, lastSolveTime_ = 0;
-  int solveHistory_ = 0;  ///< solutions held: 0, 1 (the last, in the target) or 2
+  View2<double> parts_;  ///< stress control: velocities of columns A (unit rate) and B
+  WarmStart warmStart_;  ///< where each solve starts
   Positions x0_;
   PhaseTimes* timing_ = nullptr;
 };
