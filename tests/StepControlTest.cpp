@@ -131,6 +131,38 @@ TEST(StepControl, TheStiffErrorModelConvergesToTheFineTrajectory) {
   expectApproachesTheFineTrajectory("rkc", 0, "stiff");
 }
 
+TEST(StepControl, TheConesErrorModelConvergesToTheFineTrajectory) {
+  // error_model = "cones": the stiff model's bound, the O(dt) redo only where a spring with a
+  // finite cone (here every one: μs = 1, μr = 0.5) sets the error.
+  expectApproachesTheFineTrajectory("rkc", 0, "cones");
+}
+
+TEST(StepControl, TheConesErrorModelIsTheSmoothOneAtInfiniteFriction) {
+  // μs = μr = ∞: no spring has a finite cone, the cones bound nothing, and every redo takes
+  // the O(dt²) factor: the same trajectory as "smooth", bit for bit. At μs = 1 they part.
+  for (const double mu : {kInfinity, 1.0}) {
+    Params p = frictionalRate();
+    p.physics.mu_s = p.physics.mu_r = mu;
+    p.integrator.method = choice::Method::Rkc;
+    p.integrator.step = choice::StepRule::Error;
+    p.integrator.disp_max = 0.05;
+    p.integrator.tolerance = 1e-5;
+    const Trajectory smooth = runTo(p, 0.01 / p.shear.rate);
+    p.integrator.error_model = choice::ErrorModel::Cones;
+    const Trajectory cones = runTo(p, 0.01 / p.shear.rate);
+    EXPECT_GT(smooth.rejected, 0) << "redos must occur for the test to say something";
+    if (std::isinf(mu)) {
+      EXPECT_EQ(cones.steps, smooth.steps);
+      EXPECT_EQ(cones.rejected, smooth.rejected);
+      EXPECT_EQ(cones.displacement, smooth.displacement);
+    } else {
+      EXPECT_NE(cones.displacement, smooth.displacement) << "finite cones must change the steps";
+    }
+    std::printf("mu %g: smooth %ld steps (%ld redone), cones %ld (%ld)\n", mu, smooth.steps,
+                smooth.rejected, cones.steps, cones.rejected);
+  }
+}
+
 namespace {
 /// Rate control, frictionless, rkc with stages "auto" at tolerance 1e-3.
 Params autoStagesRate() {
@@ -256,7 +288,8 @@ TEST(StepControl, TheControllerAcceptsProposesAndRedoesByEachErrorModel) {
   // Tolerance 1e-3. Accepted at error 2.5e-4: the next step may be 0.9·(1e-3/2.5e-4)^½ = 1.8
   // times longer (the O(dt²) estimate's factor), at most 2 (at error 1e-4: 0.9·√10 > 2).
   // Rejected at error 4e-3: redone at 0.9·(1/4)^½ = 0.45 ("smooth") or 0.9/4 = 0.225 ("stiff",
-  // an O(dt) error); never below 0.2 (error 1: 0.9·√1e-3 = 0.028 → 0.2).
+  // an O(dt) error; "cones" where a finite cone's spring set it); never below 0.2 (error 1:
+  // 0.9·√1e-3 = 0.028 → 0.2).
   Params::Integrator p;
   p.tolerance = 1e-3;
   StepController smooth(p);
@@ -278,6 +311,12 @@ TEST(StepControl, TheControllerAcceptsProposesAndRedoesByEachErrorModel) {
   EXPECT_EQ(smooth.judge(1.0, 0.1).redoFactor, StepController::kShrink);
   EXPECT_TRUE(stiff.judge(1e-3, 0.1).accepted) << "the tolerance itself passes";
   EXPECT_NEAR(stiff.nextStep(), 0.09, 1e-15) << "both models propose alike";
+  // "cones": O(dt) only when a spring with a finite cone sets the error.
+  p.error_model = choice::ErrorModel::Cones;
+  StepController cones(p);
+  EXPECT_NEAR(cones.judge(4e-3, 0.1, false).redoFactor, 0.45, 1e-15);
+  EXPECT_NEAR(cones.judge(4e-3, 0.1, true).redoFactor, 0.225, 1e-15);
+  EXPECT_NEAR(stiff.judge(4e-3, 0.1, false).redoFactor, 0.225, 1e-15) << "stiff: always O(dt)";
 }
 
 TEST(StepControl, ATrialStageBeyondTheOverlapAbortIsRedoneNotFatal) {

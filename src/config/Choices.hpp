@@ -146,14 +146,17 @@ struct Table<StepRule> {
       {StepRule::Error, "error", "the Euler-midpoint difference held below integrator.tolerance"}};
 };
 
-enum class ErrorModel { Smooth, Stiff };
+enum class ErrorModel { Smooth, Stiff, Cones };
 template <>
 struct Table<ErrorModel> {
   static constexpr Entry<ErrorModel> entries[] = {
       {ErrorModel::Smooth, "smooth", "every term in full; a redo assumes the error O(dt^2)"},
       {ErrorModel::Stiff, "stiff",
        "a contact spring's stretch term at most its Coulomb cone's diameter 2 mu F_n / k; a "
-       "redo assumes O(dt)"}};
+       "redo assumes O(dt)"},
+      {ErrorModel::Cones, "cones",
+       "the stretch terms bounded as stiff; a redo assumes O(dt) only when a spring with a "
+       "finite cone sets the error (so smooth, bit for bit, at mu = inf)"}};
 };
 
 // ---- solver -----------------------------------------------------------------------------------

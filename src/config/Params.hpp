@@ -126,7 +126,8 @@ struct Params {
     choice::ErrorModel error_model = choice::ErrorModel::Smooth;
 
     bool errorControlled() const { return step == choice::StepRule::Error; }
-    bool stiffErrorModel() const { return error_model == choice::ErrorModel::Stiff; }
+    /// stiff and cones: a spring's stretch term is at most its cone's diameter.
+    bool conesBoundStretches() const { return error_model != choice::ErrorModel::Smooth; }
     bool autoStages() const { return stages == 0; }
   } integrator;
 

@@ -486,22 +486,38 @@ double Simulation::stepSize(const View2<double>& W, double& wMax) const {
   return dMax / (speed > 0 ? speed : rateUnit_);
 }
 
-double Simulation::localError(const View2<double>& U, double rate, double dt, double rateAtStart) {
+LocalError Simulation::localError(const View2<double>& U, double rate, double dt,
+                                  double rateAtStart) {
   PhaseScope timed(timing_, Phase::Advance);
   // Euler's step x₀ + dt·U₀ against the method's x₀ + dt·U: dt·|U − U₀|, on every particle's
   // non-affine position, on the affine motion across a contact (|Δγ̇| (a_i + a_j)), and, where
   // friction acts, on the springs' stretches (the slips are linear in the velocities).
-  // With error_model = "stiff" a stretch's term is at most its cone's diameter.
+  // With error_model = "stiff" or "cones" a stretch's term is at most its cone's diameter;
+  // "cones" also tells whether a spring with a finite cone set the error, measuring the finite
+  // (μ < ∞) and the unbounded (μ = ∞) springs apart.
   subtract(U, W0_, dW_);
   const double dRate = rate - rateAtStart;
-  double error = dt * std::max(largestSpeed(dW_), std::fabs(dRate) * 2 * largestRadius_);
+  LocalError e;
+  e.value = dt * std::max(largestSpeed(dW_), std::fabs(dRate) * 2 * largestRadius_);
   const ContactLaw& c = forceModel_.contact;
-  if (c.frictional()) {
-    const ContactLaw* cones = params_.integrator.stiffErrorModel() ? &c : nullptr;
-    error = std::max(error, largestContactSlip(op_.list, geom_, config_.radius, dW_, dRate,
-                                               contacts_.state, c.muS > 0, c.muR > 0, dt, cones));
+  if (!c.frictional()) return e;
+  const ContactLaw* cones = params_.integrator.conesBoundStretches() ? &c : nullptr;
+  auto stretches = [&](bool sliding, bool rolling) {
+    return sliding || rolling ? largestContactSlip(op_.list, geom_, config_.radius, dW_, dRate,
+                                                   contacts_.state, sliding, rolling, dt, cones)
+                              : 0.0;
+  };
+  if (params_.integrator.error_model != choice::ErrorModel::Cones) {
+    e.value = std::max(e.value, stretches(c.muS > 0, c.muR > 0));
+    return e;
   }
-  return error;
+  const bool finiteS = c.muS > 0 && std::isfinite(c.muS),
+             finiteR = c.muR > 0 && std::isfinite(c.muR);
+  const double finite = stretches(finiteS, finiteR);
+  const double unbounded = stretches(c.muS > 0 && !finiteS, c.muR > 0 && !finiteR);
+  e.byFiniteCone = finite > std::max(e.value, unbounded);
+  e.value = std::max({e.value, finite, unbounded});
+  return e;
 }
 
 void Simulation::diagnoseTrial(const View2<double>& U, double rate, double rate0, double dt,
@@ -513,7 +529,7 @@ void Simulation::diagnoseTrial(const View2<double>& U, double rate, double rate0
   t.radius = config_.radius, t.start = start, t.x0 = x0_, t.from = from, t.lastGeom = geom_;
   t.U = U, t.dU = dW_;  // localError's U − U₀
   t.rate = rate, t.rate0 = rate0, t.dt = dt, t.error = error, t.largestRadius = largestRadius_;
-  t.coneBounded = params_.integrator.stiffErrorModel();
+  t.coneBounded = params_.integrator.conesBoundStretches();
   const RedoRecord r = redoDiagnosis_.diagnose(t, !accepted);
   if (!accepted) ++redoCounts_[r.cause];
   redoDiagnosis_.log(steps_, strain_, lastStages_, control_.tolerance(), accepted, r);
@@ -614,8 +630,9 @@ StepInfo Simulation::step() {
       wMax = largestSpeed(*U);
       requireFinite(wMax);
       if (!controlled) break;
-      const double error = localError(*U, stepRate, dt, rateAtStart);
-      const StepController::Verdict verdict = control_.judge(error, dt);
+      const LocalError local = localError(*U, stepRate, dt, rateAtStart);
+      const double error = local.value;
+      const StepController::Verdict verdict = control_.judge(error, dt, local.byFiniteCone);
       if (verdict.accepted) {
         if (redoDiagnosis_.logging())
           diagnoseTrial(*U, stepRate, rateAtStart, dt, error, start, from, true);

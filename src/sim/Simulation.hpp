@@ -42,6 +42,13 @@ class UnusableState : public SimulationError {
   int iterations;
 };
 
+/// step = "error": a trial's local error estimate [a], and whether the stretch of a spring with
+/// a finite cone is its largest term.
+struct LocalError {
+  double value = 0;
+  bool byFiniteCone = false;
+};
+
 class Simulation {
  public:
   Simulation(const Params& params, Configuration configuration);
@@ -126,7 +133,7 @@ class Simulation {
   double stepSize(const View2<double>& W, double& wMax) const;
   /// step = "error": dt·|U½ − U₀| (Euler's local error) of the midpoint step just solved,
   /// the largest over positions and acting springs [a]; U₀ from keepStepStart.
-  double localError(const View2<double>& U, double rate, double dt, double rateAtStart);
+  LocalError localError(const View2<double>& U, double rate, double dt, double rateAtStart);
   /// step = "error": keeps the step's first velocities, to measure and to redo the step from.
   void keepStepStart();
   /// step = "error": back to the first velocities and rate after a rejected corrector.

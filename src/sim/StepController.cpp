@@ -6,7 +6,7 @@
 
 namespace shearjam {
 
-StepController::Verdict StepController::judge(double error, double dt) {
+StepController::Verdict StepController::judge(double error, double dt, bool byFiniteCone) {
   const double factor = error > 0 ? kSafety * std::sqrt(tolerance_ / error) : kGrowth;
   Verdict v;
   if (error <= tolerance_) {
@@ -14,7 +14,9 @@ StepController::Verdict StepController::judge(double error, double dt) {
     nextStep_ = dt * std::min(factor, kGrowth);
     return v;
   }
-  v.redoFactor = std::max(stiff_ ? kSafety * tolerance_ / error : factor, kShrink);
+  const bool firstOrder =
+      model_ == choice::ErrorModel::Stiff || (model_ == choice::ErrorModel::Cones && byFiniteCone);
+  v.redoFactor = std::max(firstOrder ? kSafety * tolerance_ / error : factor, kShrink);
   return v;
 }
 

@@ -5,7 +5,8 @@
 /// against integrator.tolerance, and proposes the next step's length (docs/model.md §Time
 /// integration). The estimate is Euler's local error, O(dt²), so dt·(tol/error)^½ would meet the
 /// tolerance; with error_model = "stiff" a redo assumes O(dt) instead, as a young spring's loading,
-/// shorter than the step, gives (perf/NOTES.md, issue 34).
+/// shorter than the step, gives, and with "cones" only when such a spring sets the error
+/// (perf/NOTES.md, issue 34).
 #include "config/Params.hpp"
 
 namespace shearjam {
@@ -18,14 +19,16 @@ class StepController {
   static constexpr int kMaxRejections = 20;
 
   explicit StepController(const Params::Integrator& p)
-      : tolerance_(p.tolerance), stiff_(p.stiffErrorModel()) {}
+      : tolerance_(p.tolerance), model_(p.error_model) {}
 
   /// A trial's verdict: accepted (and the next step proposed), or the factor to redo it with.
   struct Verdict {
     bool accepted = false;
     double redoFactor = 1;
   };
-  Verdict judge(double error, double dt);
+  /// `byFiniteCone`: the error's largest term is the stretch of a spring with a finite cone
+  /// (error_model = "cones" then redoes at the O(dt) factor).
+  Verdict judge(double error, double dt, bool byFiniteCone = false);
 
   /// The step the last accepted one proposes: at most this (0 before the first).
   double limit(double dt) const { return nextStep_ > 0 && nextStep_ < dt ? nextStep_ : dt; }
@@ -37,7 +40,7 @@ class StepController {
 
  private:
   double tolerance_;
-  bool stiff_;
+  choice::ErrorModel model_;
   double nextStep_ = 0;
 };
 
