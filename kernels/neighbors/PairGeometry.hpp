@@ -38,4 +38,14 @@ inline void computePairGeometry(const Box& box, const Positions& x, const View1<
       });
 }
 
+/// The deepest overlap −h over the first `pairs` geometries (−1e300 when none).
+inline double largestOverlap(const PairGeometries& g, int pairs) {
+  double worst = -1e300;
+  Kokkos::parallel_reduce(
+      "Simulation::maxOverlap", RangePolicy(0, pairs),
+      KOKKOS_LAMBDA(const int k, double& w) { w = math::max(w, -g(k).h); },
+      Kokkos::Max<double>(worst));
+  return worst;
+}
+
 }  // namespace shearjam

@@ -56,4 +56,16 @@ inline void computePairForces(const PairForceModel& model, const View1<double>& 
       });
 }
 
+/// b(:,col) = (F_R + F_C, T_C), plus b(:,col) itself if `add`.
+inline void setPairForces(const PartForces& f, const View2<double>& b, int col, bool add) {
+  Kokkos::parallel_for(
+      "Simulation::pairForcesRhs", RangePolicy(0, static_cast<int>(f.extent(0))),
+      KOKKOS_LAMBDA(const int i) {
+        for (int q = 0; q < 3; ++q) {
+          b(6 * i + q, col) = (add ? b(6 * i + q, col) : 0.0) + f(i, q) + f(i, 3 + q);
+          b(6 * i + 3 + q, col) = (add ? b(6 * i + 3 + q, col) : 0.0) + f(i, 6 + q);
+        }
+      });
+}
+
 }  // namespace shearjam

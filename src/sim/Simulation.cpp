@@ -10,6 +10,7 @@
 #include "sim/HostCopy.hpp"
 #include "sim/StepKernels.hpp"
 #include "solver/ConjugateGradient.hpp"
+#include "solver/StressColumns.hpp"
 
 namespace shearjam {
 namespace {
@@ -45,119 +46,6 @@ ColumnSolve columnSolve(choice::Columns choice, ColumnSolve automatic) {
       break;
   }
   return automatic;
-}
-
-// Kernels in free functions (nvcc: no extended lambdas in private member functions).
-double largestRadius(const View1<double>& a) {
-  double m = 0;
-  Kokkos::parallel_reduce(
-      "Simulation::maxRadius", RangePolicy(0, static_cast<int>(a.extent(0))),
-      KOKKOS_LAMBDA(const int i, double& v) { v = math::max(v, a(i)); }, Kokkos::Max<double>(m));
-  return m;
-}
-
-double largestOverlap(const PairGeometries& g, int pairs) {
-  double worst = -1e300;
-  Kokkos::parallel_reduce(
-      "Simulation::maxOverlap", RangePolicy(0, pairs),
-      KOKKOS_LAMBDA(const int k, double& w) { w = math::max(w, -g(k).h); },
-      Kokkos::Max<double>(worst));
-  return worst;
-}
-
-double largestSpeed(const View2<double>& W) {
-  double m = 0;
-  Kokkos::parallel_reduce(
-      "Simulation::maxVelocity", RangePolicy(0, static_cast<int>(W.extent(0)) / 6),
-      KOKKOS_LAMBDA(const int i, double& v) { v = math::max(v, norm(load3(W, 6 * i, 0))); },
-      Kokkos::Max<double>(m));
-  return m;
-}
-
-/// d = a − b
-void subtract(const View2<double>& a, const View2<double>& b, const View2<double>& d) {
-  Kokkos::parallel_for(
-      "Simulation::subtract", RangePolicy(0, static_cast<int>(d.extent(0))),
-      KOKKOS_LAMBDA(const int k) { d(k, 0) = a(k, 0) - b(k, 0); });
-}
-
-/// b(:,col) = (F_R + F_C, T_C), plus b(:,col) itself if `add`.
-void setPairForces(const PartForces& f, const View2<double>& b, int col, bool add) {
-  Kokkos::parallel_for(
-      "Simulation::pairForcesRhs", RangePolicy(0, static_cast<int>(f.extent(0))),
-      KOKKOS_LAMBDA(const int i) {
-        for (int q = 0; q < 3; ++q) {
-          b(6 * i + q, col) = (add ? b(6 * i + q, col) : 0.0) + f(i, q) + f(i, 3 + q);
-          b(6 * i + 3 + q, col) = (add ? b(6 * i + 3 + q, col) : 0.0) + f(i, 6 + q);
-        }
-      });
-}
-
-/// D += W_translation dt: the non-affine displacement of the step.
-void accumulateDisplacement(const View2<double>& W, double dt, const View2<double>& D) {
-  Kokkos::parallel_for(
-      "Simulation::displacement", RangePolicy(0, static_cast<int>(D.extent(0))),
-      KOKKOS_LAMBDA(const int i) {
-        for (int q = 0; q < 3; ++q) D(i, q) += W(6 * i + q, 0) * dt;
-      });
-}
-
-/// |b_A|², b_A·b_B and |b_B|² of the stress-control columns b = (b_A, b_B).
-struct ColumnGram {
-  double aa = 0, ab = 0, bb = 0;
-
-  /// |γ̇ b_A + b_B|: the right-hand side of the velocities γ̇ U_A + U_B.
-  double combined(double rate) const {
-    return std::sqrt(std::max(0.0, rate * rate * aa + 2 * rate * ab + bb));
-  }
-};
-
-/// row(k, sums): the terms of ColumnGram at row k.
-struct ColumnGramRows {
-  View2<double> b;
-  KOKKOS_INLINE_FUNCTION void operator()(const int k, double* sums) const {
-    const double a = b(k, 0), c = b(k, 1);
-    sums[0] += a * a, sums[1] += a * c, sums[2] += c * c;
-  }
-};
-
-ColumnGram columnGram(const View2<double>& b, const HostSums& sums) {
-  reduceColumns("Simulation::columnGram", static_cast<int>(b.extent(0)), ColumnGramRows{b}, sums);
-  return {sums(0), sums(1), sums(2)};
-}
-
-/// The residual units of the stress-control columns (Preconditioner::solve's scale). The
-/// second column is solved as W₀ = γ̇₀ U_A + U_B (right-hand side γ̇₀ b_A + b_B) around a base
-/// rate γ̇₀, so the velocities are W = W₀ + (γ̇ − γ̇₀) U_A, and solver.tolerance bounds their
-/// residual: |r_W₀| + |γ̇ − γ̇₀| |r_A| ≤ tol |γ̇ b_A + b_B| when W₀ has the share `share` of
-/// it and A the rest, at the expected rate γ̇ ≈ `rate`, with |γ̇ − γ̇₀| ≤ `change`. Around the
-/// last rate, the change is small and column A stops early; γ̇₀ = 0 with change |γ̇| is the
-/// plain split (A, B). Where γ̇₀ b_A + b_B = 0 (no contact or repulsive forces at γ̇₀ = 0),
-/// W₀ = 0 and A takes all of it.
-/// Zeros (each column its own |b_c|) where the change is 0 or not finite.
-ColumnScalars columnUnits(const ColumnGram& g, double rate, double base, double change,
-                          double share) {
-  ColumnScalars unit;
-  const double b = g.combined(rate);
-  if (!(change > 0) || !std::isfinite(change) || !(b > 0)) return unit;
-  const double shareW = g.combined(base) > 0 ? share : 0.0;
-  unit.v[0] = (1 - shareW) * b / change;
-  unit.v[1] = shareW * b;  // 0 with γ̇₀ b_A + b_B = 0: x = 0
-  return unit;
-}
-
-/// U(:,1) += base · U(:,0): the second column from U_B to W₀ = γ̇₀ U_A + U_B and back (−γ̇₀).
-void shiftColumn(const View2<double>& U, double base) {
-  Kokkos::parallel_for(
-      "Simulation::shiftColumn", RangePolicy(0, static_cast<int>(U.extent(0))),
-      KOKKOS_LAMBDA(const int k) { U(k, 1) += base * U(k, 0); });
-}
-
-/// W(:,0) = rate · U(:,0) + U(:,1): the stress-controlled velocities (docs/model.md §Velocities).
-void combineColumns(const View2<double>& U, double rate, const View2<double>& W) {
-  Kokkos::parallel_for(
-      "Simulation::combine", RangePolicy(0, static_cast<int>(W.extent(0))),
-      KOKKOS_LAMBDA(const int k) { W(k, 0) = rate * U(k, 0) + U(k, 1); });
 }
 
 }  // namespace
