@@ -40,7 +40,8 @@ def label(inp):
     method = f"rkc {g['stages']} stages" if g["method"] == "rkc" else g["method"]
     if g["step"] == "displacement":
         return f"{method}, displacement, disp_max {g['disp_max']:g}"
-    model = ", stiff error model" if g.get("error_model", "smooth") == "stiff" else ""
+    em = g.get("error_model", "smooth")
+    model = f", {em} error model" if em != "smooth" else ""
     return f"{method}, error, tol {g['tolerance']:g}, disp_max {g['disp_max']:g}{model}"
 
 
