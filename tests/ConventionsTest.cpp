@@ -258,6 +258,14 @@ TEST(Conventions, LfdemPresetSetsEveryConventionAndGivenKeysWin) {
   const Params lf = parseParams("[physics]\nconventions = \"lfdem\"\n", "t");
   expectConventions(lf,
                     {"none", "dropped", "contact", "resistance", "mean_radius", "radii", "lfdem"});
+  // Params built in code: the field alone changes nothing; presetConventions sets the rest.
+  Params inCode;
+  inCode.physics.conventions = choice::Conventions::Lfdem;
+  expectConventions(inCode,
+                    {"einstein", "included", "separation", "dipole", "none", "reduced", "plain"});
+  presetConventions(inCode);
+  expectConventions(inCode,
+                    {"none", "dropped", "contact", "resistance", "mean_radius", "radii", "lfdem"});
 
   // One convention switched back, in the file or on the command line.
   const Params one =

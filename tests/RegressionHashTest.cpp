@@ -103,8 +103,13 @@ const std::map<std::string, std::function<void(Params&)>>& cases() {
       {"block_jacobi",
        [](Params& p) { p.solver.preconditioner = choice::Preconditioner::BlockJacobi; }},
       {"dilu", [](Params& p) { p.solver.preconditioner = choice::Preconditioner::Dilu; }},
+      // (presetConventions: the field alone changes nothing; until session 29 this case ran the
+      // default model, with rkc_auto_stress_rolling's hash)
       {"lfdem_conventions_rolling",
-       [](Params& p) { p.physics.conventions = choice::Conventions::Lfdem, p.physics.mu_r = 0.5; }},
+       [](Params& p) {
+         p.physics.conventions = choice::Conventions::Lfdem, p.physics.mu_r = 0.5;
+         presetConventions(p);
+       }},
   };
   return c;
 }

@@ -194,6 +194,10 @@ void completeConventions(Params& p, const std::function<bool(const std::string&)
     ph.stresslet = Stresslet::Resistance;
 }
 
+void presetConventions(Params& p) {
+  completeConventions(p, [](const std::string&) { return false; });
+}
+
 void validate(const Params& p, const std::string& origin) {
   using namespace choice;
   auto fail = [&](const std::string& what) {

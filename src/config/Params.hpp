@@ -162,6 +162,12 @@ Params parseParams(const std::string& tomlText, const std::string& origin,
 /// Applies one "section.key=value" assignment (value in TOML syntax, or a bare word).
 void applyOverride(Params& params, const std::string& assignment);
 
+/// Sets every convention key (one_body_stresslet, squeeze_log_term, stresslet_lever, stresslet,
+/// spring_scaling, rolling_lever, repulsion_scaling) to physics.conventions' choice, as an input
+/// that names only `conventions` gets them. Params built in code call it after setting
+/// `conventions`, which alone changes nothing.
+void presetConventions(Params& params);
+
 /// Cross-key checks (F0 = 0 needs rate control, μ_r > 0 needs k_r > 0, ...).
 void validate(const Params& params, const std::string& origin);
 
