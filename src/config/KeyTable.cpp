@@ -4,6 +4,7 @@
 #include <fmt/format.h>
 
 #include <cmath>
+#include <optional>
 #include <type_traits>
 
 namespace shearjam::keys {
@@ -46,9 +47,10 @@ KeySpec choiceKey(S Params::*sec, E S::*member, std::string section, std::string
                   std::string doc) {
   KeySpec k = keyOf(std::move(section), std::move(name), Kind::Word, std::move(doc));
   for (const auto& e : choice::Table<E>::entries) k.choices.push_back({e.name, e.help});
-  // The parser admits only the table's words (KeySpec::allows) before it calls setWord.
-  k.setWord = [sec, member](Params& p, const std::string& v) {
-    (p.*sec).*member = *choice::parse<E>(v);
+  k.setWord = [sec, member, full = k.full()](Params& p, const std::string& v) {
+    const std::optional<E> e = choice::parse<E>(v);
+    if (!e) throw InputError(fmt::format("{} = \"{}\": not one of its words", full, v));
+    (p.*sec).*member = *e;
   };
   k.getWord = [sec, member](const Params& p) {
     return std::string(choice::name((p.*sec).*member));
