@@ -76,25 +76,21 @@ function(check_file file layer)
   set(violations ${violations} PARENT_SCOPE)
 endfunction()
 
-# Every folder of src/ must have its place in the plan, so that a new one is not silently skipped.
-file(GLOB folders RELATIVE ${ROOT}/src ${ROOT}/src/*)
-foreach(folder IN LISTS folders)
-  if(IS_DIRECTORY ${ROOT}/src/${folder} AND NOT folder IN_LIST layers)
-    message("src/${folder}/: a folder outside the layer plan; give it a place in "
-            "cmake/CheckLayers.cmake")
-    math(EXPR violations "${violations} + 1")
-  endif()
-endforeach()
-
-# Likewise every folder of kernels/.
-file(GLOB folders RELATIVE ${ROOT}/kernels ${ROOT}/kernels/*)
-foreach(folder IN LISTS folders)
-  if(IS_DIRECTORY ${ROOT}/kernels/${folder} AND NOT folder IN_LIST kernel_layers)
-    message("kernels/${folder}/: a folder outside the layer plan; give it a place in "
-            "cmake/CheckLayers.cmake")
-    math(EXPR violations "${violations} + 1")
-  endif()
-endforeach()
+# Every folder of src/ and of kernels/ must have its place in the plan, so that a new one is not
+# silently skipped.
+function(check_folders top plan)
+  file(GLOB folders RELATIVE ${ROOT}/${top} ${ROOT}/${top}/*)
+  foreach(folder IN LISTS folders)
+    if(IS_DIRECTORY ${ROOT}/${top}/${folder} AND NOT folder IN_LIST ${plan})
+      message("${top}/${folder}/: a folder outside the layer plan; give it a place in "
+              "cmake/CheckLayers.cmake")
+      math(EXPR violations "${violations} + 1")
+    endif()
+  endforeach()
+  set(violations ${violations} PARENT_SCOPE)
+endfunction()
+check_folders(src layers)
+check_folders(kernels kernel_layers)
 
 foreach(layer IN LISTS layers)
   file(GLOB_RECURSE files ${ROOT}/src/${layer}/*.hpp ${ROOT}/src/${layer}/*.cpp
