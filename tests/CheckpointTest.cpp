@@ -130,6 +130,9 @@ TEST(Checkpoint, RestartContinuesBitIdentically) {
       p.integrator.step = choice::StepRule::Error;
       p.integrator.tolerance = 1e-5;
       p.integrator.disp_max = 0.05;
+      // "/error": the midpoint with "smooth", whose short steps still end while k_n adapts;
+      // "/rkc*" carry the default "cones".
+      if (how == "error") p.integrator.error_model = choice::ErrorModel::Smooth;
     }
     if (rkc) p.integrator.method = choice::Method::Rkc, p.integrator.stages = how == "rkc" ? 4 : 0;
     // rkc's steps are longer: fewer of them end while k_n "auto" still adapts.
@@ -315,6 +318,41 @@ TEST(Checkpoint, RestartWithALargerStrainExtendsTheRun) {
   EXPECT_EQ(slurp(fs::path(straight) / "series.csv"), slurp(fs::path(parts) / "series.csv"));
   EXPECT_EQ(withoutWallTime(slurp(fs::path(straight) / "summary.json")),
             withoutWallTime(slurp(fs::path(parts) / "summary.json")));
+}
+
+TEST(Checkpoint, ARestartKeepsTheCheckpointsValueOfAKeyItsInputLeavesOut) {
+  // A run started under error_model "smooth" (the default before session 30) continues under
+  // it when the restart's input leaves the key out: the same series as straight under "smooth"
+  // (which "cones", today's default, does not give here: frictional, so its steps differ). A
+  // value given that differs from the checkpoint's is still refused.
+  const fs::path dir = test::scratchDir("checkpoint_defaults");
+  const std::string straight = (dir / "straight").string(), parts = (dir / "parts").string(),
+                    cones = (dir / "cones").string();
+  const std::string smooth = " --set integrator.error_model=smooth";
+  ASSERT_EQ(shell("run " + kInput + kSmall + smooth + " --set run.strain=0.2 --out " + straight)
+                .status,
+            0);
+  ASSERT_EQ(shell("run " + kInput + kSmall + " --set run.strain=0.2 --out " + cones).status, 0);
+  ASSERT_NE(slurp(fs::path(straight) / "series.csv"), slurp(fs::path(cones) / "series.csv"))
+      << "the two error models must differ here for the test to say something";
+  ASSERT_EQ(shell("run " + kInput + kSmall + smooth + " --set run.strain=0.1 --out " + parts)
+                .status,
+            0);
+  const test::Outcome refused =
+      shell("run " + kInput + kSmall + " --set integrator.error_model=stiff --set run.strain=0.2 "
+            "--restart " + parts);
+  EXPECT_NE(refused.status, 0);
+  EXPECT_NE(refused.output.find("error_model differs"), std::string::npos) << refused.output;
+  const test::Outcome r = shell("run " + kInput + kSmall + " --set run.strain=0.2 --restart " +
+                                parts);
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("integrator.error_model = \"smooth\" as the checkpoint's run"),
+            std::string::npos)
+      << r.output;
+  EXPECT_EQ(slurp(fs::path(straight) / "series.csv"), slurp(fs::path(parts) / "series.csv"));
+  EXPECT_NE(slurp(fs::path(parts) / "input.toml").find("error_model = 'smooth'"),
+            std::string::npos)
+      << "input.toml holds what the run continued with";
 }
 
 TEST(Checkpoint, ARestartMayDifferFromItsCheckpointOnlyInKeysItsRunNeverReads) {

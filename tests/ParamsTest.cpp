@@ -198,6 +198,48 @@ TEST(Params, ResolvedInputRoundTrips) {
   EXPECT_NE(json.find("\"kn\" : \"auto\""), std::string::npos) << json;
 }
 
+TEST(Params, ARestartTakesTheKeysItsInputLeavesOutFromTheCheckpointsRun) {
+  // The checkpoint's run: integrator.error_model "smooth" (the default before session 30),
+  // mu_s 0.5, N 200, strain 2. Today's input names N, strain and mu_r only.
+  Params run = parseParams("", "old.toml",
+                           {"integrator.error_model=smooth", "physics.mu_s=0.5", "system.N=200"});
+  run.run.strain = 2;
+  Params requested = parseParams("[system]\nN = 200\n[physics]\nmu_r = 0.1\n", "now.toml",
+                                 {"run.strain=3"});
+  requested.physics.kn = 7e3;  // set in code after parsing: what it holds now is meant
+  std::vector<std::string> kept;
+  const Params p = continuedParams(requested, run, &kept);
+  EXPECT_EQ(p.integrator.error_model, choice::ErrorModel::Smooth) << "left out: the checkpoint's";
+  EXPECT_EQ(p.physics.mu_s, 0.5) << "left out: the checkpoint's";
+  EXPECT_EQ(p.physics.mu_r, 0.1) << "given: today's (requireSameInput then compares it)";
+  EXPECT_EQ(p.physics.kn, 7e3) << "set in code: today's";
+  EXPECT_EQ(p.run.strain, 3) << "a restart may extend the run";
+  EXPECT_EQ(p.run.strain_max, requested.run.strain_max);
+  const std::vector<std::string> told = {"physics.mu_s = 0.5",
+                                         "integrator.error_model = \"smooth\""};
+  EXPECT_EQ(kept, told) << "each key that differs from today's value is told";
+  // Params built in code name every key: nothing is taken.
+  Params inCode;
+  inCode.physics.mu_s = 1;
+  EXPECT_EQ(toToml(continuedParams(inCode, run)), toToml(inCode));
+}
+
+TEST(Params, AResolvedInputWithoutAKeyRanAsTheCodeOfItsTime) {
+  // A checkpoint written before integrator.error_model existed ran "smooth" (today's default
+  // is "cones"); a key whose default never changed takes today's default.
+  std::string text = toToml(Params{});
+  const auto line = text.find("error_model = ");
+  ASSERT_NE(line, std::string::npos);
+  text.erase(line, text.find('\n', line) + 1 - line);
+  EXPECT_EQ(Params{}.integrator.error_model, choice::ErrorModel::Cones);
+  const Params old = parseResolvedInput(text, "c.h5");
+  EXPECT_EQ(old.integrator.error_model, choice::ErrorModel::Smooth);
+  EXPECT_TRUE(old.defaulted.empty());
+  Params expected;
+  expected.integrator.error_model = choice::ErrorModel::Smooth;
+  EXPECT_EQ(toToml(old), toToml(expected));
+}
+
 TEST(Params, EveryKeyIsDescribed) {
   const std::string help = describeKeys();
   for (const auto& k : knownKeys()) EXPECT_NE(help.find(k), std::string::npos) << k;

@@ -93,6 +93,11 @@ const std::map<std::string, std::function<void(Params&)>>& cases() {
       {"midpoint_error_stress_rolling",
        [](Params& p) { p.integrator.method = choice::Method::Midpoint, p.physics.mu_r = 0.5; }},
       {"rkc_auto_stress_rolling", [](Params& p) { p.physics.mu_r = 0.5; }},
+      // error_model "smooth", the default until session 30 (then rkc_auto_stress_rolling's hash)
+      {"rkc_auto_stress_rolling_smooth",
+       [](Params& p) {
+         p.physics.mu_r = 0.5, p.integrator.error_model = choice::ErrorModel::Smooth;
+       }},
       {"rkc_6_rate_infinite_sliding",
        [](Params& p) {
          p.integrator.stages = 6;

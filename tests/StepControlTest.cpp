@@ -147,6 +147,7 @@ TEST(StepControl, TheConesErrorModelIsTheSmoothOneAtInfiniteFriction) {
     p.integrator.step = choice::StepRule::Error;
     p.integrator.disp_max = 0.05;
     p.integrator.tolerance = 1e-5;
+    p.integrator.error_model = choice::ErrorModel::Smooth;
     const Trajectory smooth = runTo(p, 0.01 / p.shear.rate);
     p.integrator.error_model = choice::ErrorModel::Cones;
     const Trajectory cones = runTo(p, 0.01 / p.shear.rate);
@@ -292,6 +293,7 @@ TEST(StepControl, TheControllerAcceptsProposesAndRedoesByEachErrorModel) {
   // 0.9·√1e-3 = 0.028 → 0.2).
   Params::Integrator p;
   p.tolerance = 1e-3;
+  p.error_model = choice::ErrorModel::Smooth;
   StepController smooth(p);
   p.error_model = choice::ErrorModel::Stiff;
   StepController stiff(p);

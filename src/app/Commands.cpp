@@ -31,9 +31,10 @@ std::string defaultOutputDir(const std::string& input) {
 }
 
 namespace {
-/// Creates DIR and writes the resolved input there. A directory that holds a run (finished or
-/// interrupted) is refused unless --force (which clears that run first) or --restart.
-std::string prepareOutput(const RunOptions& o, const Params& p) {
+/// The run's directory (created; runSimulation writes the resolved input there). A directory
+/// that holds a run (finished or interrupted) is refused unless --force (which clears that run
+/// first) or --restart.
+std::string prepareOutput(const RunOptions& o) {
   const std::string dir = o.out.empty() ? defaultOutputDir(o.input) : o.out;
   const std::string taken = o.restart.empty() ? runOutputIn(dir) : "";
   if (!taken.empty() && !o.force)
@@ -43,7 +44,6 @@ std::string prepareOutput(const RunOptions& o, const Params& p) {
         dir, taken, (fs::path(dir) / "checkpoint.h5").string()));
   if (!taken.empty()) removeRunOutputs(dir);
   fs::create_directories(dir);
-  writeInput(fs::path(dir) / "input.toml", p);
   return dir;
 }
 
@@ -83,7 +83,7 @@ int runCommand(const RunOptions& options) {
   const Params p = loadParams(o.input, o.overrides);
   requireMemoryFor(p, o.input, o.ignoreMemory);
   const std::string checkpoint = o.restart.empty() ? "" : restartCheckpoint(o);
-  const std::string dir = prepareOutput(o, p);
+  const std::string dir = prepareOutput(o);
   const RunSummary r = runSimulation(p, dir, checkpoint);
   std::cout << fmt::format(
                    "eta_r = {:.5g} +- {:.2g}{}  (shear rate {:.4g}, Z = {:.3f}, N1 = {:.4g}, "
@@ -123,7 +123,8 @@ int flowCurveCommand(const RunOptions& o, const std::vector<double>& stresses) {
 int initCommand(const RunOptions& o) {
   const Params p = loadParams(o.input, o.overrides);
   requireMemoryFor(p, o.input, o.ignoreMemory);
-  const std::string dir = prepareOutput(o, p);
+  const std::string dir = prepareOutput(o);
+  writeInput(fs::path(dir) / "input.toml", p);
   const Configuration c = initialConfiguration(p.system);
   const std::string path = (fs::path(dir) / "configuration.dat").string();
   writeLfDemConfiguration(path, c);

@@ -264,6 +264,55 @@ Params parseParams(const std::string& text, const std::string& origin,
   completeIntegrator(p, givenIn("integrator"));
   completeConventions(p, givenIn("physics"));
   validate(p, overrides.empty() ? origin : origin + " (with --set overrides)");
+  for (const auto& k : keySpecs())
+    if (!givenIn(k.section)(k.name)) p.defaulted.push_back(k.full());
+  return p;
+}
+
+namespace {
+/// Keys whose default changed after they were added, with the value they had before: a
+/// resolved input without the key was written by a code that ran that way.
+const std::pair<const char*, const char*> kBeforeTheKey[] = {
+    {"integrator.error_model", "smooth"},  // default "cones" since session 30 (issue 34)
+};
+
+void copyKey(const KeySpec& k, const Params& from, Params& to) {
+  if (k.kind == Kind::Word)
+    k.setWord(to, k.getWord(from));
+  else
+    k.setNumber(to, k.getNumber(from));
+}
+
+std::string valueText(const KeySpec& k, const Params& p) {
+  return k.kind == Kind::Word ? fmt::format("\"{}\"", k.getWord(p))
+                              : fmt::format("{}", k.getNumber(p));
+}
+}  // namespace
+
+Params parseResolvedInput(const std::string& text, const std::string& origin) {
+  Params p = parseParams(text, origin);
+  for (const auto& [key, before] : kBeforeTheKey)
+    if (std::find(p.defaulted.begin(), p.defaulted.end(), key) != p.defaulted.end())
+      applyOverride(p, fmt::format("{}={}", key, before));
+  p.defaulted.clear();  // a resolved input names every key
+  return p;
+}
+
+Params continuedParams(const Params& requested, const Params& checkpointRun,
+                       std::vector<std::string>* kept) {
+  const Params defaults;
+  Params p = requested;
+  for (const std::string& full : requested.defaulted) {
+    const KeySpec* k = findKey(full);
+    if (!k || k->section == "run" && (k->name == "strain" || k->name == "strain_max" ||
+                                      k->name == "checkpoint_strain"))
+      continue;
+    // Left out but set since in code: what it holds now is meant.
+    if (valueText(*k, requested) != valueText(*k, defaults)) continue;
+    copyKey(*k, checkpointRun, p);
+    if (kept && valueText(*k, p) != valueText(*k, requested))
+      kept->push_back(fmt::format("{} = {}", full, valueText(*k, p)));
+  }
   return p;
 }
 

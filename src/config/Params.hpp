@@ -121,9 +121,10 @@ struct Params {
     choice::StepRule step = choice::StepRule::Error;
     double tolerance = 1e-3;  ///< step = "error": largest local error per step [a]
     /// step = error: stiff bounds a spring's stretch term by its Coulomb cone's diameter, which
-    /// a capped force cannot exceed, and a redo assumes O(dt), as a young spring's loading gives
-    /// (perf/NOTES.md, issue 34)
-    choice::ErrorModel error_model = choice::ErrorModel::Smooth;
+    /// a capped force cannot exceed, and a redo assumes O(dt), as a young spring's loading gives;
+    /// cones (the default since session 30) does so only where a finite cone's spring sets the
+    /// error: 1.2-1.3x less CG work at the same answers (perf/NOTES.md, issue 34)
+    choice::ErrorModel error_model = choice::ErrorModel::Cones;
 
     bool errorControlled() const { return step == choice::StepRule::Error; }
     /// stiff and cones: a spring's stretch term is at most its cone's diameter.
@@ -149,6 +150,11 @@ struct Params {
   struct Neighbor {
     double skin = 0.3;  ///< Verlet skin [a]; rebuild when a particle moved skin/2
   } neighbor;
+
+  /// "section.key" of each key the input and its --set options left out (parseParams fills it;
+  /// Params built in code leave it empty). A restart takes those still at their defaults from
+  /// the checkpoint's run (continuedParams), so a default changed since does not change it.
+  std::vector<std::string> defaulted;
 };
 
 /// Reads a TOML input file, applies `--set section.key=value` overrides, validates everything.
@@ -161,6 +167,18 @@ Params parseParams(const std::string& tomlText, const std::string& origin,
 
 /// Applies one "section.key=value" assignment (value in TOML syntax, or a bare word).
 void applyOverride(Params& params, const std::string& assignment);
+
+/// The resolved input a checkpoint holds (toToml's text). A key it lacks was added after the
+/// checkpoint was written: it takes the value that reproduces the code of then (where a key's
+/// default has changed since; else today's default).
+Params parseResolvedInput(const std::string& tomlText, const std::string& origin);
+
+/// The run a restart continues: `requested`, with each key it left out (Params::defaulted) and
+/// still holds at its default taken from `checkpointRun`. run.strain, run.strain_max and
+/// run.checkpoint_strain always stay `requested`'s. Each key so taken whose value differs from
+/// `requested`'s is added to `kept` as "section.key = value".
+Params continuedParams(const Params& requested, const Params& checkpointRun,
+                       std::vector<std::string>* kept = nullptr);
 
 /// Sets every convention key (one_body_stresslet, squeeze_log_term, stresslet_lever, stresslet,
 /// spring_scaling, rolling_lever, repulsion_scaling) to physics.conventions' choice, as an input

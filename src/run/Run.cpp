@@ -308,7 +308,7 @@ Configuration initialConfiguration(const Params::System& system) {
 
 void requireSameInput(const Params& params, const std::string& checkpointInput,
                       const std::string& checkpointPath) {
-  Params old = parseParams(checkpointInput, checkpointPath);
+  Params old = parseResolvedInput(checkpointInput, checkpointPath);
   old.run.strain = params.run.strain;  // may change: a restart can extend a run
   old.run.checkpoint_strain = params.run.checkpoint_strain;
   old.run.strain_max = params.run.strain_max;
@@ -329,13 +329,31 @@ void requireSameInput(const Params& params, const std::string& checkpointInput,
   }
 }
 
-RunSummary runSimulation(const Params& params, const std::string& dir,
+namespace {
+/// The run `checkpoint` holds, continued with `requested`'s run length: keys `requested` left
+/// out come from the checkpoint (each one a default changed since is told on stderr); the keys
+/// it gives must match.
+Params continuedRun(const Params& requested, const Checkpoint& c, const std::string& path) {
+  std::vector<std::string> kept;
+  const Params p = continuedParams(requested, parseResolvedInput(c.input, path), &kept);
+  for (const std::string& k : kept)
+    std::cerr << fmt::format("note: {} as the checkpoint's run (today's default differs)\n", k);
+  requireSameInput(p, c.input, path);
+  return p;
+}
+}  // namespace
+
+RunSummary runSimulation(const Params& requested, const std::string& dir,
                          const std::string& checkpoint) {
+  std::optional<Checkpoint> resumed;
+  if (!checkpoint.empty()) resumed = readCheckpoint(checkpoint);
+  const Params params = resumed ? continuedRun(requested, *resumed, checkpoint) : requested;
   const auto wallStart = std::chrono::steady_clock::now();
   auto elapsed = [&] {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - wallStart).count();
   };
   fs::create_directories(dir);
+  writeFileAtomically(fs::path(dir) / "input.toml", toToml(params));
   const fs::path seriesPath = fs::path(dir) / "series.csv";
   const fs::path trajectoryPath = fs::path(dir) / "trajectory.h5";
   const fs::path checkpointPath = fs::path(dir) / "checkpoint.h5";
@@ -344,9 +362,8 @@ RunSummary runSimulation(const Params& params, const std::string& dir,
   std::optional<Simulation> simHolder;
   std::optional<SeriesFile> series;
   std::optional<Trajectory> trajectory;
-  if (!checkpoint.empty()) {
-    Checkpoint c = readCheckpoint(checkpoint);
-    requireSameInput(params, c.input, checkpoint);
+  if (resumed) {
+    Checkpoint& c = *resumed;
     if (c.threads != hostConcurrency() || c.backend != backendName())
       std::cerr << fmt::format(
           "warning: the checkpoint was written with {} {} threads, this run uses {} {}: it "

@@ -60,15 +60,12 @@ PointStatus runPoint(const Params& params, const std::string& dir, bool force,
   try {
     if (resume) {
       std::cerr << fmt::format("{} {}: resuming\n", label, dir);
-      // The resolved input it goes on with (only run.strain* and checkpoint_strain may differ).
-      writeFileAtomically(point / "input.toml", toToml(params));
       runSimulation(params, dir, (point / "checkpoint.h5").string());
       return PointStatus::Resumed;
     }
     std::cerr << fmt::format("{} {}\n", label, dir);
     fs::create_directories(point);
     removeRunOutputs(dir);
-    std::ofstream(point / "input.toml") << toToml(params);
     runSimulation(params, dir);
     return PointStatus::Ran;
   } catch (const Interrupted&) {
