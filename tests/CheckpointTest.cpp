@@ -329,29 +329,28 @@ TEST(Checkpoint, ARestartKeepsTheCheckpointsValueOfAKeyItsInputLeavesOut) {
   const std::string straight = (dir / "straight").string(), parts = (dir / "parts").string(),
                     cones = (dir / "cones").string();
   const std::string smooth = " --set integrator.error_model=smooth";
-  ASSERT_EQ(shell("run " + kInput + kSmall + smooth + " --set run.strain=0.2 --out " + straight)
-                .status,
-            0);
+  ASSERT_EQ(
+      shell("run " + kInput + kSmall + smooth + " --set run.strain=0.2 --out " + straight).status,
+      0);
   ASSERT_EQ(shell("run " + kInput + kSmall + " --set run.strain=0.2 --out " + cones).status, 0);
   ASSERT_NE(slurp(fs::path(straight) / "series.csv"), slurp(fs::path(cones) / "series.csv"))
       << "the two error models must differ here for the test to say something";
-  ASSERT_EQ(shell("run " + kInput + kSmall + smooth + " --set run.strain=0.1 --out " + parts)
-                .status,
-            0);
-  const test::Outcome refused =
-      shell("run " + kInput + kSmall + " --set integrator.error_model=stiff --set run.strain=0.2 "
-            "--restart " + parts);
+  ASSERT_EQ(
+      shell("run " + kInput + kSmall + smooth + " --set run.strain=0.1 --out " + parts).status, 0);
+  const test::Outcome refused = shell("run " + kInput + kSmall +
+                                      " --set integrator.error_model=stiff --set run.strain=0.2 "
+                                      "--restart " +
+                                      parts);
   EXPECT_NE(refused.status, 0);
   EXPECT_NE(refused.output.find("error_model differs"), std::string::npos) << refused.output;
-  const test::Outcome r = shell("run " + kInput + kSmall + " --set run.strain=0.2 --restart " +
-                                parts);
+  const test::Outcome r =
+      shell("run " + kInput + kSmall + " --set run.strain=0.2 --restart " + parts);
   ASSERT_EQ(r.status, 0) << r.output;
   EXPECT_NE(r.output.find("integrator.error_model = \"smooth\" as the checkpoint's run"),
             std::string::npos)
       << r.output;
   EXPECT_EQ(slurp(fs::path(straight) / "series.csv"), slurp(fs::path(parts) / "series.csv"));
-  EXPECT_NE(slurp(fs::path(parts) / "input.toml").find("error_model = 'smooth'"),
-            std::string::npos)
+  EXPECT_NE(slurp(fs::path(parts) / "input.toml").find("error_model = 'smooth'"), std::string::npos)
       << "input.toml holds what the run continued with";
 }
 

@@ -204,8 +204,8 @@ TEST(Params, ARestartTakesTheKeysItsInputLeavesOutFromTheCheckpointsRun) {
   Params run = parseParams("", "old.toml",
                            {"integrator.error_model=smooth", "physics.mu_s=0.5", "system.N=200"});
   run.run.strain = 2;
-  Params requested = parseParams("[system]\nN = 200\n[physics]\nmu_r = 0.1\n", "now.toml",
-                                 {"run.strain=3"});
+  Params requested =
+      parseParams("[system]\nN = 200\n[physics]\nmu_r = 0.1\n", "now.toml", {"run.strain=3"});
   requested.physics.kn = 7e3;  // set in code after parsing: what it holds now is meant
   std::vector<std::string> kept;
   const Params p = continuedParams(requested, run, &kept);
@@ -215,9 +215,19 @@ TEST(Params, ARestartTakesTheKeysItsInputLeavesOutFromTheCheckpointsRun) {
   EXPECT_EQ(p.physics.kn, 7e3) << "set in code: today's";
   EXPECT_EQ(p.run.strain, 3) << "a restart may extend the run";
   EXPECT_EQ(p.run.strain_max, requested.run.strain_max);
-  const std::vector<std::string> told = {"physics.mu_s = 0.5",
-                                         "integrator.error_model = \"smooth\""};
+  const std::vector<std::string> told = {"integrator.error_model = \"smooth\"",
+                                         "physics.mu_s = 0.5"};
   EXPECT_EQ(kept, told) << "each key that differs from today's value is told";
+  // A key left out that the keys given imply (physics.conventions sets slip_bound): a
+  // checkpoint written before the key existed ran "friction", and goes on so.
+  std::string oldLfdem = toToml(parseParams("[physics]\nconventions = \"lfdem\"\n", "old"));
+  const auto line = oldLfdem.find("slip_bound = ");
+  ASSERT_NE(line, std::string::npos);
+  oldLfdem.erase(line, oldLfdem.find('\n', line) + 1 - line);
+  const Params lf = parseParams("[physics]\nconventions = \"lfdem\"\n", "now");
+  EXPECT_EQ(lf.integrator.slip_bound, choice::SlipBound::Sliding);
+  EXPECT_EQ(continuedParams(lf, parseResolvedInput(oldLfdem, "c.h5")).integrator.slip_bound,
+            choice::SlipBound::Friction);
   // Params built in code name every key: nothing is taken.
   Params inCode;
   inCode.physics.mu_s = 1;

@@ -285,6 +285,33 @@ TEST(StepControl, EachSchemeCountsItsVelocityEvaluations) {
   EXPECT_EQ(n, 6 * steps + 5 * rejected);
 }
 
+TEST(StepControl, UnderLfdemsSlipBoundTheDisplacementRuleLeavesTheRollingSlipAlone) {
+  // step = "displacement" bounds the sliding and the rolling slip whenever friction acts
+  // (slip_bound "friction"); "sliding" (LF_DEM's rule, System::adaptTimeStep) the sliding slip
+  // alone. At mu_r = 0, where contacts roll freely, it takes longer steps (measured: 303
+  // against 454 to strain 0.1; at mu_r = 0.5 both took 408, the rolling slip held small by its
+  // spring); without friction no slip bounds a step: the same trajectory, bit for bit.
+  for (const double muS : {0.0, 1.0}) {
+    Params p = frictionalRate();
+    p.system.phi = 0.52, p.physics.F0 = 0, p.shear.rate = 1;  // crowded: contacts roll
+    p.physics.mu_s = muS, p.physics.mu_r = 0;
+    p.integrator.step = choice::StepRule::Displacement;
+    p.integrator.disp_max = 1e-3;
+    const double until = 0.1 / p.shear.rate;
+    const Trajectory friction = runTo(p, until);
+    p.integrator.slip_bound = choice::SlipBound::Sliding;
+    const Trajectory sliding = runTo(p, until);
+    if (p.physics.mu_s == 0) {
+      EXPECT_EQ(sliding.steps, friction.steps);
+      EXPECT_EQ(sliding.displacement, friction.displacement);
+    } else {
+      EXPECT_LT(sliding.steps, friction.steps) << "the rolling slip must have bounded steps";
+    }
+    std::printf("mu_s %g, mu_r %g: %ld steps (friction), %ld (sliding)\n", p.physics.mu_s,
+                p.physics.mu_r, friction.steps, sliding.steps);
+  }
+}
+
 TEST(StepControl, TheControllerAcceptsProposesAndRedoesByEachErrorModel) {
   // Tolerance 1e-3. Accepted at error 2.5e-4: the next step may be 0.9·(1e-3/2.5e-4)^½ = 1.8
   // times longer (the O(dt²) estimate's factor), at most 2 (at error 1e-4: 0.9·√10 > 2).

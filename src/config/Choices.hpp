@@ -146,6 +146,16 @@ struct Table<StepRule> {
       {StepRule::Error, "error", "the Euler-midpoint difference held below integrator.tolerance"}};
 };
 
+enum class SlipBound { Friction, Sliding };
+template <>
+struct Table<SlipBound> {
+  static constexpr Entry<SlipBound> entries[] = {
+      {SlipBound::Friction, "friction",
+       "both slips (sliding and rolling) whenever friction acts (the published runs' rule)"},
+      {SlipBound::Sliding, "sliding",
+       "the sliding slip alone, the rolling slip never (LF_DEM's rule)"}};
+};
+
 enum class ErrorModel { Smooth, Stiff, Cones };
 template <>
 struct Table<ErrorModel> {

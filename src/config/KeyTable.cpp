@@ -100,8 +100,8 @@ const std::vector<KeySpec>& keySpecs() {
                 "lubrication stresslet"),
       choiceKey(&P::physics, &P::Physics::conventions, "physics", "conventions",
                 "model conventions; they set the defaults of one_body_stresslet, "
-                "squeeze_log_term, stresslet_lever, stresslet, spring_scaling, rolling_lever "
-                "and repulsion_scaling (given keys win)"),
+                "squeeze_log_term, stresslet_lever, stresslet, spring_scaling, rolling_lever, "
+                "repulsion_scaling and integrator.slip_bound (given keys win)"),
       choiceKey(&P::physics, &P::Physics::one_body_stresslet, "physics", "one_body_stresslet",
                 "each sphere's own stresslet"),
       choiceKey(&P::physics, &P::Physics::squeeze_log_term, "physics", "squeeze_log_term",
@@ -168,6 +168,9 @@ const std::vector<KeySpec>& keySpecs() {
       choiceKey(&P::integrator, &P::Integrator::step, "integrator", "step",
                 "step size; unless given, the method's: error for rkc, displacement for euler "
                 "and midpoint (and displacement alone means euler)"),
+      choiceKey(&P::integrator, &P::Integrator::slip_bound, "integrator", "slip_bound",
+                "step = \"displacement\": the contact slips disp_max bounds (set by "
+                "physics.conventions unless given)"),
       numberKey(&P::integrator, &P::Integrator::tolerance, "integrator", "tolerance",
                 {0, 0.1, true, false},
                 "step = \"error\": largest local error of a step, on positions and contact "

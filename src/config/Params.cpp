@@ -164,10 +164,11 @@ void completeIntegrator(Params& p, const std::function<bool(const std::string&)>
   Params::Integrator& in = p.integrator;
   using choice::Method;
   using choice::StepRule;
-  if (given("method") && !given("step"))
+  if (given("integrator.method") && !given("integrator.step"))
     in.step = in.method == Method::Rkc ? StepRule::Error : StepRule::Displacement;
-  if (given("step") && !given("method") && !in.errorControlled()) in.method = Method::Euler;
-  if (!in.errorControlled() && !given("disp_max"))
+  if (given("integrator.step") && !given("integrator.method") && !in.errorControlled())
+    in.method = Method::Euler;
+  if (!in.errorControlled() && !given("integrator.disp_max"))
     in.disp_max = Params::Integrator::kDisplacementRuleMax;
 }
 
@@ -180,17 +181,19 @@ void completeConventions(Params& p, const std::function<bool(const std::string&)
   auto preset = [&](const char* key, auto& value, auto shearjam, auto lf) {
     if (!given(key)) value = lfdem ? lf : shearjam;
   };
-  preset("one_body_stresslet", ph.one_body_stresslet, OneBodyStresslet::Einstein,
+  preset("physics.one_body_stresslet", ph.one_body_stresslet, OneBodyStresslet::Einstein,
          OneBodyStresslet::None);
-  preset("squeeze_log_term", ph.squeeze_log_term, SqueezeLogTerm::Included,
+  preset("physics.squeeze_log_term", ph.squeeze_log_term, SqueezeLogTerm::Included,
          SqueezeLogTerm::Dropped);
-  preset("stresslet_lever", ph.stresslet_lever, StressletLever::Separation,
+  preset("physics.stresslet_lever", ph.stresslet_lever, StressletLever::Separation,
          StressletLever::Contact);
-  preset("spring_scaling", ph.spring_scaling, SpringScaling::None, SpringScaling::MeanRadius);
-  preset("rolling_lever", ph.rolling_lever, RollingLever::Reduced, RollingLever::Radii);
-  preset("repulsion_scaling", ph.repulsion_scaling, RepulsionScaling::Plain,
+  preset("physics.spring_scaling", ph.spring_scaling, SpringScaling::None,
+         SpringScaling::MeanRadius);
+  preset("physics.rolling_lever", ph.rolling_lever, RollingLever::Reduced, RollingLever::Radii);
+  preset("physics.repulsion_scaling", ph.repulsion_scaling, RepulsionScaling::Plain,
          RepulsionScaling::Lfdem);
-  if (!given("stresslet") && ph.stresslet_lever == StressletLever::Contact)
+  preset("integrator.slip_bound", p.integrator.slip_bound, SlipBound::Friction, SlipBound::Sliding);
+  if (!given("physics.stresslet") && ph.stresslet_lever == StressletLever::Contact)
     ph.stresslet = Stresslet::Resistance;
 }
 
@@ -240,40 +243,13 @@ void validate(const Params& p, const std::string& origin) {
                            p.run.overlap_abort, p.physics.overlap_target));
 }
 
-Params parseParams(const std::string& text, const std::string& origin,
-                   const std::vector<std::string>& overrides) {
-  Params p;
-  toml::table root;
-  try {
-    root = toml::parse(text, origin);
-  } catch (const toml::parse_error& e) {
-    const auto& where = e.source().begin;
-    throw InputError(fmt::format("{}:{}:{}: TOML syntax error: {}", origin, where.line,
-                                 where.column, e.description()));
-  }
-  applyTable(p, root, origin);
-  for (const auto& o : overrides) applyOverride(p, o);
-  auto givenIn = [&](const std::string& section) {
-    return [&root, &overrides, section](const std::string& key) {
-      const std::string full = section + "." + key;
-      return root.at_path(full).node() != nullptr ||
-             std::any_of(overrides.begin(), overrides.end(),
-                         [&](const std::string& o) { return o.rfind(full + "=", 0) == 0; });
-    };
-  };
-  completeIntegrator(p, givenIn("integrator"));
-  completeConventions(p, givenIn("physics"));
-  validate(p, overrides.empty() ? origin : origin + " (with --set overrides)");
-  for (const auto& k : keySpecs())
-    if (!givenIn(k.section)(k.name)) p.defaulted.push_back(k.full());
-  return p;
-}
-
 namespace {
-/// Keys whose default changed after they were added, with the value they had before: a
-/// resolved input without the key was written by a code that ran that way.
+/// Keys whose value, left out, is not what the code did before the key existed (a default
+/// changed, or other keys now imply another), with that value: a resolved input without the key
+/// was written by a code that ran that way.
 const std::pair<const char*, const char*> kBeforeTheKey[] = {
-    {"integrator.error_model", "smooth"},  // default "cones" since session 30 (issue 34)
+    {"integrator.error_model", "smooth"},   // default "cones" since session 30 (issue 34)
+    {"integrator.slip_bound", "friction"},  // conventions = "lfdem" sets "sliding" (issue 31)
 };
 
 void copyKey(const KeySpec& k, const Params& from, Params& to) {
@@ -289,26 +265,49 @@ std::string valueText(const KeySpec& k, const Params& p) {
 }
 }  // namespace
 
+Params parseParams(const std::string& text, const std::string& origin,
+                   const std::vector<std::string>& overrides) {
+  Params p;
+  toml::table root;
+  try {
+    root = toml::parse(text, origin);
+  } catch (const toml::parse_error& e) {
+    const auto& where = e.source().begin;
+    throw InputError(fmt::format("{}:{}:{}: TOML syntax error: {}", origin, where.line,
+                                 where.column, e.description()));
+  }
+  applyTable(p, root, origin);
+  for (const auto& o : overrides) applyOverride(p, o);
+  auto given = [&](const std::string& full) {
+    return root.at_path(full).node() != nullptr ||
+           std::any_of(overrides.begin(), overrides.end(),
+                       [&](const std::string& o) { return o.rfind(full + "=", 0) == 0; });
+  };
+  completeIntegrator(p, given);
+  completeConventions(p, given);
+  validate(p, overrides.empty() ? origin : origin + " (with --set overrides)");
+  for (const auto& k : keySpecs())
+    if (!given(k.full())) p.defaulted[k.full()] = valueText(k, p);
+  return p;
+}
+
 Params parseResolvedInput(const std::string& text, const std::string& origin) {
   Params p = parseParams(text, origin);
   for (const auto& [key, before] : kBeforeTheKey)
-    if (std::find(p.defaulted.begin(), p.defaulted.end(), key) != p.defaulted.end())
-      applyOverride(p, fmt::format("{}={}", key, before));
+    if (p.defaulted.count(key)) applyOverride(p, fmt::format("{}={}", key, before));
   p.defaulted.clear();  // a resolved input names every key
   return p;
 }
 
 Params continuedParams(const Params& requested, const Params& checkpointRun,
                        std::vector<std::string>* kept) {
-  const Params defaults;
   Params p = requested;
-  for (const std::string& full : requested.defaulted) {
+  for (const auto& [full, parsed] : requested.defaulted) {
     const KeySpec* k = findKey(full);
-    if (!k || k->section == "run" && (k->name == "strain" || k->name == "strain_max" ||
-                                      k->name == "checkpoint_strain"))
+    if (!k || full == "run.strain" || full == "run.strain_max" || full == "run.checkpoint_strain")
       continue;
     // Left out but set since in code: what it holds now is meant.
-    if (valueText(*k, requested) != valueText(*k, defaults)) continue;
+    if (valueText(*k, requested) != parsed) continue;
     copyKey(*k, checkpointRun, p);
     if (kept && valueText(*k, p) != valueText(*k, requested))
       kept->push_back(fmt::format("{} = {}", full, valueText(*k, p)));

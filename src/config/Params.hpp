@@ -5,6 +5,7 @@
 /// forces in F0 (or 6πη0a²γ̇ when F0 = 0); stresses in σ0 = F0/(6πa²); rates in γ̇0 = F0/(6πη0a²).
 #include <cstdint>
 #include <limits>
+#include <map>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -119,6 +120,9 @@ struct Params {
     /// displacement: dt = disp_max / (largest speed); error: the step of the embedded
     /// Euler–midpoint error estimate (docs/model.md §Time integration; disp_max then bounds it).
     choice::StepRule step = choice::StepRule::Error;
+    /// step = "displacement": which contact slips disp_max bounds (step = "error": those of the
+    /// springs that act; its error estimate holds the rest)
+    choice::SlipBound slip_bound = choice::SlipBound::Friction;
     double tolerance = 1e-3;  ///< step = "error": largest local error per step [a]
     /// step = error: stiff bounds a spring's stretch term by its Coulomb cone's diameter, which
     /// a capped force cannot exceed, and a redo assumes O(dt), as a young spring's loading gives;
@@ -151,10 +155,11 @@ struct Params {
     double skin = 0.3;  ///< Verlet skin [a]; rebuild when a particle moved skin/2
   } neighbor;
 
-  /// "section.key" of each key the input and its --set options left out (parseParams fills it;
-  /// Params built in code leave it empty). A restart takes those still at their defaults from
-  /// the checkpoint's run (continuedParams), so a default changed since does not change it.
-  std::vector<std::string> defaulted;
+  /// Each key the input and its --set options left out ("section.key"), with the value
+  /// parseParams gave it (its default, or what the keys given imply). Params built in code leave
+  /// it empty. A restart takes those still at that value from the checkpoint's run
+  /// (continuedParams), so a default changed since does not change the run.
+  std::map<std::string, std::string> defaulted;
 };
 
 /// Reads a TOML input file, applies `--set section.key=value` overrides, validates everything.
@@ -174,14 +179,15 @@ void applyOverride(Params& params, const std::string& assignment);
 Params parseResolvedInput(const std::string& tomlText, const std::string& origin);
 
 /// The run a restart continues: `requested`, with each key it left out (Params::defaulted) and
-/// still holds at its default taken from `checkpointRun`. run.strain, run.strain_max and
-/// run.checkpoint_strain always stay `requested`'s. Each key so taken whose value differs from
+/// still holds at the value parsing gave it taken from `checkpointRun`. run.strain, run.strain_max
+/// and run.checkpoint_strain always stay `requested`'s. Each key so taken whose value differs from
 /// `requested`'s is added to `kept` as "section.key = value".
 Params continuedParams(const Params& requested, const Params& checkpointRun,
                        std::vector<std::string>* kept = nullptr);
 
 /// Sets every convention key (one_body_stresslet, squeeze_log_term, stresslet_lever, stresslet,
-/// spring_scaling, rolling_lever, repulsion_scaling) to physics.conventions' choice, as an input
+/// spring_scaling, rolling_lever, repulsion_scaling, integrator.slip_bound) to
+/// physics.conventions' choice, as an input
 /// that names only `conventions` gets them. Params built in code call it after setting
 /// `conventions`, which alone changes nothing.
 void presetConventions(Params& params);

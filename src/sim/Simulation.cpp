@@ -363,13 +363,15 @@ double Simulation::stepSize(const View2<double>& W, double& wMax) const {
   const double strainMax = std::min(dMax, params_.run.output_strain);
   double speed = std::max({std::fabs(rate_) * dMax / strainMax, wMax, jamRate_});
   if (forceModel_.contact.frictional()) {
-    // "displacement" bounds both slips whenever friction acts (the published runs' rule);
-    // "error" only those of the springs that act (LF_DEM's rule: no rolling bound at μr = 0).
+    // "displacement" bounds both slips whenever friction acts (slip_bound "friction", the
+    // published runs' rule) or the sliding slip alone ("sliding", LF_DEM's rule); "error" those
+    // of the springs that act (its error estimate holds the rest).
     const ContactLaw& c = forceModel_.contact;
-    const bool all = !params_.integrator.errorControlled();
-    speed =
-        std::max(speed, largestContactSlip(op_.list, geom_, config_.radius, W, rate_,
-                                           contacts_.state, all || c.muS > 0, all || c.muR > 0));
+    const Params::Integrator& in = params_.integrator;
+    const bool both = !in.errorControlled() && in.slip_bound == choice::SlipBound::Friction;
+    const bool rolling = in.errorControlled() ? c.muR > 0 : both;
+    speed = std::max(speed, largestContactSlip(op_.list, geom_, config_.radius, W, rate_,
+                                               contacts_.state, both || c.muS > 0, rolling));
   }
   return dMax / (speed > 0 ? speed : rateUnit_);
 }
