@@ -15,6 +15,7 @@ add_library(shearjam_core STATIC
   sim/Version.cpp
   sim/Configuration.cpp
   sim/MemoryGuard.cpp
+  sim/ImposedStress.cpp
   sim/Simulation.cpp
   sim/Chebyshev.cpp
   sim/Integrator.cpp

@@ -233,6 +233,9 @@ TEST(StressControl, RateControlledRunAlsoStopsBeyondTheJammingViscosity) {
   const RunSummary r = runSimulation(p, dir.string());
   EXPECT_TRUE(r.jammed);
   EXPECT_GT(r.eta_r, 1.5);
-  EXPECT_NEAR(r.strain, 0.02, 1e-3) << "stopped after the first row";
+  // The first row ends with the step that passes strain 0.02 (a step is at most one row long);
+  // a second row would end at 0.04 or beyond.
+  EXPECT_GE(r.strain, 0.02);
+  EXPECT_LT(r.strain, 0.04) << "stopped after the first row";
   EXPECT_NE(slurp(dir / "summary.json").find("\"jammed\": true"), std::string::npos);
 }

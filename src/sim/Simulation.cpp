@@ -74,11 +74,11 @@ Simulation::Simulation(const Params& p, Configuration c)
   rate_ = params_.shear.rate * (ph.F0 > 0 ? ph.F0 : 1.0);
   const double forceUnit = rateUnit_;
   stressUnit_ = rateUnit_ / kSixPi;
-  stressControl_ = params_.shear.stressControlled();
-  if (stressControl_) {
-    targetStress_ = params_.shear.stress * stressUnit_;
-    rate_ = targetStress_ * kSixPi;  // the solvent's rate; replaced by the first solve
-    jamRate_ = rate_ / params_.shear.jam_viscosity;
+  const bool stressControl = params_.shear.stressControlled();
+  if (stressControl) {
+    const double target = params_.shear.stress * stressUnit_;
+    rate_ = target * kSixPi;  // the solvent's rate; replaced by the first solve
+    imposedStress_ = ImposedStress(target, rate_ / params_.shear.jam_viscosity, 6 * N);
   }
   forceModel_.F0 = ph.F0;
   forceModel_.debyeLength = ph.debye_length;
@@ -89,8 +89,8 @@ Simulation::Simulation(const Params& p, Configuration c)
   forceModel_.xiMax = ph.lub_cutoff;
   // k_n "auto": start where the typical force (the larger of F0 and the shear force scale)
   // overlaps by the target, then adapt (StiffnessAdapter).
-  const double forceScale = stressControl_ ? ph.F0 * std::max(1.0, params_.shear.stress)
-                                           : (ph.F0 > 0 ? std::max(ph.F0, 10 * rate_) : 10 * rate_);
+  const double forceScale = stressControl ? ph.F0 * std::max(1.0, params_.shear.stress)
+                                          : (ph.F0 > 0 ? std::max(ph.F0, 10 * rate_) : 10 * rate_);
   setStiffness(ph.knAuto() ? forceScale / ph.overlap_target : ph.kn * forceUnit);
   forceModel_.contact.muS = ph.mu_s;
   forceModel_.contact.muR = ph.mu_r;
@@ -111,13 +111,12 @@ Simulation::Simulation(const Params& p, Configuration c)
       columnSolve(params_.solver.columns, order == choice::SweepOrder::Auto
                                               ? SolverTraits<ExecSpace>::columnSolve(N)
                                               : ColumnSolve::Fused));
-  const int columns = stressControl_ ? 2 : 1;
+  const int columns = stressControl ? 2 : 1;
   if (params_.solver.pcg != choice::Pcg::Auto)
     precond_.setSplit(params_.solver.pcg == choice::Pcg::Eisenstat);
   forces_ = PartForces("Simulation::forces", N);
   W_ = View2<double>("Simulation::W", 6 * N, 1);
   rhs_ = View2<double>("Simulation::rhs", 6 * N, columns);
-  if (stressControl_) parts_ = View2<double>("Simulation::parts", 6 * N, 2);
   x0_ = Positions("Simulation::x0", N);
   displacement_ = View2<double>("Simulation::displacement", N, 3);
   const double aMax = largestRadius(config_.radius);
@@ -182,7 +181,7 @@ StepInfo Simulation::solve(double at, bool refactor) {
                     strain_, bad));
   StepInfo info;
   StressParts stress;  // sums of the velocities solved for
-  if (!stressControl_) {
+  if (!imposedStress_.active()) {
     // b = R_FE:E∞ + F_R + F_C
     op_.affineForcing(geom_, rate_, rhs_, 0);
     setPairForces(forces_, rhs_, 0, true);
@@ -191,58 +190,29 @@ StepInfo Simulation::solve(double at, bool refactor) {
     PhaseScope timed(timing_, Phase::Stress);
     stress = computeStress(stressSum(W_, 0, rate_, true));
   } else {
-    // Column A: unit-rate forcing; column B: F_R + F_C at rest. σ_xy is linear in γ̇:
-    // σ = γ̇ (σ_A + η0) + σ_B, so γ̇ = (σ − σ_B)/(σ_A + η0) holds the imposed stress exactly.
+    // Column A: unit-rate forcing; column B: F_R + F_C at rest (ImposedStress).
     op_.affineForcing(geom_, 1.0, rhs_, 0);
     setPairForces(forces_, rhs_, 1, false);
-    const ColumnGram g = columnGram(rhs_, gramSums_);
-    // The columns' tolerance shares need γ̇, which the solve yields. Column B is solved as W₀
-    // around the last rate, whose change per evaluation is small (a few 10⁻⁴ of it), so column
-    // A needs little accuracy: its residual counts with the change alone (columnUnits). The
-    // expected change is kRateChangeMargin times the last one; the first evaluation (no last
-    // change) splits (A, B) plainly. If the γ̇ found breaks the bound, the solve goes on from its
-    // result around the γ̇ found (2–6% of the evaluations at N = 500–2000), until the bound holds.
-    const double before = rate_;
-    double base = rateChange_ >= 0 ? rate_ : 0.0;
-    double change = rateChange_ >= 0 ? kRateChangeMargin * rateChange_ : std::fabs(rate_);
-    info.cgIterations = 0;
-    StressParts a, b;
-    warmStart_.guess(parts_, at);
-    for (int pass = 1;; ++pass) {
-      const ColumnScalars unit =
-          columnUnits(g, rate_, base, change, base != 0 ? kAroundRateShare : 0.5);
-      double residual = 0;
-      shiftColumn(rhs_, base), shiftColumn(parts_, base);
-      info.cgIterations += solveVelocities(parts_, at, residual, unit, pass > 1);
-      shiftColumn(rhs_, -base), shiftColumn(parts_, -base);
-      PhaseScope timed(timing_, Phase::Stress);
-      a = computeStress(stressSum(parts_, 0, 1.0, false));
-      b = computeStress(stressSum(parts_, 1, 0.0, true));
-      const double V = config_.box.volume();
-      const double sigmaA = a.part[kHydro].xy / V + 1 / kSixPi;
-      const double sigmaB = (b.part[kHydro].xy + b.part[kRepulsion].xy + b.part[kContact].xy) / V;
-      rate_ = (targetStress_ - sigmaB) / sigmaA;
-      info.rateIndependentStress = sigmaB / stressUnit_;
-      // |r_c| ≤ residual · unit_c (the solve's units; its own |b_c| where unit is 0)
-      const double unitA = unit.v[0] > 0 ? unit.v[0] : std::sqrt(g.aa);
-      const double unitW = unit.v[1] > 0 ? unit.v[1] : g.combined(base);
-      const double rhs = g.combined(rate_);
-      info.cgResidual = rhs > 0 ? residual * (std::fabs(rate_ - base) * unitA + unitW) / rhs : 0;
-      if (!(info.cgResidual > params_.solver.tolerance)) break;  // also NaN: caught below
-      if (pass == kMaxSolvePasses)
-        throw SimulationError(fmt::format(
-            "strain {:.6f}, step {}: the stress-controlled velocities did not reach "
-            "solver.tolerance = {:g} in {} solves (relative residual at most {:.3e}, rate {:.6g})",
-            strain_, steps_, params_.solver.tolerance, pass, info.cgResidual, rate_));
-      change = 2 * std::fabs(rate_ - base), base = rate_;
-    }
-    rateChange_ = std::fabs(rate_ - before);
-    combineColumns(parts_, rate_, W_);
-    // The stress is linear in (W, γ̇) together, and its repulsive and contact parts do not
-    // depend on W: the stress of γ̇ U_A + U_B is γ̇ σ_A + σ_B, with no pass of its own.
-    stress = b;
-    stress.part[kHydro] = a.part[kHydro] * rate_;
-    stress.part[kHydro] += b.part[kHydro];
+    const View2<double>& columns = imposedStress_.columns();
+    warmStart_.guess(columns, at);
+    const ImposedStress::Solved s = imposedStress_.solve(
+        rhs_, rate_, config_.box.volume(), params_.solver.tolerance,
+        [&](const ColumnScalars& unit, bool again, double& residual) {
+          return solveVelocities(columns, at, residual, unit, again);
+        },
+        [&](int column, double rate, bool nonHydro) {
+          PhaseScope timed(timing_, Phase::Stress);
+          return computeStress(stressSum(columns, column, rate, nonHydro));
+        },
+        W_);
+    info.cgIterations = s.cgIterations, info.cgResidual = s.cgResidual;
+    info.rateIndependentStress = s.rateIndependentStress / stressUnit_;
+    if (!s.converged)
+      throw SimulationError(fmt::format(
+          "strain {:.6f}, step {}: the stress-controlled velocities did not reach "
+          "solver.tolerance = {:g} in {} solves (relative residual at most {:.3e}, rate {:.6g})",
+          strain_, steps_, params_.solver.tolerance, s.passes, info.cgResidual, rate_));
+    stress = s.stress;
   }
   const double worst = largestOverlap(geom_, op_.list.pairs);
   info.maxOverlap = worst;
@@ -325,19 +295,16 @@ void Simulation::keepStepStart() {
     dW_ = View2<double>("Simulation::dW", W_.extent(0), 1);
   }
   Kokkos::deep_copy(W0_, W_);
-  if (stressControl_) {
-    if (parts0_.extent(0) != parts_.extent(0))
-      parts0_ = View2<double>("Simulation::parts0", parts_.extent(0), parts_.extent(1));
-    Kokkos::deep_copy(parts0_, parts_);
-  }
+  if (imposedStress_.active()) imposedStress_.keepStart();
 }
 
 void Simulation::restoreStepStart(double rate, double rateChange) {
   // As if the rejected corrector had not been solved: the predictor's velocities and rate, and
   // a warm-start history that holds only them (the next solve starts from them).
   Kokkos::deep_copy(W_, W0_);
-  if (stressControl_) Kokkos::deep_copy(parts_, parts0_);
-  rate_ = rate, rateChange_ = rateChange;
+  if (imposedStress_.active()) imposedStress_.restoreStart();
+  rate_ = rate;
+  imposedStress_.setRateChange(rateChange);
   warmStart_.restart(time_);
 }
 
@@ -358,10 +325,10 @@ double Simulation::stepSize(const View2<double>& W, double& wMax) const {
   // ≤ disp_max (docs/model.md §Time integration); the strain also ≤ run.output_strain, so that
   // every output interval has a step of its own (error-controlled steps in a dilute flow outgrow
   // it). Under stress control γ̇ may approach zero (or turn negative) in a jammed state: the step is
-  // then bounded by the rate of a suspension at the jamming viscosity (jamRate_).
+  // then bounded by the rate of a suspension at the jamming viscosity (ImposedStress::jamRate).
   const double dMax = params_.integrator.disp_max;
   const double strainMax = std::min(dMax, params_.run.output_strain);
-  double speed = std::max({std::fabs(rate_) * dMax / strainMax, wMax, jamRate_});
+  double speed = std::max({std::fabs(rate_) * dMax / strainMax, wMax, imposedStress_.jamRate()});
   if (forceModel_.contact.frictional()) {
     // "displacement" bounds both slips whenever friction acts (slip_bound "friction", the
     // published runs' rule) or the sliding slip alone ("sliding", LF_DEM's rule); "error" those
@@ -429,7 +396,11 @@ void Simulation::diagnoseTrial(const View2<double>& U, double rate, double rate0
 class Simulation::StepStages final : public StageEvaluator {
  public:
   StepStages(Simulation& sim, const Box& start, const ContactStates& from)
-      : sim_(sim), start_(start), from_(from), rate_(sim.rate_), rateChange_(sim.rateChange_) {}
+      : sim_(sim),
+        start_(start),
+        from_(from),
+        rate_(sim.rate_),
+        rateChange_(sim.imposedStress_.rateChange()) {}
 
   StepInfo evaluate(const View2<double>& V, double rate, double dt, double c) override {
     sim_.advance(V, rate, dt, from_);
@@ -479,7 +450,7 @@ StepInfo Simulation::step() {
     Kokkos::deep_copy(contactsStart_, contacts_.state);
     from = contactsStart_;
     const bool controlled = params_.integrator.errorControlled();
-    const double rateAtStart = rate_, rateChangeAtStart = rateChange_;
+    const double rateAtStart = rate_, rateChangeAtStart = imposedStress_.rateChange();
     if (controlled) {
       keepStepStart();
       dt = control_.limit(dt);
@@ -612,7 +583,7 @@ SimulationState Simulation::state() const {
   s.nextStep = control_.nextStep(), s.rejectedSteps = rejectedSteps_;
   s.redoCauses.assign(redoCounts_.n.begin(), redoCounts_.n.end());
   s.spectralRadius = integrator_->spectralRadius();
-  s.rateChange = rateChange_;
+  s.rateChange = imposedStress_.rateChange();
   s.kn = forceModel_.contact.kn;
   s.strainAtAdaptation = stiffness_.window().start;
   s.overlapInWindow = stiffness_.window().overlap;
@@ -631,7 +602,7 @@ SimulationState Simulation::state() const {
     }
   }
   s.W = toHostVector(W_);
-  if (stressControl_) s.parts = toHostVector(parts_);
+  if (imposedStress_.active()) s.parts = toHostVector(imposedStress_.columns());
   s.displacement = toHostVector(displacement_);
   const WarmStart::History history = warmStart_.history();
   s.solveHistory = history.held, s.solveTimes = history.times;
@@ -662,7 +633,7 @@ void Simulation::restore(const SimulationState& s) {
   // An older state's redos have no cause: the causes then sum to fewer than rejectedSteps_.
   if (s.redoCauses.size() == redoCounts_.n.size())
     std::copy(s.redoCauses.begin(), s.redoCauses.end(), redoCounts_.n.begin());
-  rateChange_ = s.rateChange;
+  imposedStress_.setRateChange(s.rateChange);
   setStiffness(s.kn);
   integrator_->setSpectralRadius(s.spectralRadius);  // after setStiffness, which rescales it
   stiffness_.setWindow({s.strainAtAdaptation, s.overlapInWindow});
@@ -692,9 +663,10 @@ void Simulation::restore(const SimulationState& s) {
   }
   fromHost(s.W, W_, "velocities");
   fromHost(s.displacement, displacement_, "non-affine displacement");
-  if (stressControl_) fromHost(s.parts, parts_, "stress-control velocities");
+  if (imposedStress_.active())
+    fromHost(s.parts, imposedStress_.columns(), "stress-control velocities");
   warmStart_.setHistory({s.solveHistory, s.solveTimes, s.previousSolution},
-                        stressControl_ ? parts_ : W_);
+                        imposedStress_.active() ? imposedStress_.columns() : W_);
   const size_t blocks = 36 * static_cast<size_t>(N);
   if (!needBuild_ && s.pivotInverse.size() == blocks &&
       (s.pivots.empty() || s.pivots.size() == blocks))

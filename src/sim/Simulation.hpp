@@ -12,6 +12,7 @@
 #include "observables/Stress.hpp"
 #include "physics/ContactRecords.hpp"
 #include "sim/Configuration.hpp"
+#include "sim/ImposedStress.hpp"
 #include "sim/Integrator.hpp"
 #include "sim/PhaseTimes.hpp"
 #include "sim/RedoDiagnosis.hpp"
@@ -110,9 +111,9 @@ class Simulation {
   double shearStress(const Sym3& particleStress, double rate) const;
   /// The internal rate of one unit of the reported rate (γ̇0, or the imposed γ̇ for F0 = 0).
   double rateUnit() const { return rateUnit_; }
-  bool stressControlled() const { return stressControl_; }
+  bool stressControlled() const { return imposedStress_.active(); }
   /// Stress control: the rate below which a run counts as shear-jammed [internal].
-  double jamRate() const { return jamRate_; }
+  double jamRate() const { return imposedStress_.jamRate(); }
   /// Converts an internal stress sum (not divided by V) to the run's stress unit.
   StressReport report(const StressParts& sums) const;
 
@@ -143,15 +144,10 @@ class Simulation {
 
   Params params_;
   Configuration config_;
-  double rate_ = 1;  ///< γ̇ in internal units
-  /// Stress control: |Δγ̇| of the last evaluation (the expected change of the next one's
-  /// solve around the last rate); −1 before the first.
-  double rateChange_ = -1;
-  double rateUnit_ = 1;  ///< internal rate per reported unit
-  bool stressControl_ = false;
-  double targetStress_ = 0;  ///< imposed σ_xy, internal units
-  double jamRate_ = 0;       ///< stress control: σ/(η0 η_jam), internal
-  double stressUnit_ = 1;    ///< internal stress per unit of the reported stress
+  double rate_ = 1;              ///< γ̇ in internal units
+  double rateUnit_ = 1;          ///< internal rate per reported unit
+  ImposedStress imposedStress_;  ///< shear.control = "stress": the rate that holds σ_xy
+  double stressUnit_ = 1;        ///< internal stress per unit of the reported stress
   double strain_ = 0, time_ = 0;
   long steps_ = 0;
   /// step = "error": accepts, redoes and proposes steps; the steps it redid with a smaller dt.
@@ -181,26 +177,9 @@ class Simulation {
   ContactHistory contacts_;
   ContactStates contactsStart_;  ///< springs at the start of a midpoint step
   View2<double> W_, rhs_;
-  View2<double> W0_, dW_, parts0_;  ///< step = "error": the step's first velocities, U½ − U₀
-  View2<double> displacement_;      ///< N × 3 non-affine displacement since the last clear
-  /// Stress control: solves per evaluation at most (the first with the last γ̇'s tolerance
-  /// shares, then on from the result with the new γ̇'s).
-  static constexpr int kMaxSolvePasses = 4;
-  /// The next evaluation's |Δγ̇| is expected below this many times the last one's. Measured at
-  /// N = 500 (perf/NOTES.md, sixth session): |Δγ̇|/γ̇ has median 0.9e−4 and 99th percentile
-  /// 1.2e−3; margins 2, 10, 30 continued 17%, 7% and 2% of the solves, for 34.0, 38.4 and 41.3
-  /// CG iterations per evaluation (both columns).
-  static constexpr double kRateChangeMargin = 10;
-  /// W₀'s share of the tolerance when it is solved around the last rate (the rest is A's; the
-  /// plain split of a first evaluation gives each half). Column A then needs a few iterations
-  /// more, W₀ about 2 fewer, and fewer solves go on for a new rate. 0.5 → 0.9 (perf/NOTES.md,
-  /// eighth session): the larger column's iterations per solve 35.5 → 33.1 at N = 500 and
-  /// 37.0 → 34.6 at N = 2000; continued solves 4.9% → 2.4% and 7.6% → 5.8%; the same time at
-  /// N = 500 on 1 thread, 5–8% less on 2 (A's thread is idle anyway), and 3–18% less at 2000.
-  static constexpr double kAroundRateShare = 0.9;
-  HostSums gramSums_{"Simulation::gramSums", 3};
-  View2<double> parts_;  ///< stress control: velocities of columns A (unit rate) and B
-  WarmStart warmStart_;  ///< where each solve starts
+  View2<double> W0_, dW_;       ///< step = "error": the step's first velocities, U½ − U₀
+  View2<double> displacement_;  ///< N × 3 non-affine displacement since the last clear
+  WarmStart warmStart_;         ///< where each solve starts
   Positions x0_;
   PhaseTimes* timing_ = nullptr;
 };
