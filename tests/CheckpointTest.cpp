@@ -76,9 +76,12 @@ std::string withoutWallTime(std::string s) {
 }
 
 /// A run that was interrupted and restarted against the same run done straight: the same table,
-/// summary, final state and trajectory frames (none lost or doubled).
+/// summary, final state and trajectory frames (none lost or doubled). A trajectory a kill left
+/// damaged was set aside (trajectory.damaged.h5, said on stderr): the new one holds the straight
+/// run's last frames, from the checkpoint on.
 void expectSameRun(const std::string& straight, const std::string& killed,
                    const std::string& context) {
+  const bool setAside = fs::exists(fs::path(killed) / "trajectory.damaged.h5");
   EXPECT_EQ(slurp(fs::path(straight) / "series.csv"), slurp(fs::path(killed) / "series.csv"))
       << context;
   EXPECT_EQ(withoutWallTime(slurp(fs::path(straight) / "summary.json")),
@@ -93,12 +96,18 @@ void expectSameRun(const std::string& straight, const std::string& killed,
                           "observables/contacts/normal_force/value", "observables/eta_r/value"}) {
     std::vector<hsize_t> da, db;
     const auto va = h5::readArray<double>(fa, set, &da), vb = h5::readArray<double>(fb, set, &db);
-    EXPECT_EQ(da, db) << set << context;
-    ASSERT_EQ(va.size(), vb.size()) << set << context;
-    for (size_t q = 0; q < va.size(); ++q)
-      ASSERT_TRUE(va[q] == vb[q] || (std::isnan(va[q]) && std::isnan(vb[q])))
-          << set << " " << q << context;
     EXPECT_EQ(da[0], 4u) << set << ": one frame per 0.05 of strain" << context;
+    ASSERT_GE(da[0], db[0]) << set << context;
+    if (!setAside) EXPECT_EQ(da, db) << set << context;
+    if (setAside) EXPECT_GE(db[0], 1u) << set << ": the frames from the checkpoint on" << context;
+    // The straight run's last frames (all of them unless set aside). The contacts' extent is
+    // the largest count of the file's frames: a new file's may be smaller.
+    if (setAside && std::string(set).find("contacts") != std::string::npos) continue;
+    ASSERT_EQ(va.size() / da[0] * db[0], vb.size()) << set << context;
+    const size_t skip = va.size() - vb.size();
+    for (size_t q = 0; q < vb.size(); ++q)
+      ASSERT_TRUE(va[skip + q] == vb[q] || (std::isnan(va[skip + q]) && std::isnan(vb[q])))
+          << set << " " << q << context;
   }
 }
 
@@ -398,6 +407,38 @@ TEST(Checkpoint, OutputDirectoryHoldingARunIsProtected) {
   o = shell("run " + args + " --set run.output_strain=0.025 --out " + out + " --force");
   ASSERT_EQ(o.status, 0) << o.output;
   EXPECT_NE(slurp(fs::path(out) / "series.csv"), series);
+}
+
+TEST(Checkpoint, ADamagedTrajectoryIsSetAsideAndTheRunGoesOn) {
+  // A trajectory a kill left unreadable (here its superblock overwritten): the restart keeps it
+  // as trajectory.damaged.h5, says so, and goes on with a new trajectory from the checkpoint;
+  // the series and summary are the straight run's.
+  const fs::path dir = test::scratchDir("checkpoint_damaged_trajectory");
+  const std::string straight = (dir / "straight").string(), damaged = (dir / "damaged").string();
+  ASSERT_EQ(shell("run " + kInput + kSmall + " --set run.strain=0.2 --out " + straight).status, 0);
+  ASSERT_EQ(shell("run " + kInput + kSmall + " --set run.strain=0.1 --out " + damaged).status, 0);
+  const fs::path trajectory = fs::path(damaged) / "trajectory.h5";
+  const auto bytes = fs::file_size(trajectory);
+  {
+    std::fstream f(trajectory, std::ios::in | std::ios::out | std::ios::binary);
+    const std::string garbage(64, '\x5a');
+    f.write(garbage.data(), static_cast<std::streamsize>(garbage.size()));
+  }
+  const test::Outcome r =
+      shell("run " + kInput + kSmall + " --set run.strain=0.2 --restart " + damaged);
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("cannot be continued"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("new trajectory starts"), std::string::npos) << r.output;
+  const fs::path aside = fs::path(damaged) / "trajectory.damaged.h5";
+  ASSERT_TRUE(fs::exists(aside)) << "the damaged file is kept, not deleted";
+  EXPECT_EQ(fs::file_size(aside), bytes);
+  EXPECT_EQ(slurp(fs::path(straight) / "series.csv"), slurp(fs::path(damaged) / "series.csv"));
+  EXPECT_EQ(withoutWallTime(slurp(fs::path(straight) / "summary.json")),
+            withoutWallTime(slurp(fs::path(damaged) / "summary.json")));
+  h5::Handle f = h5::openFile(trajectory.string(), h5::Mode::Read);
+  std::vector<hsize_t> dims;
+  h5::readArray<double>(f, "observables/eta_r/value", &dims);
+  EXPECT_EQ(dims[0], 2u) << "the frames of strain 0.15 and 0.2";
 }
 
 TEST(Checkpoint, RestartWithoutTheTrajectoryContinuesTheSeries) {

@@ -330,6 +330,15 @@ void requireSameInput(const Params& params, const std::string& checkpointInput,
 }
 
 namespace {
+/// Renames `path` to NAME.damaged.h5 (or .damaged-2.h5, ... if taken); returns the new path.
+fs::path setAside(const fs::path& path) {
+  fs::path aside = fs::path(path).replace_extension(".damaged.h5");
+  for (int k = 2; fs::exists(aside); ++k)
+    aside = fs::path(path).replace_extension(fmt::format(".damaged-{}.h5", k));
+  fs::rename(path, aside);
+  return aside;
+}
+
 /// The run `checkpoint` holds, continued with `requested`'s run length: keys `requested` left
 /// out come from the checkpoint (each one a default changed since is told on stderr); the keys
 /// it gives must match.
@@ -376,7 +385,20 @@ RunSummary runSimulation(const Params& requested, const std::string& dir,
     // duplicates.
     series.emplace(SeriesFile::resume(seriesPath, st.seriesBytes, checkpoint));
     if (fs::exists(trajectoryPath)) {
-      trajectory.emplace(Trajectory::resume(trajectoryPath.string(), st.frames));
+      try {
+        trajectory.emplace(Trajectory::resume(trajectoryPath.string(), st.frames));
+      } catch (const std::exception& e) {
+        // HDF5 is not safe against a kill: a write cut off (SIGKILL, power loss) can leave a
+        // chunk that no longer inflates. The series and checkpoint are whole; the damaged file
+        // is kept beside a new trajectory, which starts at the checkpoint.
+        const fs::path aside = setAside(trajectoryPath);
+        std::cerr << fmt::format(
+            "warning: {} cannot be continued ({}); kept as {}. A new trajectory starts at strain "
+            "{:.4f} (its frame 0 is series row {})\n",
+            trajectoryPath.string(), e.what(), aside.string(), simHolder->strain(), st.frames);
+        trajectory.emplace(
+            Trajectory::create(trajectoryPath.string(), simHolder->state().radius, toToml(params)));
+      }
     } else {
       // A run carried to another machine with only its small files (series, checkpoint): the
       // series goes on whole, the trajectory starts again here.
