@@ -26,7 +26,10 @@ add_library(shearjam_core STATIC
   sim/RedoDiagnosis.cpp
   sim/Statistics.cpp
   sim/SteadyState.cpp
+  run/CorrelationSampling.cpp
+  run/Restart.cpp
   run/Run.cpp
+  run/Summary.cpp
   run/FlowCurve.cpp
   run/Sweep.cpp
   run/Evaluate.cpp

@@ -18,6 +18,7 @@
 #include "TestSystems.hpp"
 #include "io/Checkpoint.hpp"
 #include "io/Hdf5.hpp"
+#include "run/Restart.hpp"
 #include "run/Run.hpp"
 #include "sim/Simulation.hpp"
 
