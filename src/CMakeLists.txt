@@ -43,6 +43,7 @@ add_library(shearjam_core STATIC
   io/CorrelationTable.cpp
   io/EvaluationFiles.cpp
   io/SeriesFile.cpp
+  io/LfdemBinaryFile.cpp
   io/LfdemFile.cpp
 )
 target_include_directories(shearjam_core PUBLIC

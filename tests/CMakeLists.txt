@@ -14,6 +14,7 @@ add_executable(shearjam_tests
   ContactTest.cpp
   ConventionsTest.cpp
   LfdemReferenceTest.cpp
+  LfdemBinaryFileTest.cpp
   RegressionHashTest.cpp
   StressControlTest.cpp
   FlowCurveTest.cpp

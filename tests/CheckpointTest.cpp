@@ -99,8 +99,11 @@ void expectSameRun(const std::string& straight, const std::string& killed,
     const auto va = h5::readArray<double>(fa, set, &da), vb = h5::readArray<double>(fb, set, &db);
     EXPECT_EQ(da[0], 4u) << set << ": one frame per 0.05 of strain" << context;
     ASSERT_GE(da[0], db[0]) << set << context;
-    if (!setAside) EXPECT_EQ(da, db) << set << context;
-    if (setAside) EXPECT_GE(db[0], 1u) << set << ": the frames from the checkpoint on" << context;
+    if (setAside) {
+      EXPECT_GE(db[0], 1u) << set << ": the frames from the checkpoint on" << context;
+    } else {
+      EXPECT_EQ(da, db) << set << context;
+    }
     // The straight run's last frames (all of them unless set aside). The contacts' extent is
     // the largest count of the file's frames: a new file's may be smaller.
     if (setAside && std::string(set).find("contacts") != std::string::npos) continue;

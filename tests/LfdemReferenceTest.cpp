@@ -61,6 +61,9 @@ struct Case {
   std::string configuration, output;
   std::string control = "rate";
   double F0 = 0, stress = 0, muS = 0, muR = 0;
+  /// Whether the Y^M stresslet term explains all that is left beyond LF_DEM's rounding (the
+  /// kKnownOnly checks); false where a residual is measured and not yet explained.
+  bool explained = true;
 };
 
 /// LF_DEM's parameter files in shearjam's keys, through the parser as a user's input goes.
@@ -197,6 +200,7 @@ void expectAgreement(const Case& c) {
   EXPECT_LT(std::abs(r.N2), kGoal);
   EXPECT_LT(r.velocity, kGoal);
   EXPECT_LT(r.angular, kGoal);
+  if (!c.explained) return;
   EXPECT_LT(std::abs(rest.etaR), kKnownOnly);
   EXPECT_LT(std::abs(rest.N1), kKnownOnly);
   EXPECT_LT(std::abs(rest.N2), kKnownOnly);
@@ -213,6 +217,19 @@ TEST(LfdemReference, FrictionlessPackingAtRestIsLubricationAlone) {
 TEST(LfdemReference, SnapshotWithContactsAndRepulsionUnderImposedStress) {
   expectAgreement(
       Case{"A_snapshot/snapA.dat", "A_snapshot/stress_control", "stress", 1.0, 10.0, 1.0, 0.0});
+}
+
+// Case A at strain 5 from LF_DEM's own checkpoint (its binary configuration): 522 contacts with
+// their sliding springs, 133 of them on the Coulomb cone. The first frozen case with sliding
+// friction in the springs (the text files carry no spring state); without the springs η_r would
+// be 16.56, with them LF_DEM gives 44.32. Measured: every quantity within the 1e-3 goal (η_r
+// +6.7e-4, rate −6.7e-4, N1 −4.0e-4, N2 −1.5e-4, |ΔU|/|U| 4.2e-4, |ΔΩ|/|Ω| 1.5e-4). Beyond the
+// Y^M term 4.4e-4 in η_r and 2.6e-4 in N2 are left, ten times the spring-free cases' residual:
+// not explained yet, so only the goal is asserted here.
+TEST(LfdemReference, CheckpointWithSlidingSpringsUnderImposedStress) {
+  Case c{"A_springs/confA5.dat", "A_springs", "stress", 1.0, 10.0, 1.0, 0.0};
+  c.explained = false;
+  expectAgreement(c);
 }
 
 TEST(LfdemReference, SnapshotWithContactsAndRepulsionUnderImposedRate) {

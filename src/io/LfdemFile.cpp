@@ -11,6 +11,8 @@
 #include <stdexcept>
 #include <vector>
 
+#include "io/LfdemBinaryFile.hpp"
+
 namespace shearjam {
 namespace {
 constexpr double kFourPiOver3 = 4.18879020478639098;
@@ -30,6 +32,7 @@ std::vector<std::string> lfDemFields(const std::string& line) {
 }  // namespace
 
 Configuration readLfDemConfiguration(const std::string& path) {
+  if (isLfDemBinaryConfiguration(path)) return readLfDemBinaryConfiguration(path);
   std::ifstream in(path);
   if (!in) throw InputError(fmt::format("{}: cannot open the configuration file", path));
   std::string header, values;

@@ -7,15 +7,26 @@
 
 #include "config/Params.hpp"
 #include "core/Box.hpp"
+#include "core/Vec3.hpp"
 #include "neighbors/NeighborList.hpp"
 
 namespace shearjam {
+
+/// A contact's springs to start from: pair i < j, sliding stretch ξ (from i's side) and rolling
+/// stretch ψ, in a (kernels/physics/Contacts.hpp ContactState).
+struct ContactSeed {
+  int i = 0, j = 0;
+  Vec3 xi, psi;
+};
 
 struct Configuration {
   Box box;
   Positions x;
   View1<double> radius;
   double strain = 0;  ///< accumulated strain of the file's box (0 for generated packings)
+  /// Springs of contacts at the start (LF_DEM's binary configurations carry them); pairs that do
+  /// not touch at the start drop theirs, as any separated pair does.
+  std::vector<ContactSeed> springs;
 };
 
 /// Random non-overlapping bidisperse packing (radii 1 and size_ratio, small_volume_fraction of

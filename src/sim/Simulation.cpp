@@ -3,6 +3,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -48,6 +49,35 @@ ColumnSolve columnSolve(choice::Columns choice, ColumnSolve automatic) {
   return automatic;
 }
 
+/// A neighbor list of the seeds' pairs alone (row i: its seeds' j > i) and their states: the
+/// "old" history that carryContactHistory maps into the first list.
+void seededHistory(const std::vector<ContactSeed>& seeds, int N, NeighborList& list,
+                   ContactStates& states) {
+  std::vector<ContactSeed> sorted = seeds;
+  std::sort(sorted.begin(), sorted.end(), [](const ContactSeed& a, const ContactSeed& b) {
+    return a.i != b.i ? a.i < b.i : a.j < b.j;
+  });
+  const int pairs = static_cast<int>(sorted.size());
+  list.offsets = View1<int>("Simulation::seedOffsets", N + 1);
+  list.neighbors = View1<int>("Simulation::seedNeighbors", pairs);
+  list.pairs = pairs;
+  states = ContactStates("Simulation::seedStates", pairs);
+  auto offsets = Kokkos::create_mirror_view(list.offsets);
+  auto neighbors = Kokkos::create_mirror_view(list.neighbors);
+  auto state = Kokkos::create_mirror_view(states);
+  for (int i = 0; i <= N; ++i) offsets(i) = 0;
+  for (int k = 0; k < pairs; ++k) {
+    ++offsets(sorted[k].i + 1);
+    neighbors(k) = sorted[k].j;
+    state(k).xi = sorted[k].xi, state(k).psi = sorted[k].psi;
+    state(k).flags = ContactState::kActive;
+  }
+  for (int i = 0; i < N; ++i) offsets(i + 1) += offsets(i);
+  Kokkos::deep_copy(list.offsets, offsets);
+  Kokkos::deep_copy(list.neighbors, neighbors);
+  Kokkos::deep_copy(states, state);
+}
+
 }  // namespace
 
 Simulation::Simulation(const Params& p, Configuration c)
@@ -64,6 +94,8 @@ Simulation::Simulation(const Params& p, Configuration c)
       warmStart_(p.solver.warm_start) {
   const auto& ph = params_.physics;
   const int N = static_cast<int>(config_.radius.extent(0));
+  seeds_ = std::move(config_.springs);
+  config_.springs.clear();
   integrator_ = makeIntegrator(params_.integrator, 6 * N);
   strain_ = config_.strain;
   // Units (docs/model.md): F0 > 0: force F0, rate γ̇0 = F0/(6πη0a²), stress σ0 = F0/(6πa²).
@@ -147,10 +179,15 @@ void Simulation::refreshNeighbors() {
                          params_.neighbor.skin)
     return;
   PhaseScope timed(timing_, Phase::Neighbors);
-  const NeighborList old = op_.list;
+  NeighborList old = op_.list;
+  ContactStates oldState = contacts_.state;
+  if (!seeds_.empty()) {  // the first build: the configuration's springs are the history
+    seededHistory(seeds_, static_cast<int>(config_.radius.extent(0)), old, oldState);
+    seeds_.clear();
+  }
   buildNeighborList(config_.box, config_.x, config_.radius, params_.physics.lub_cutoff,
                     params_.neighbor.skin, op_.list);
-  carryContactHistory(old, contacts_.state, op_.list, contacts_);
+  carryContactHistory(old, oldState, op_.list, contacts_);
   driftSinceBuild_ = strainSinceBuild_ = 0;
   needBuild_ = false;
 }

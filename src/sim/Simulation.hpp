@@ -181,6 +181,8 @@ class Simulation {
   View2<double> displacement_;  ///< N × 3 non-affine displacement since the last clear
   WarmStart warmStart_;         ///< where each solve starts
   Positions x0_;
+  /// Springs the configuration started with: carried into the first neighbor list, then dropped.
+  std::vector<ContactSeed> seeds_;
   PhaseTimes* timing_ = nullptr;
 };
 
