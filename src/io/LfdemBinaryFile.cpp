@@ -75,9 +75,9 @@ Configuration readLfDemBinaryConfiguration(const std::string& path) {
   b.next<double>("vf");
   const double lx = b.next<double>("lx"), ly = b.next<double>("ly"), lz = b.next<double>("lz");
   const double dispx = b.next<double>("shift x"), dispy = b.next<double>("shift y");
-  if (!(lx > 0 && ly > 0 && lz > 0))
-    throw InputError(
-        fmt::format("{}: lx, ly, lz = {} {} {}: expected a 3D box (all > 0)", path, lx, ly, lz));
+  if (!(lx > 0 && ly > 0 && lz > 0 && std::isfinite(lx) && std::isfinite(ly) && std::isfinite(lz)))
+    throw InputError(fmt::format(
+        "{}: lx, ly, lz = {} {} {}: expected a 3D box (all finite and > 0)", path, lx, ly, lz));
   if (!(std::isfinite(dispx) && std::fabs(dispx) <= 1e6 * lx) || dispy != 0)
     throw InputError(
         fmt::format("{}: Lees-Edwards shift ({}, {}): expected a finite shift along x alone", path,
