@@ -72,8 +72,9 @@ inline Reference& reference(int N) {
 
 inline PairForceModel forceModel(const Reference& r) {
   PairForceModel model;
-  model.F0 = r.params.physics.F0, model.debyeLength = r.params.physics.debye_length;
-  model.xiMax = r.params.physics.lub_cutoff, model.contact = r.sim->contactLaw();
+  model.repulsion.F0 = r.params.physics.F0;
+  model.repulsion.debyeLength = r.params.physics.debye_length;
+  model.repulsion.xiMax = r.params.physics.lub_cutoff, model.contact = r.sim->contactLaw();
   return model;
 }
 

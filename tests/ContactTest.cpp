@@ -111,7 +111,8 @@ TEST(Repulsion, AmplitudeFollowsTheChosenRadiusScaling) {
   } cases[3] = {{0, 1, "plain"}, {2, 7.0 / 6, "derjaguin"}, {1, 7.0 / 12, "lfdem"}};
   for (const auto& k : cases) {
     Rig rig({1, 1.4});
-    rig.model.F0 = F0, rig.model.debyeLength = lambda, rig.model.radiusFactor = k.factor;
+    rig.model.repulsion.F0 = F0, rig.model.repulsion.debyeLength = lambda;
+    rig.model.repulsion.radiusFactor = k.factor;
     rig.place({{10, 10, 10}, {12.4 + h, 10, 10}});
     rig.rebuild();
     rig.evaluate();
@@ -121,7 +122,7 @@ TEST(Repulsion, AmplitudeFollowsTheChosenRadiusScaling) {
   }
   // LF_DEM's convention: two radius-1 spheres in contact repel with F0/2.
   Rig rig({1, 1});
-  rig.model.F0 = F0, rig.model.radiusFactor = 1;
+  rig.model.repulsion.F0 = F0, rig.model.repulsion.radiusFactor = 1;
   rig.place({{10, 10, 10}, {12 - 1e-3, 10, 10}});
   rig.rebuild();
   rig.evaluate();

@@ -55,8 +55,8 @@ struct Rebuilt {
     op.list = sim.neighborList();
     computePairGeometry(c.box, c.x, c.radius, op.list, geom);
     op.update(geom, p.physics.lub_cutoff, p.physics.lub_regularization);
-    model.F0 = p.physics.F0, model.debyeLength = p.physics.debye_length;
-    model.xiMax = p.physics.lub_cutoff, model.contact = sim.contactLaw();
+    model.repulsion.F0 = p.physics.F0, model.repulsion.debyeLength = p.physics.debye_length;
+    model.repulsion.xiMax = p.physics.lub_cutoff, model.contact = sim.contactLaw();
   }
 
   /// |R W − b| / |b|, b = R_FE:E∞ at γ̇ + F_R + F_C.

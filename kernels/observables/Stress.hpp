@@ -79,7 +79,8 @@ struct StressSum {
       }
       if (nonHydro) {
         const Vec3 away = -g.d;
-        add(s, kRepulsion, symOuter(g.rij, away) * (-0.5 * forces.repulsion(ai, radius(j), g.h)));
+        add(s, kRepulsion,
+            symOuter(g.rij, away) * (-0.5 * forces.repulsion.magnitude(ai, radius(j), g.h)));
         if (g.h < 0) {  // normal and sliding force on i; the rolling couple has no force
           double side;
           const ContactState& c = contacts.of(i, j, k, side);

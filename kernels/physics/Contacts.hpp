@@ -148,6 +148,23 @@ struct ContactHistory {
   }
 };
 
+/// The contact as a pair term (physics/PairSum.hpp): the normal spring and the sliding and
+/// rolling springs of the history, on touching pairs (h < 0).
+struct ContactTerm {
+  ContactLaw law;
+  ContactHistory history;
+
+  static constexpr bool kTorque = true;
+  KOKKOS_INLINE_FUNCTION bool onFirst(int i, int j, int k, const PairGeometry& g, double ai,
+                                      double aj, Vec3& force, Vec3& torque) const {
+    if (g.h >= 0) return false;
+    double side;
+    const ContactState& s = history.of(i, j, k, side);
+    law.onFirst(g, ai, aj, s, side, force, torque);
+    return true;
+  }
+};
+
 namespace detail {
 KOKKOS_INLINE_FUNCTION int findInRow(const View1<int>& offsets, const View1<int>& nbr, int row,
                                      int j) {

@@ -112,13 +112,14 @@ Simulation::Simulation(const Params& p, Configuration c)
     rate_ = target * kSixPi;  // the solvent's rate; replaced by the first solve
     imposedStress_ = ImposedStress(target, rate_ / params_.shear.jam_viscosity, 6 * N);
   }
-  forceModel_.F0 = ph.F0;
-  forceModel_.debyeLength = ph.debye_length;
+  forceModel_.repulsion.F0 = ph.F0;
+  forceModel_.repulsion.debyeLength = ph.debye_length;
   // The force and stress units stay F0 and F0/(6πa²) in every convention (LF_DEM's too).
-  forceModel_.radiusFactor = ph.repulsion_scaling == choice::RepulsionScaling::Derjaguin ? 2.0
-                             : ph.repulsion_scaling == choice::RepulsionScaling::Lfdem   ? 1.0
-                                                                                         : 0.0;
-  forceModel_.xiMax = ph.lub_cutoff;
+  forceModel_.repulsion.radiusFactor =
+      ph.repulsion_scaling == choice::RepulsionScaling::Derjaguin ? 2.0
+      : ph.repulsion_scaling == choice::RepulsionScaling::Lfdem   ? 1.0
+                                                                  : 0.0;
+  forceModel_.repulsion.xiMax = ph.lub_cutoff;
   // k_n "auto": start where the typical force (the larger of F0 and the shear force scale)
   // overlaps by the target, then adapt (StiffnessAdapter).
   const double forceScale = stressControl ? ph.F0 * std::max(1.0, params_.shear.stress)
