@@ -282,6 +282,30 @@ TEST(Contacts, SpringsTurnWithAPairRotatingAsASolidBody) {
   EXPECT_NEAR(norm(s.xi), norm(loaded.xi), delta * omega * angle + 1e-12);
 }
 
+TEST(Contacts, LfdemProjectsTheSlidingStretchAndLeavesTheRollingOne) {
+  // A stretch with a normal part (the contact turned since it was loaded), n = e_x, no cap
+  // (μ = ∞): ours turns it onto the tangent plane keeping its length; LF_DEM's convention
+  // (projectSprings) drops the normal part of ξ, shortening it, and leaves ψ as it is.
+  PairGeometry g;
+  g.d = Vec3{1, 0, 0}, g.h = -0.01, g.rij = Vec3{-1.99, 0, 0};
+  const Vec3 xi{3e-3, 4e-3, 0}, psi{0, 0, 2e-3};
+  const Vec3 psiTilted{1e-3, 0, 2e-3};
+  ContactLaw c = law(1e4, kInf, kInf);
+  ContactState s;
+  s.xi = xi, s.psi = psiTilted;
+  c.constrain(g, 1, 1, s);
+  expectVec(s.xi, Vec3{0, 5e-3, 0}, 1e-17, "rotate: in the plane, length 5e-3 kept");
+  expectVec(s.psi, Vec3{0, 0, std::sqrt(5.0) * 1e-3}, 1e-17, "rotate: psi too");
+  c.projectSprings = true;
+  s.xi = xi, s.psi = psiTilted;
+  c.constrain(g, 1, 1, s);
+  expectVec(s.xi, Vec3{0, 4e-3, 0}, 1e-17, "project: the normal part dropped");
+  expectVec(s.psi, psiTilted, 0, "project: psi left as it is");
+  s.xi = Vec3{0, 4e-3, 0}, s.psi = psi;
+  c.constrain(g, 1, 1, s);
+  expectVec(s.xi, Vec3{0, 4e-3, 0}, 0, "in the plane already: unchanged");
+}
+
 TEST(Contacts, HistorySurvivesRebuildsAndLeesEdwardsWrapsAndClearsOnSeparation) {
   // A contact across the sheared y boundary at strain 1.3, with other particles around so that
   // rebuilding reorders the rows.

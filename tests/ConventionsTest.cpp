@@ -238,14 +238,14 @@ TEST(Conventions, RollingCoupleOverTheRadiiOrTheReducedRadius) {
 
 namespace {
 /// one_body_stresslet, squeeze_log_term, stresslet_lever, stresslet, spring_scaling,
-/// rolling_lever, repulsion_scaling, integrator.slip_bound, in that order.
+/// rolling_lever, repulsion_scaling, integrator.slip_bound, spring_turning, in that order.
 void expectConventions(const Params& p, const std::vector<std::string>& want) {
   const Params::Physics& ph = p.physics;
   using choice::name;
-  const std::vector<std::string> got = {name(ph.one_body_stresslet), name(ph.squeeze_log_term),
-                                        name(ph.stresslet_lever),    name(ph.stresslet),
-                                        name(ph.spring_scaling),     name(ph.rolling_lever),
-                                        name(ph.repulsion_scaling),  name(p.integrator.slip_bound)};
+  const std::vector<std::string> got = {
+      name(ph.one_body_stresslet), name(ph.squeeze_log_term),     name(ph.stresslet_lever),
+      name(ph.stresslet),          name(ph.spring_scaling),       name(ph.rolling_lever),
+      name(ph.repulsion_scaling),  name(p.integrator.slip_bound), name(ph.spring_turning)};
   EXPECT_EQ(got, want);
 }
 }  // namespace
@@ -254,18 +254,18 @@ TEST(Conventions, LfdemPresetSetsEveryConventionAndGivenKeysWin) {
   const Params plain = parseParams("", "t");
   EXPECT_EQ(plain.physics.conventions, choice::Conventions::Shearjam);
   expectConventions(plain, {"einstein", "included", "separation", "dipole", "none", "reduced",
-                            "plain", "friction"});
+                            "plain", "friction", "rotate"});
   const Params lf = parseParams("[physics]\nconventions = \"lfdem\"\n", "t");
-  expectConventions(
-      lf, {"none", "dropped", "contact", "resistance", "mean_radius", "radii", "lfdem", "sliding"});
+  expectConventions(lf, {"none", "dropped", "contact", "resistance", "mean_radius", "radii",
+                         "lfdem", "sliding", "project"});
   // Params built in code: the field alone changes nothing; presetConventions sets the rest.
   Params inCode;
   inCode.physics.conventions = choice::Conventions::Lfdem;
   expectConventions(inCode, {"einstein", "included", "separation", "dipole", "none", "reduced",
-                             "plain", "friction"});
+                             "plain", "friction", "rotate"});
   presetConventions(inCode);
   expectConventions(inCode, {"none", "dropped", "contact", "resistance", "mean_radius", "radii",
-                             "lfdem", "sliding"});
+                             "lfdem", "sliding", "project"});
 
   // One convention switched back, in the file or on the command line.
   const Params one =

@@ -10,7 +10,9 @@
 ///   torques  T_i = a_i n × F_s,i + T_r,i;  on j: force −F_i, torque a_j n × F_s,i − T_r,i.
 /// LF_DEM's conventions (docs/conventions.md): springs k_n, k_t, k_r × (a_i + a_j)/2
 /// (`meanRadiusSprings`), and the rolling couple over the radii, T_r,i = a_i n × F_r,
-/// T_r,j = −a_j n × F_r (`rollingOverRadii`; then the pair's torques do not cancel).
+/// T_r,j = −a_j n × F_r (`rollingOverRadii`; then the pair's torques do not cancel), and the
+/// sliding stretch projected onto the turning tangent plane, shortening, the rolling one left as
+/// it is (`projectSprings`), where ours turns both keeping their length.
 /// U_t is the slip of j's surface relative to i's, so +k_t ξ on i is restoring; seen from j
 /// (n → −n) U_t changes sign and U_r does not: ξ_ji = −ξ_ij, ψ_ji = ψ_ij.
 /// A pair's stretches are stored once, on the list entry of the smaller index (i < j).
@@ -40,6 +42,9 @@ struct ContactLaw {
   double criticalLoad = 0;  ///< F_CL: friction only beyond it, caps μ(F_n − F_CL); 0 = always on
   bool meanRadiusSprings = false;  ///< k × (a_i + a_j)/2 per pair (LF_DEM), radii in units of a
   bool rollingOverRadii = false;   ///< rolling couple lever a_i on i, a_j on j (LF_DEM), not a_ij
+  /// the sliding stretch projected onto the tangent plane (shortening) and the rolling one left
+  /// as it is (LF_DEM), instead of both turned keeping their length
+  bool projectSprings = false;
 
   KOKKOS_INLINE_FUNCTION bool frictional() const { return muS > 0 || muR > 0; }
 
@@ -87,8 +92,12 @@ struct ContactLaw {
   /// Keeps the stretches of a contact on the current tangent plane and inside the Coulomb cones.
   KOKKOS_INLINE_FUNCTION void constrain(const PairGeometry& g, double ai, double aj,
                                         ContactState& s) const {
-    s.xi = rotateIntoPlane(s.xi, g.d);
-    s.psi = rotateIntoPlane(s.psi, g.d);
+    if (projectSprings) {
+      s.xi = tangential(s.xi, g.d);
+    } else {
+      s.xi = rotateIntoPlane(s.xi, g.d);
+      s.psi = rotateIntoPlane(s.psi, g.d);
+    }
     const double k = springScale(ai, aj);
     const double fn = normalForce(g, ai, aj);
     const double load = criticalLoad > 0 ? fn - criticalLoad : fn;  // F_n − F_CL

@@ -108,6 +108,18 @@ struct Table<RollingLever> {
       {RollingLever::Radii, "radii", "a_i n x F_r on i and -a_j n x F_r on j (LF_DEM)"}};
 };
 
+enum class SpringTurning { Rotate, Project };
+template <>
+struct Table<SpringTurning> {
+  static constexpr Entry<SpringTurning> entries[] = {
+      {SpringTurning::Rotate, "rotate",
+       "both stretches turned onto the contact's tangent plane, keeping their length (Luding "
+       "2008)"},
+      {SpringTurning::Project, "project",
+       "the sliding stretch projected onto the tangent plane, shortening; the rolling one left "
+       "as it is (LF_DEM)"}};
+};
+
 enum class KnSoftening { Always, Transient };
 template <>
 struct Table<KnSoftening> {

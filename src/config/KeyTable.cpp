@@ -101,6 +101,7 @@ const std::vector<KeySpec>& keySpecs() {
       choiceKey(&P::physics, &P::Physics::conventions, "physics", "conventions",
                 "model conventions; they set the defaults of one_body_stresslet, "
                 "squeeze_log_term, stresslet_lever, stresslet, spring_scaling, rolling_lever, "
+                "spring_turning, "
                 "repulsion_scaling and integrator.slip_bound (given keys win)"),
       choiceKey(&P::physics, &P::Physics::one_body_stresslet, "physics", "one_body_stresslet",
                 "each sphere's own stresslet"),
@@ -110,6 +111,8 @@ const std::vector<KeySpec>& keySpecs() {
                 "lever of the E_inf forcing and the lubrication stresslet"),
       choiceKey(&P::physics, &P::Physics::spring_scaling, "physics", "spring_scaling",
                 "contact springs k_n, k_t, k_r per pair"),
+      choiceKey(&P::physics, &P::Physics::spring_turning, "physics", "spring_turning",
+                "how a contact's stretches follow its turning normal"),
       choiceKey(&P::physics, &P::Physics::rolling_lever, "physics", "rolling_lever",
                 "lever of the rolling couple"),
       numberKey(&P::physics, &P::Physics::critical_load, "physics", "critical_load", {0, 1e12},

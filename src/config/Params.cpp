@@ -190,6 +190,8 @@ void completeConventions(Params& p, const std::function<bool(const std::string&)
   preset("physics.spring_scaling", ph.spring_scaling, SpringScaling::None,
          SpringScaling::MeanRadius);
   preset("physics.rolling_lever", ph.rolling_lever, RollingLever::Reduced, RollingLever::Radii);
+  preset("physics.spring_turning", ph.spring_turning, SpringTurning::Rotate,
+         SpringTurning::Project);
   preset("physics.repulsion_scaling", ph.repulsion_scaling, RepulsionScaling::Plain,
          RepulsionScaling::Lfdem);
   preset("integrator.slip_bound", p.integrator.slip_bound, SlipBound::Friction, SlipBound::Sliding);
@@ -250,6 +252,7 @@ namespace {
 const std::pair<const char*, const char*> kBeforeTheKey[] = {
     {"integrator.error_model", "smooth"},   // default "cones" since session 30 (issue 34)
     {"integrator.slip_bound", "friction"},  // conventions = "lfdem" sets "sliding" (issue 31)
+    {"physics.spring_turning", "rotate"},   // conventions = "lfdem" sets "project" (issue 31)
 };
 
 void copyKey(const KeySpec& k, const Params& from, Params& to) {

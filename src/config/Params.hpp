@@ -54,6 +54,8 @@ struct Params {
     choice::StressletLever stresslet_lever = choice::StressletLever::Separation;
     choice::SpringScaling spring_scaling = choice::SpringScaling::None;
     choice::RollingLever rolling_lever = choice::RollingLever::Reduced;  ///< rolling couple
+    /// how a contact's stretches follow its turning normal
+    choice::SpringTurning spring_turning = choice::SpringTurning::Rotate;
     double overlap_target = 0.03;  ///< largest overlap/a that kn = "auto" aims to hold
     /// when kn = "auto" may soften (transient: after run.transient_strain k_n only rises, so
     /// the averaged window keeps one contact model)
@@ -186,7 +188,7 @@ Params continuedParams(const Params& requested, const Params& checkpointRun,
                        std::vector<std::string>* kept = nullptr);
 
 /// Sets every convention key (one_body_stresslet, squeeze_log_term, stresslet_lever, stresslet,
-/// spring_scaling, rolling_lever, repulsion_scaling, integrator.slip_bound) to
+/// spring_scaling, rolling_lever, spring_turning, repulsion_scaling, integrator.slip_bound) to
 /// physics.conventions' choice, as an input
 /// that names only `conventions` gets them. Params built in code call it after setting
 /// `conventions`, which alone changes nothing.

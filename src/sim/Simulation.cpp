@@ -130,6 +130,7 @@ Simulation::Simulation(const Params& p, Configuration c)
   forceModel_.contact.criticalLoad = ph.critical_load * forceUnit;
   forceModel_.contact.meanRadiusSprings = ph.spring_scaling == choice::SpringScaling::MeanRadius;
   forceModel_.contact.rollingOverRadii = ph.rolling_lever == choice::RollingLever::Radii;
+  forceModel_.contact.projectSprings = ph.spring_turning == choice::SpringTurning::Project;
   op_.radius = config_.radius;
   op_.sixPiEta = 1.0;
   op_.squeezeLog = ph.squeeze_log_term == choice::SqueezeLogTerm::Included;
