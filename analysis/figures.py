@@ -276,12 +276,18 @@ def fig4(table, out):
               table["keys"] + ["status"] + cols)
 
 
-def make(fig, dirs, out, include_unsteady=False, title=None):
-    """Draws FIG from the sweeps in DIRS into OUT; TITLE replaces the default title (fig1-fig3)."""
+def make(fig, dirs, out, include_unsteady=False, title=None, leave_out=()):
+    """Draws FIG from the sweeps in DIRS into OUT; TITLE replaces the default title (fig1-fig3).
+    Points whose directory names contain a LEAVE_OUT string are drawn hollow and left out of the
+    fits, as unsteady ones are (e.g. a point shown not rigid by a run at another k_n)."""
     global PREVIEW
     quick = any(os.path.basename(os.path.normpath(d)).endswith("_quick") for d in dirs)
     PREVIEW = "quick preview (unconverged): " if quick else ""
     table = sweeps.read(dirs)
+    for r in table["rows"]:
+        if any(s in r["point"] for s in leave_out):
+            r["steady"] = "0"
+            print(f"left out of the fits: {r['dir']}")
     os.makedirs(out, exist_ok=True)
     def t(default):
         return title or default
@@ -319,9 +325,11 @@ def main():
     ap.add_argument("--include-unsteady", action="store_true",
                     help="fit phi_J to the points that are not in steady state too")
     ap.add_argument("--title", help="one figure: its title instead of the default (fig1-fig3)")
+    ap.add_argument("--leave-out", action="append", default=[], metavar="TEXT",
+                    help="draw hollow and fit without the points whose names contain TEXT")
     a = ap.parse_args()
     if a.figure != "all":
-        make(a.figure, a.dirs, a.out or a.dirs[0], a.include_unsteady, a.title)
+        make(a.figure, a.dirs, a.out or a.dirs[0], a.include_unsteady, a.title, a.leave_out)
         return
     root, out = a.dirs[0], a.out or a.dirs[0]
     for fig, names in ALL.items():

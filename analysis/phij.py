@@ -80,8 +80,6 @@ def fit_groups(table, by=None, include_unsteady=False):
     groups = sweeps.group(table, keys)
     out = []
     for values, rows in groups:
-        if any(v == "" for v in values):
-            continue  # points that name no pair yet (no summary: stopped or running)
         ok = fitted(rows, include_unsteady)
         phi = [float(r["system.phi"]) for r in ok]
         eta, err = [float(r["eta_r"]) for r in ok], [float(r["eta_r_err"]) for r in ok]

@@ -72,10 +72,13 @@ def steady(row):
 
 
 def group(table, keys):
-    """[(values tuple, rows)] in order of first appearance."""
+    """[(values tuple, rows)] in order of first appearance. Points that name no value of a key
+    (no summary yet, and the sweep set the key for all) belong to no group."""
     out = {}
     for r in table["rows"]:
-        out.setdefault(tuple(value(r, k) for k in keys), []).append(r)
+        values = tuple(value(r, k) for k in keys)
+        if "" not in values:
+            out.setdefault(values, []).append(r)
     return list(out.items())
 
 
