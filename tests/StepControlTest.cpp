@@ -113,6 +113,12 @@ TEST(StepControl, ConvergesToTheFineFixedDisplacementTrajectory) {
   expectApproachesTheFineTrajectory("midpoint");
 }
 
+TEST(StepControl, HeunConvergesToTheFineTrajectory) {
+  // integrator.method = "heun" (LF_DEM's predictor–corrector): U₁ at Y₀ + dt·U₀, then
+  // Y₀ + dt·(U₀ + U₁)/2; the same convergence under error control as the midpoint's.
+  expectApproachesTheFineTrajectory("heun");
+}
+
 TEST(StepControl, RungeKuttaChebyshevConvergesToTheFineTrajectory) {
   // integrator.method = "rkc" (6 stages): its stages are built from the same advance as the
   // midpoint's step. Measured: 49 steps (9 redone) at 1e-5, 7.4e-6 a from the fine

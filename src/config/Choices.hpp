@@ -141,12 +141,14 @@ struct Table<Control> {
 
 // ---- integrator -------------------------------------------------------------------------------
 
-enum class Method { Euler, Midpoint, Rkc };
+enum class Method { Euler, Midpoint, Heun, Rkc };
 template <>
 struct Table<Method> {
   static constexpr Entry<Method> entries[] = {
       {Method::Euler, "euler", "explicit Euler"},
-      {Method::Midpoint, "midpoint", "predictor-corrector (LF_DEM's)"},
+      {Method::Midpoint, "midpoint", "explicit midpoint: U at Y0 + dt/2 U0, then Y0 + dt U"},
+      {Method::Heun, "heun",
+       "predictor-corrector (LF_DEM's): U1 at Y0 + dt U0, then Y0 + dt (U0 + U1)/2"},
       {Method::Rkc, "rkc", "Runge-Kutta-Chebyshev with integrator.stages"}};
 };
 

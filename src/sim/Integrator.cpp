@@ -1,6 +1,9 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "sim/Integrator.hpp"
 
+#include <algorithm>
+#include <utility>
+
 #include "sim/RungeKuttaChebyshev.hpp"
 
 namespace shearjam {
@@ -32,6 +35,38 @@ class Midpoint final : public Integrator {
   }
 };
 
+/// integrator.method = "heun": LF_DEM's predictor–corrector (System::timeStepMovePredictor,
+/// timeStepMoveCorrector). The predictor Y₀ + dt·U₀, the corrector's U₁ there, and
+/// Y₀ + dt·(U₀ + U₁)/2, the rate averaged alike; its stress is the two evaluations' mean.
+class Heun final : public Integrator {
+ public:
+  explicit Heun(int rows) : mean_("Heun::mean", rows, 1) {}
+  SchemeResult trial(StageEvaluator& f, double dt, const StepInfo& first, const View2<double>& U0,
+                     int& iterations) override {
+    const double rate0 = f.rate();
+    SchemeResult r;
+    r.info = f.evaluate(U0, rate0, dt, 1.0);  // at t + dt
+    iterations += r.info.cgIterations;
+    const View2<double> U1 = f.velocities(), mean = mean_;
+    Kokkos::parallel_for(
+        "Heun::mean", RangePolicy(0, static_cast<int>(mean.extent(0))),
+        KOKKOS_LAMBDA(const int k) { mean(k, 0) = 0.5 * (U0(k, 0) + U1(k, 0)); });
+    r.U = &mean_, r.rate = 0.5 * (rate0 + f.rate());
+    StressReport& s = r.info.stress;
+    for (auto [part, start] : {std::pair<Sym3*, const Sym3*>{&s.hydro, &first.stress.hydro},
+                               {&s.repulsion, &first.stress.repulsion},
+                               {&s.contact, &first.stress.contact}}) {
+      *part += *start;
+      *part = *part * 0.5;
+    }
+    r.info.maxOverlap = std::max(r.info.maxOverlap, first.maxOverlap);
+    return r;
+  }
+
+ private:
+  View2<double> mean_;
+};
+
 }  // namespace
 
 std::unique_ptr<Integrator> makeIntegrator(const Params::Integrator& p, int rows) {
@@ -40,6 +75,8 @@ std::unique_ptr<Integrator> makeIntegrator(const Params::Integrator& p, int rows
       return std::make_unique<RungeKuttaChebyshev>(static_cast<int>(p.stages), rows);
     case choice::Method::Midpoint:
       return std::make_unique<Midpoint>();
+    case choice::Method::Heun:
+      return std::make_unique<Heun>(rows);
     case choice::Method::Euler:
       break;
   }
