@@ -33,6 +33,13 @@ inline void subtract(const View2<double>& a, const View2<double>& b, const View2
       KOKKOS_LAMBDA(const int k) { d(k, 0) = a(k, 0) - b(k, 0); });
 }
 
+/// m = (a + b)/2
+inline void average(const View2<double>& a, const View2<double>& b, const View2<double>& m) {
+  Kokkos::parallel_for(
+      "GeneralizedVector::average", RangePolicy(0, static_cast<int>(m.extent(0))),
+      KOKKOS_LAMBDA(const int k) { m(k, 0) = 0.5 * (a(k, 0) + b(k, 0)); });
+}
+
 /// D += W_translation dt: the non-affine displacement of the step.
 inline void accumulateDisplacement(const View2<double>& W, double dt, const View2<double>& D) {
   Kokkos::parallel_for(

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <utility>
 
+#include "core/GeneralizedVector.hpp"
 #include "sim/RungeKuttaChebyshev.hpp"
 
 namespace shearjam {
@@ -47,10 +48,7 @@ class Heun final : public Integrator {
     SchemeResult r;
     r.info = f.evaluate(U0, rate0, dt, 1.0);  // at t + dt
     iterations += r.info.cgIterations;
-    const View2<double> U1 = f.velocities(), mean = mean_;
-    Kokkos::parallel_for(
-        "Heun::mean", RangePolicy(0, static_cast<int>(mean.extent(0))),
-        KOKKOS_LAMBDA(const int k) { mean(k, 0) = 0.5 * (U0(k, 0) + U1(k, 0)); });
+    average(U0, f.velocities(), mean_);
     r.U = &mean_, r.rate = 0.5 * (rate0 + f.rate());
     StressReport& s = r.info.stress;
     for (auto [part, start] : {std::pair<Sym3*, const Sym3*>{&s.hydro, &first.stress.hydro},
