@@ -2,7 +2,6 @@
 #include "sim/Integrator.hpp"
 
 #include <algorithm>
-#include <utility>
 
 #include "core/GeneralizedVector.hpp"
 #include "sim/RungeKuttaChebyshev.hpp"
@@ -51,12 +50,13 @@ class Heun final : public Integrator {
     average(U0, f.velocities(), mean_);
     r.U = &mean_, r.rate = 0.5 * (rate0 + f.rate());
     StressReport& s = r.info.stress;
-    for (auto [part, start] : {std::pair<Sym3*, const Sym3*>{&s.hydro, &first.stress.hydro},
-                               {&s.repulsion, &first.stress.repulsion},
-                               {&s.contact, &first.stress.contact}}) {
-      *part += *start;
-      *part = *part * 0.5;
-    }
+    const auto mean = [](Sym3& part, const Sym3& atStart) {
+      part += atStart;
+      part = part * 0.5;
+    };
+    mean(s.hydro, first.stress.hydro);
+    mean(s.repulsion, first.stress.repulsion);
+    mean(s.contact, first.stress.contact);
     r.info.maxOverlap = std::max(r.info.maxOverlap, first.maxOverlap);
     return r;
   }
