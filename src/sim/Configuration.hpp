@@ -9,6 +9,7 @@
 #include "core/Box.hpp"
 #include "core/Vec3.hpp"
 #include "neighbors/NeighborList.hpp"
+#include "physics/Contacts.hpp"
 
 namespace shearjam {
 
@@ -44,6 +45,11 @@ Configuration permuted(const Configuration& c, const std::vector<int>& order);
 
 /// N particles, their positions and radii allocated, the box unset.
 Configuration allocateConfiguration(int N);
+
+/// A neighbor list of the seeds' pairs alone (row i: its seeds' j > i) and their states, active:
+/// the "old" history that carryContactHistory maps into a run's first list.
+void seededHistory(const std::vector<ContactSeed>& seeds, int N, NeighborList& list,
+                   ContactStates& states);
 
 /// Largest overlap (a) of a configuration; negative means the smallest gap.
 double largestOverlap(const Configuration& c);

@@ -49,35 +49,6 @@ ColumnSolve columnSolve(choice::Columns choice, ColumnSolve automatic) {
   return automatic;
 }
 
-/// A neighbor list of the seeds' pairs alone (row i: its seeds' j > i) and their states: the
-/// "old" history that carryContactHistory maps into the first list.
-void seededHistory(const std::vector<ContactSeed>& seeds, int N, NeighborList& list,
-                   ContactStates& states) {
-  std::vector<ContactSeed> sorted = seeds;
-  std::sort(sorted.begin(), sorted.end(), [](const ContactSeed& a, const ContactSeed& b) {
-    return a.i != b.i ? a.i < b.i : a.j < b.j;
-  });
-  const int pairs = static_cast<int>(sorted.size());
-  list.offsets = View1<int>("Simulation::seedOffsets", N + 1);
-  list.neighbors = View1<int>("Simulation::seedNeighbors", pairs);
-  list.pairs = pairs;
-  states = ContactStates("Simulation::seedStates", pairs);
-  auto offsets = Kokkos::create_mirror_view(list.offsets);
-  auto neighbors = Kokkos::create_mirror_view(list.neighbors);
-  auto state = Kokkos::create_mirror_view(states);
-  for (int i = 0; i <= N; ++i) offsets(i) = 0;
-  for (int k = 0; k < pairs; ++k) {
-    ++offsets(sorted[k].i + 1);
-    neighbors(k) = sorted[k].j;
-    state(k).xi = sorted[k].xi, state(k).psi = sorted[k].psi;
-    state(k).flags = ContactState::kActive;
-  }
-  for (int i = 0; i < N; ++i) offsets(i + 1) += offsets(i);
-  Kokkos::deep_copy(list.offsets, offsets);
-  Kokkos::deep_copy(list.neighbors, neighbors);
-  Kokkos::deep_copy(states, state);
-}
-
 }  // namespace
 
 Simulation::Simulation(const Params& p, Configuration c)
