@@ -91,8 +91,9 @@ Configuration readLfDemBinaryConfiguration(const std::string& path) {
   for (int i = 0; i < np; ++i) {
     const Vec3 r = b.nextVec3("positions");
     const double a = b.next<double>("radii");
-    if (!(a > 0) || !std::isfinite(r.x) || !std::isfinite(r.y) || !std::isfinite(r.z) ||
-        std::fabs(r.x) > 1e6 * lx || std::fabs(r.y) > 1e6 * ly || std::fabs(r.z) > 1e6 * lz)
+    if (!(a > 0) || !std::isfinite(a) || !std::isfinite(r.x) || !std::isfinite(r.y) ||
+        !std::isfinite(r.z) || std::fabs(r.x) > 1e6 * lx || std::fabs(r.y) > 1e6 * ly ||
+        std::fabs(r.z) > 1e6 * lz)
       throw InputError(fmt::format(
           "{}: particle {} of {}: position ({}, {}, {}), radius {}: expected finite positions "
           "near the box and a radius > 0",
