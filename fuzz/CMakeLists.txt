@@ -9,6 +9,7 @@ endif()
 
 # The readers that need Kokkos or HDF5, without the rest of shearjam_core (the engine).
 add_library(shearjam_fuzz_readers STATIC ../src/sim/Configuration.cpp ../src/io/LfdemFile.cpp
+                                         ../src/io/LfdemBinaryFile.cpp
                                          ../src/io/Checkpoint.cpp
                                          ../src/io/Hdf5.cpp)
 target_link_libraries(shearjam_fuzz_readers PUBLIC shearjam_kernels shearjam_config fmt::fmt
