@@ -3,12 +3,10 @@
 
 #include <cmath>
 
+#include "sim/Units.hpp"
 #include "solver/StressColumns.hpp"
 
 namespace shearjam {
-namespace {
-constexpr double kSixPi = 18.849555921538759;  // 1/η0 in internal units (6πη0 = 1)
-}
 
 ImposedStress::ImposedStress(double target, double jamRate, int rows)
     : active_(true),

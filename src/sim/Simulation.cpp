@@ -10,12 +10,12 @@
 #include "observables/Rattlers.hpp"
 #include "sim/HostCopy.hpp"
 #include "sim/StepKernels.hpp"
+#include "sim/Units.hpp"
 #include "solver/ConjugateGradient.hpp"
 #include "solver/StressColumns.hpp"
 
 namespace shearjam {
 namespace {
-constexpr double kSixPi = 18.849555921538759;
 
 /// solver.preconditioner → kind ("auto": SolverTraits).
 PreconditionerKind preconditionerKind(choice::Preconditioner choice) {
