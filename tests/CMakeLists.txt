@@ -20,6 +20,7 @@ add_executable(shearjam_tests
   FlowCurveTest.cpp
   PictureTest.cpp
   SimulationTest.cpp
+  SolverToleranceTest.cpp
   StepControlTest.cpp
   StiffnessAdapterTest.cpp
   WarmStartTest.cpp

@@ -129,6 +129,8 @@ TEST(Tiling, EveryCopyKeepsItsNeighborhoodAndItsVelocities) {
 TEST(Tiling, ATiledStateStepsLikeTheOriginal) {
   Params p = test::frictionalStressParams(100, 0.45);
   test::displacementSteps(p, choice::Method::Midpoint);
+  // Solves far below the 1e-6 compared: the two systems' solves stop at different iterates.
+  p.solver.tolerance = 1e-10;
   Simulation original(p, generatePacking(p.system));
   for (int k = 0; k < 40; ++k) original.step();
   const SimulationState t = tiled(original.state(), 2);

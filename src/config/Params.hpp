@@ -139,7 +139,7 @@ struct Params {
   } integrator;
 
   struct Solver {
-    double tolerance = 1e-8;             ///< relative residual of the PCG solve
+    double tolerance = 1e-6;             ///< PCG relative residual (why 1e-6: docs/model.md)
     std::int64_t max_iterations = 2000;  ///< PCG iteration cap (error beyond it)
     /// auto: per backend (kernels/solver/SolverTraits.hpp)
     choice::Preconditioner preconditioner = choice::Preconditioner::Auto;
