@@ -17,6 +17,8 @@ add_library(shearjam_core STATIC
   sim/MemoryGuard.cpp
   sim/ImposedStress.cpp
   sim/Simulation.cpp
+  sim/SimulationStep.cpp
+  sim/SimulationState.cpp
   sim/Chebyshev.cpp
   sim/Integrator.cpp
   sim/RungeKuttaChebyshev.cpp
