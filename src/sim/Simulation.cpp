@@ -122,7 +122,7 @@ Simulation::Simulation(const Params& p, Configuration c)
   forces_ = PartForces("Simulation::forces", N);
   W_ = View2<double>("Simulation::W", 6 * N, 1);
   rhs_ = View2<double>("Simulation::rhs", 6 * N, columns);
-  x0_ = Positions("Simulation::x0", N);
+  trial_.x = Positions("Simulation::trialX", N);
   displacement_ = View2<double>("Simulation::displacement", N, 3);
   const double aMax = largestRadius(config_.radius);
   largestRadius_ = aMax;
@@ -161,23 +161,24 @@ void Simulation::refreshNeighbors() {
   buildNeighborList(config_.box, config_.x, config_.radius, params_.physics.lub_cutoff,
                     params_.neighbor.skin, op_.list);
   carryContactHistory(old, oldState, op_.list, contacts_);
+  resetTrialSprings();
   driftSinceBuild_ = strainSinceBuild_ = 0;
   needBuild_ = false;
 }
 
-StepInfo Simulation::solve(double at, bool refactor) {
+StepInfo Simulation::solve(const State& state, double at, bool refactor) {
   ProfilingRegion region("Simulation::solve");
   ++evaluations_;
   const auto& ph = params_.physics;
   {
     PhaseScope timed(timing_, Phase::Coefficients);
-    computePairGeometry(config_.box, config_.x, config_.radius, op_.list, geom_);
+    computePairGeometry(state.box, state.x, config_.radius, op_.list, geom_);
     op_.update(geom_, ph.lub_cutoff, ph.lub_regularization);
   }
   {
     PhaseScope timed(timing_, Phase::Forces);
-    constrainContacts(forceModel_.contact, op_.list, geom_, config_.radius, contacts_);
-    computePairForces(forceModel_, config_.radius, op_.list, geom_, contacts_, forces_);
+    constrainContacts(forceModel_.contact, op_.list, geom_, config_.radius, state.contacts);
+    computePairForces(forceModel_, config_.radius, op_.list, geom_, state.contacts, forces_);
   }
   int bad = 0;
   {
@@ -198,7 +199,7 @@ StepInfo Simulation::solve(double at, bool refactor) {
     warmStart_.guess(W_, at);
     info.cgIterations = solveVelocities(W_, at, info.cgResidual);
     PhaseScope timed(timing_, Phase::Stress);
-    stress = computeStress(stressSum(W_, 0, rate_, true));
+    stress = computeStress(stressSum(W_, 0, rate_, true, state.contacts));
   } else {
     // Column A: unit-rate forcing; column B: F_R + F_C at rest (ImposedStress).
     op_.affineForcing(geom_, 1.0, rhs_, 0);
@@ -206,13 +207,13 @@ StepInfo Simulation::solve(double at, bool refactor) {
     const View2<double>& columns = imposedStress_.columns();
     warmStart_.guess(columns, at);
     const ImposedStress::Solved s = imposedStress_.solve(
-        rhs_, rate_, config_.box.volume(), params_.solver.tolerance,
+        rhs_, rate_, state.box.volume(), params_.solver.tolerance,
         [&](const ColumnScalars& unit, bool again, double& residual) {
           return solveVelocities(columns, at, residual, unit, again);
         },
         [&](int column, double rate, bool nonHydro) {
           PhaseScope timed(timing_, Phase::Stress);
-          return computeStress(stressSum(columns, column, rate, nonHydro));
+          return computeStress(stressSum(columns, column, rate, nonHydro, state.contacts));
         },
         W_);
     info.cgIterations = s.cgIterations, info.cgResidual = s.cgResidual;
@@ -258,14 +259,14 @@ int Simulation::solveVelocities(const View2<double>& x, double at, double& resid
 }
 
 StressSum Simulation::stressSum(const View2<double>& W, int column, double rate,
-                                bool nonHydro) const {
+                                bool nonHydro, const ContactHistory& contacts) const {
   StressSum sum;
   sum.radius = config_.radius;
   sum.list = op_.list;
   sum.geom = geom_;
   sum.lub = op_.pairs;
   sum.forces = forceModel_;
-  sum.contacts = contacts_;
+  sum.contacts = contacts;
   sum.W = W;
   sum.column = column;
   sum.rate = rate;
@@ -296,7 +297,7 @@ double Simulation::shearStress(const Sym3& particleStress, double rate) const {
 
 StepInfo Simulation::evaluate() {
   refreshNeighbors();
-  return solve(time_);
+  return solve(live(), time_);
 }
 
 ContactNetwork Simulation::network(int threshold) {

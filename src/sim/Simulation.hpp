@@ -17,6 +17,7 @@
 #include "sim/PhaseTimes.hpp"
 #include "sim/RedoDiagnosis.hpp"
 #include "sim/SimulationState.hpp"
+#include "sim/State.hpp"
 #include "sim/StepController.hpp"
 #include "sim/StepInfo.hpp"
 #include "sim/StiffnessAdapter.hpp"
@@ -121,26 +122,35 @@ class Simulation {
   void refreshNeighbors();
   /// k_n, and k_t, k_r in their ratios; the integrator's stiff rates scale with it.
   void setStiffness(double kn);
-  /// Solves at time `at` (the predictor at time_, the corrector at time_ + dt/2). With
-  /// refactor false (the corrector) the preconditioner keeps the predictor's DILU pivots:
-  /// measured, the same CG iterations per solve and no sequential factorization pass.
-  StepInfo solve(double at, bool refactor = true);
+  /// The velocities of state `s` at time `at` (the step's start at time_, a stage later); its
+  /// springs are constrained to their cones. With refactor false (the stages) the
+  /// preconditioner keeps the start's DILU pivots: measured, the same CG iterations per solve
+  /// and no sequential factorization pass.
+  StepInfo solve(const State& s, double at, bool refactor = true);
+  /// The live state (the configuration's box and positions, the springs), as handles.
+  State live() const { return State{config_.box, config_.x, contacts_}; }
   /// PCG on rhs_ into x (its initial guess: warmStart_) for time `at`; throws when it does
   /// not converge. `unit`: the columns' residual units (Preconditioner::
   /// solve's scale); `again`: the same solve continued (counted as a re-solve, not a solve).
   int solveVelocities(const View2<double>& x, double at, double& residual,
                       const ColumnScalars& unit = {}, bool again = false);
-  StressSum stressSum(const View2<double>& W, int column, double rate, bool nonHydro) const;
+  StressSum stressSum(const View2<double>& W, int column, double rate, bool nonHydro,
+                      const ContactHistory& contacts) const;
   double stepSize(const View2<double>& W, double& wMax) const;
   /// step = "error": dt·|U½ − U₀| (Euler's local error) of the midpoint step just solved,
-  /// the largest over positions and acting springs [a]; U₀ from keepStepStart.
+  /// the largest over positions and the springs acting in the trial [a]; U₀ from keepStepStart.
   LocalError localError(const View2<double>& U, double rate, double dt, double rateAtStart);
   /// step = "error": keeps the step's first velocities, to measure and to redo the step from.
   void keepStepStart();
   /// step = "error": back to the first velocities and rate after a rejected corrector.
   void restoreStepStart(double rate, double rateChange);
-  /// Positions from x0_ and springs from `from`, advanced by W over dt.
-  void advance(const View2<double>& W, double rate, double dt, const ContactStates& from);
+  /// The trial state: the live one advanced by W over dt.
+  void advance(const View2<double>& W, double rate, double dt);
+  /// The trial state becomes the live one (and the trial's buffers hold the old live state).
+  void takeTrial();
+  /// The trial's springs as a copy of the live ones, after the neighbor list changed (the
+  /// entries j < i, which no advance writes, then stay equal in both).
+  void resetTrialSprings();
 
   Params params_;
   Configuration config_;
@@ -159,7 +169,7 @@ class Simulation {
   /// step = "error": classifies the trial just rejected (or, with the redo log on, logs an
   /// accepted one); reads the step's buffers and writes only the diagnosis's own.
   void diagnoseTrial(const View2<double>& U, double rate, double rate0, double dt, double error,
-                     const Box& start, const ContactStates& from, bool accepted);
+                     bool accepted);
   /// The step's scheme (integrator.method), and the evaluations it asks for in one step.
   std::unique_ptr<Integrator> integrator_;
   class StepStages;
@@ -174,13 +184,12 @@ class Simulation {
   CgWorkspace cgWork_;
   PairGeometries geom_;
   PartForces forces_;
-  ContactHistory contacts_;
-  ContactStates contactsStart_;  ///< springs at the start of a midpoint step
+  ContactHistory contacts_;  ///< the live springs
+  State trial_;              ///< a stage's state, or the step's end before it is taken
   View2<double> W_, rhs_;
   View2<double> W0_, dW_;       ///< step = "error": the step's first velocities, U½ − U₀
   View2<double> displacement_;  ///< N × 3 non-affine displacement since the last clear
   WarmStart warmStart_;         ///< where each solve starts
-  Positions x0_;
   /// Springs the configuration started with: carried into the first neighbor list, then dropped.
   std::vector<ContactSeed> seeds_;
   PhaseTimes* timing_ = nullptr;

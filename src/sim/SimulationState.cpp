@@ -119,6 +119,7 @@ void Simulation::restore(const SimulationState& s) {
     Kokkos::deep_copy(states, h);
     op_.list = list;
     carryContactHistory(list, states, list, contacts_);  // same list: copies, finds mirrors
+    resetTrialSprings();
   }
   fromHost(s.W, W_, "velocities");
   fromHost(s.displacement, displacement_, "non-affine displacement");

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 #include "sim/Simulation.hpp"
 #include "sim/StepKernels.hpp"
@@ -30,14 +31,26 @@ void Simulation::restoreStepStart(double rate, double rateChange) {
   warmStart_.restart(time_);
 }
 
-void Simulation::advance(const View2<double>& W, double rate, double dt,
-                         const ContactStates& from) {
+void Simulation::advance(const View2<double>& W, double rate, double dt) {
   PhaseScope timed(timing_, Phase::Advance);
-  Box after = config_.box;
-  after.shear(rate * dt);
-  advancePositions(after, x0_, W, rate, dt, config_.x);
-  advanceContacts(op_.list, geom_, config_.radius, W, rate, dt, from, contacts_.state);
-  config_.box = after;
+  trial_.box = config_.box;
+  trial_.box.shear(rate * dt);
+  advancePositions(trial_.box, config_.x, W, rate, dt, trial_.x);
+  advanceContacts(op_.list, geom_, config_.radius, W, rate, dt, contacts_.state,
+                  trial_.contacts.state);
+}
+
+void Simulation::takeTrial() {
+  config_.box = trial_.box;
+  std::swap(config_.x, trial_.x);
+  std::swap(contacts_.state, trial_.contacts.state);
+}
+
+void Simulation::resetTrialSprings() {
+  if (trial_.contacts.state.extent(0) != contacts_.state.extent(0))
+    trial_.contacts.state = ContactStates("Simulation::trialSprings", contacts_.state.extent(0));
+  Kokkos::deep_copy(trial_.contacts.state, contacts_.state);
+  trial_.contacts.mirror = contacts_.mirror;
 }
 
 double Simulation::stepSize(const View2<double>& W, double& wMax) const {
@@ -83,7 +96,8 @@ LocalError Simulation::localError(const View2<double>& U, double rate, double dt
   const ContactLaw* cones = params_.integrator.conesBoundStretches() ? &c : nullptr;
   auto stretches = [&](bool sliding, bool rolling) {
     return sliding || rolling ? largestContactSlip(op_.list, geom_, config_.radius, dW_, dRate,
-                                                   contacts_.state, sliding, rolling, dt, cones)
+                                                   trial_.contacts.state, sliding, rolling, dt,
+                                                   cones)
                               : 0.0;
   };
   if (params_.integrator.error_model != choice::ErrorModel::Cones) {
@@ -100,12 +114,12 @@ LocalError Simulation::localError(const View2<double>& U, double rate, double dt
 }
 
 void Simulation::diagnoseTrial(const View2<double>& U, double rate, double rate0, double dt,
-                               double error, const Box& start, const ContactStates& from,
-                               bool accepted) {
+                               double error, bool accepted) {
   PhaseScope timed(timing_, Phase::Advance);
-  StepTrial t;
-  t.list = &op_.list, t.history = &contacts_, t.law = &forceModel_.contact;
-  t.radius = config_.radius, t.start = start, t.x0 = x0_, t.from = from, t.lastGeom = geom_;
+  StepTrial t;  // the live state is the step's start; the trial's, its last stage
+  t.list = &op_.list, t.history = &trial_.contacts, t.law = &forceModel_.contact;
+  t.radius = config_.radius, t.start = config_.box, t.x0 = config_.x;
+  t.from = contacts_.state, t.lastGeom = geom_;
   t.U = U, t.dU = dW_;  // localError's U − U₀
   t.rate = rate, t.rate0 = rate0, t.dt = dt, t.error = error, t.largestRadius = largestRadius_;
   t.coneBounded = params_.integrator.conesBoundStretches();
@@ -114,45 +128,32 @@ void Simulation::diagnoseTrial(const View2<double>& U, double rate, double rate0
   redoDiagnosis_.log(steps_, strain_, lastStages_, control_.tolerance(), accepted, r);
 }
 
-/// The evaluations of one step, for its scheme: each from the step's start.
+/// The evaluations of one step, for its scheme: each a trial state built from the live one,
+/// which stays the step's start.
 class Simulation::StepStages final : public StageEvaluator {
  public:
-  StepStages(Simulation& sim, const Box& start, const ContactStates& from)
-      : sim_(sim),
-        start_(start),
-        from_(from),
-        rate_(sim.rate_),
-        rateChange_(sim.imposedStress_.rateChange()) {}
+  explicit StepStages(Simulation& sim)
+      : sim_(sim), rate_(sim.rate_), rateChange_(sim.imposedStress_.rateChange()) {}
 
   StepInfo evaluate(const View2<double>& V, double rate, double dt, double c) override {
-    sim_.advance(V, rate, dt, from_);
-    const StepInfo info = sim_.solve(sim_.time_ + c * dt, false);
-    sim_.config_.box = start_;
-    return info;
+    sim_.advance(V, rate, dt);
+    return sim_.solve(sim_.trial_, sim_.time_ + c * dt, false);
   }
   const View2<double>& velocities() const override { return sim_.W_; }
   double rate() const override { return sim_.rate_; }
   void resetVelocities() override { Kokkos::deep_copy(sim_.W_, sim_.W0_); }
-  void backToStart() override {
-    Kokkos::deep_copy(sim_.config_.x, sim_.x0_);
-    Kokkos::deep_copy(sim_.contacts_.state, from_);
-    sim_.restoreStepStart(rate_, rateChange_);
-  }
+  void backToStart() override { sim_.restoreStepStart(rate_, rateChange_); }
 
  private:
   Simulation& sim_;
-  const Box start_;
-  const ContactStates from_;
   const double rate_, rateChange_;  ///< at the step's start
 };
 
 StepInfo Simulation::step() {
   ProfilingRegion region("Simulation::step");
   refreshNeighbors();
-  const Box start = config_.box;
-  Kokkos::deep_copy(x0_, config_.x);
   // Refactor every solver.refactor_interval steps (and at a new order, SymmetricGaussSeidel)
-  StepInfo info = solve(time_, steps_ % params_.solver.refactor_interval == 0);
+  StepInfo info = solve(live(), time_, steps_ % params_.solver.refactor_interval == 0);
   double wMax = 0;
   double dt = stepSize(W_, wMax);
   auto requireFinite = [&](double speed) {
@@ -161,23 +162,18 @@ StepInfo Simulation::step() {
           "strain {:.6f}, step {}: velocities, rate or stress are not finite", strain_, steps_));
   };
   requireFinite(wMax);
-  ContactStates from = contacts_.state;  // Euler: advance the springs in place
   // The step's velocities and rate: Euler's U₀, the midpoint's U½, or the Chebyshev stages'
   // combination (x₀ + dt·U is the step's result in each).
   const View2<double>* U = &W_;
   double stepRate = rate_;
   if (integrator_->evaluatesStages()) {
-    if (contactsStart_.extent(0) != contacts_.state.extent(0))
-      contactsStart_ = ContactStates("Simulation::contactsStart", contacts_.state.extent(0));
-    Kokkos::deep_copy(contactsStart_, contacts_.state);
-    from = contactsStart_;
     const bool controlled = params_.integrator.errorControlled();
     const double rateAtStart = rate_, rateChangeAtStart = imposedStress_.rateChange();
     if (controlled) {
       keepStepStart();
       dt = control_.limit(dt);
     }
-    StepStages stages(*this, start, from);
+    StepStages stages(*this);
     // U₀ as kept (error control), else the live velocities (uncontrolled midpoint).
     const View2<double>& U0 = controlled ? W0_ : W_;
     integrator_->prepare(stages, U0, steps_, info.cgIterations);
@@ -200,7 +196,6 @@ StepInfo Simulation::step() {
         // trial, like one whose error is too large. Its iterations were spent all the same.
         if (!controlled || rejected == StepController::kMaxRejections) throw;
         iterations += e.iterations;
-        config_.box = start;
         ++redoCounts_[RedoCause::Unusable];
         if (redoDiagnosis_.logging()) {
           RedoRecord r;
@@ -218,7 +213,7 @@ StepInfo Simulation::step() {
       const StepController::Verdict verdict = control_.judge(error, dt, local.byFiniteCone);
       if (verdict.accepted) {
         if (redoDiagnosis_.logging())
-          diagnoseTrial(*U, stepRate, rateAtStart, dt, error, start, from, true);
+          diagnoseTrial(*U, stepRate, rateAtStart, dt, error, true);
         break;
       }
       if (rejected == StepController::kMaxRejections)
@@ -226,12 +221,13 @@ StepInfo Simulation::step() {
             "strain {:.6f}, step {}: the local error {:.3e} a stays above integrator.tolerance = "
             "{:g} after {} smaller steps (dt = {:.3e})",
             strain_, steps_, error, control_.tolerance(), StepController::kMaxRejections, dt));
-      diagnoseTrial(*U, stepRate, rateAtStart, dt, error, start, from, false);
+      diagnoseTrial(*U, stepRate, rateAtStart, dt, error, false);
       redo(verdict.redoFactor);
     }
     info.cgIterations = iterations;
   }
-  advance(*U, stepRate, dt, from);
+  advance(*U, stepRate, dt);
+  takeTrial();
   accumulateDisplacement(*U, dt, displacement_);
   info.dt = dt;
   info.rate = stepRate;
