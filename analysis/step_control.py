@@ -38,11 +38,14 @@ def window_steps_per_strain(series_path, transient):
 def label(inp):
     g = inp["integrator"]
     method = f"rkc {g['stages']} stages" if g["method"] == "rkc" else g["method"]
+    # The PCG tolerance when it is not the 1e-8 that every row before session 31 ran with.
+    pcg = inp.get("solver", {}).get("tolerance", 1e-8)
+    solve = f", PCG to {pcg:g}" if not math.isclose(pcg, 1e-8) else ""
     if g["step"] == "displacement":
-        return f"{method}, displacement, disp_max {g['disp_max']:g}"
+        return f"{method}, displacement, disp_max {g['disp_max']:g}{solve}"
     em = g.get("error_model", "smooth")
     model = f", {em} error model" if em != "smooth" else ""
-    return f"{method}, error, tol {g['tolerance']:g}, disp_max {g['disp_max']:g}{model}"
+    return f"{method}, error, tol {g['tolerance']:g}, disp_max {g['disp_max']:g}{model}{solve}"
 
 
 def main():
@@ -52,6 +55,8 @@ def main():
     ap.add_argument("--baseline-disp-max", type=float, default=1e-3,
                     help="disp_max of the displacement-rule point to compare with (1e-3: the "
                          "issue's baseline)")
+    ap.add_argument("--baseline-point", help="compare with this point instead (its directory "
+                    "name in the sweep, e.g. today's default)")
     args = ap.parse_args()
     points = []
     for name in sorted(os.listdir(args.sweep)):
@@ -61,6 +66,7 @@ def main():
         with open(path) as f:
             s = json.load(f)
         s["label"] = label(s["input"])
+        s["dir"] = name
         s["per_strain"] = s["steps"] / s["strain"]
         s["rejected_per_strain"] = s.get("rejected_steps", 0) / s["strain"]
         # The work: CG iterations of every solve (redone steps' included) per unit strain.
@@ -68,8 +74,14 @@ def main():
         s["window_per_strain"] = window_steps_per_strain(
             os.path.join(args.sweep, name, "series.csv"), s["transient_strain"])
         points.append(s)
-    base = next((p for p in points if p["input"]["integrator"]["step"] == "displacement" and
-                 math.isclose(p["input"]["integrator"]["disp_max"], args.baseline_disp_max)), None)
+    if args.baseline_point:
+        base = next((p for p in points if p["dir"] == args.baseline_point), None)
+        if base is None:
+            sys.exit(f"{args.sweep}: no finished point {args.baseline_point}")
+    else:
+        base = next((p for p in points if p["input"]["integrator"]["step"] == "displacement" and
+                     math.isclose(p["input"]["integrator"]["disp_max"], args.baseline_disp_max)),
+                    None)
     if base is None:
         sys.exit(f"{args.sweep}: no finished displacement-rule point at disp_max "
                  f"{args.baseline_disp_max:g} to compare with")

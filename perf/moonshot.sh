@@ -1,24 +1,26 @@
 #!/bin/bash
 # SPDX-License-Identifier: BSD-3-Clause
 # Issue 22's moonshot: the wall time of a flow curve at N = 2000, phi = 0.45, {mu_s, mu_r} =
-# {1, 0} (inputs/stress_phi045.toml), 10 stresses sigma/sigma0 from 0.1 to 100 (log-spaced),
+# {MU_S, MU_R} ({1, 0}; issue 34's rolling one is {1, 0.5}) (inputs/stress_phi045.toml), 10 stresses sigma/sigma0 from 0.1 to 100 (log-spaced),
 # STRAIN strain units each (5 for the moonshot; less to probe the cost per stress), stepped with
 # METHOD's own step rule (rkc: the default, stages "auto", tol 1e-3; euler or midpoint: the
 # displacement rule at disp_max 1e-3, the old default), as a sweep over RANKS MPI ranks of one
 # thread each. Prints each point's steps, CG iterations per step and s/strain, and the sweep's
 # wall time. Time only on a quiet machine (nothing else running).
-#   perf/moonshot.sh [BINARY] [STRAIN] [RANKS] [METHOD]      (default build/shearjam 5 2 rkc)
+#   perf/moonshot.sh [BINARY] [STRAIN] [RANKS] [METHOD] [MU_S] [MU_R]
+#     (default build/shearjam 5 2 rkc 1 0)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bin=$(realpath "${1:-build/shearjam}") strain=${2:-5} ranks=${3:-2} method=${4:-rkc}
-work=build/moonshot-$method-$strain
+mu_s=${5:-1.0} mu_r=${6:-0.0}
+work=build/moonshot-$method-$strain-mu$mu_s-$mu_r
 mkdir -p "$work"
 cat >"$work/moonshot.toml" <<EOF
 base = "$PWD/inputs/stress_phi045.toml"
 [set]
 "integrator.method" = "$method"   # its own step rule follows (rkc: the default's)
-"physics.mu_s" = 1.0
-"physics.mu_r" = 0.0
+"physics.mu_s" = $mu_s
+"physics.mu_r" = $mu_r
 "run.strain" = $strain
 "run.transient_strain" = $(/usr/bin/python3 -c "print(min(1.0, $strain / 3))")
 [vary]
