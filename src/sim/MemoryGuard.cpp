@@ -27,8 +27,10 @@ namespace {
 // ~kRuntimeBytes. MemoryGuardTest checks the Views at other phi, and the sum against the
 // resident memory measured at N = 108000.
 constexpr double kViewBytes = 2400, kViewBytesPerPhi = 5800;
-// On top of those (an Euler run's), measured the same way in session 26: the midpoint keeps
-// the step's start (positions, springs, velocities), 486–647 B at phi = 0.45–0.58; error
+// On top of those (an Euler run's before session 31), measured the same way in session 26: the
+// midpoint keeps the step's start (positions, springs, velocities), 486–647 B at phi =
+// 0.45–0.58. Since session 31 every scheme, Euler too, keeps a trial state of positions and
+// springs beside the live one (sim/State.hpp), so this term applies to all; error
 // control adds what a redone step restarts from and rkc its stages, 1504–1727 B (midpoint
 // with error control 1360–1583 B). Fits plus 5%, as above.
 constexpr double kStepStartBytes = -75, kStepStartBytesPerPhi = 1300;
@@ -77,7 +79,7 @@ MemoryNeed estimateMemory(const Params& p, bool separateDevice) {
   if (p.integrator.errorControlled())
     perParticle +=
         kRedoBytes + kDiagnosisBytes + (kRedoBytesPerPhi + kDiagnosisBytesPerPhi) * system.phi;
-  else if (p.integrator.method != choice::Method::Euler)
+  else
     perParticle += kStepStartBytes + kStepStartBytesPerPhi * system.phi;
   const double views = perParticle * n;
   const double copy = (kHostCopyBytes + kHostCopyBytesPerPhi * system.phi) * n;

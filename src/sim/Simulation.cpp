@@ -152,15 +152,20 @@ void Simulation::refreshNeighbors() {
                          params_.neighbor.skin)
     return;
   PhaseScope timed(timing_, Phase::Neighbors);
-  NeighborList old = op_.list;
-  ContactStates oldState = contacts_.state;
-  if (!seeds_.empty()) {  // the first build: the configuration's springs are the history
-    seededHistory(seeds_, static_cast<int>(config_.radius.extent(0)), old, oldState);
-    seeds_.clear();
+  // The trial's springs are dropped while the old and the new history are both held, and
+  // made again after: one list's worth of springs fewer at the peak.
+  trial_.contacts = ContactHistory{};
+  {
+    NeighborList old = op_.list;
+    ContactStates oldState = contacts_.state;
+    if (!seeds_.empty()) {  // the first build: the configuration's springs are the history
+      seededHistory(seeds_, static_cast<int>(config_.radius.extent(0)), old, oldState);
+      seeds_.clear();
+    }
+    buildNeighborList(config_.box, config_.x, config_.radius, params_.physics.lub_cutoff,
+                      params_.neighbor.skin, op_.list);
+    carryContactHistory(old, oldState, op_.list, contacts_);
   }
-  buildNeighborList(config_.box, config_.x, config_.radius, params_.physics.lub_cutoff,
-                    params_.neighbor.skin, op_.list);
-  carryContactHistory(old, oldState, op_.list, contacts_);
   resetTrialSprings();
   driftSinceBuild_ = strainSinceBuild_ = 0;
   needBuild_ = false;

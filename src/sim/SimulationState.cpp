@@ -109,6 +109,7 @@ void Simulation::restore(const SimulationState& s) {
     list.pairs = pairs;
     fromHost(s.offsets, list.offsets, "neighbor offsets");
     fromHost(s.neighbors, list.neighbors, "neighbors");
+    trial_.contacts = ContactHistory{};  // made again below, after the copy is released
     ContactStates states("Contacts::state", pairs);
     auto h = Kokkos::create_mirror_view(states);
     for (int k = 0; k < pairs; ++k) {
@@ -119,6 +120,7 @@ void Simulation::restore(const SimulationState& s) {
     Kokkos::deep_copy(states, h);
     op_.list = list;
     carryContactHistory(list, states, list, contacts_);  // same list: copies, finds mirrors
+    states = ContactStates();
     resetTrialSprings();
   }
   fromHost(s.W, W_, "velocities");
