@@ -1,10 +1,11 @@
 #!/bin/bash
 # SPDX-License-Identifier: BSD-3-Clause
 # Issue 22's moonshot: the wall time of a flow curve at N = 2000, phi = 0.45, {mu_s, mu_r} =
-# {MU_S, MU_R} ({1, 0}; issue 34's rolling one is {1, 0.5}) (inputs/stress_phi045.toml), 10 stresses sigma/sigma0 from 0.1 to 100 (log-spaced),
-# STRAIN strain units each (5 for the moonshot; less to probe the cost per stress), stepped with
-# METHOD's own step rule (rkc: the default, stages "auto", tol 1e-3; euler or midpoint: the
-# displacement rule at disp_max 1e-3, the old default), as a sweep over RANKS MPI ranks of one
+# {MU_S, MU_R} (default {1, 0}; issue 34's rolling one is {1, 0.5}; inputs/stress_phi045.toml),
+# 10 stresses sigma/sigma0 from 0.1 to 100 (log-spaced), STRAIN strain units each (5 for the
+# moonshot; less to probe the cost per stress), stepped with METHOD's own step rule (rkc: the
+# default, stages "auto", tol 1e-3; euler or midpoint: the displacement rule at disp_max 1e-3,
+# the old default), as a sweep over RANKS MPI ranks of one
 # thread each. Prints each point's steps, CG iterations per step and s/strain, and the sweep's
 # wall time. Time only on a quiet machine (nothing else running).
 #   perf/moonshot.sh [BINARY] [STRAIN] [RANKS] [METHOD] [MU_S] [MU_R]

@@ -5,11 +5,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 
 #include "observables/Rattlers.hpp"
-#include "sim/HostCopy.hpp"
-#include "sim/StepKernels.hpp"
 #include "sim/Units.hpp"
 #include "solver/ConjugateGradient.hpp"
 #include "solver/StressColumns.hpp"
@@ -263,8 +260,8 @@ int Simulation::solveVelocities(const View2<double>& x, double at, double& resid
   return cg.iterations;
 }
 
-StressSum Simulation::stressSum(const View2<double>& W, int column, double rate,
-                                bool nonHydro, const ContactHistory& contacts) const {
+StressSum Simulation::stressSum(const View2<double>& W, int column, double rate, bool nonHydro,
+                                const ContactHistory& contacts) const {
   StressSum sum;
   sum.radius = config_.radius;
   sum.list = op_.list;

@@ -47,8 +47,8 @@ void Simulation::takeTrial() {
 }
 
 void Simulation::resetTrialSprings() {
-  if (trial_.contacts.state.extent(0) != contacts_.state.extent(0))
-    trial_.contacts.state = ContactStates("Simulation::trialSprings", contacts_.state.extent(0));
+  // Its callers have just dropped the old trial springs (the peak memory): always made anew.
+  trial_.contacts.state = ContactStates("Simulation::trialSprings", contacts_.state.extent(0));
   Kokkos::deep_copy(trial_.contacts.state, contacts_.state);
   trial_.contacts.mirror = contacts_.mirror;
 }
@@ -95,10 +95,10 @@ LocalError Simulation::localError(const View2<double>& U, double rate, double dt
   if (!c.frictional()) return e;
   const ContactLaw* cones = params_.integrator.conesBoundStretches() ? &c : nullptr;
   auto stretches = [&](bool sliding, bool rolling) {
-    return sliding || rolling ? largestContactSlip(op_.list, geom_, config_.radius, dW_, dRate,
-                                                   trial_.contacts.state, sliding, rolling, dt,
-                                                   cones)
-                              : 0.0;
+    return sliding || rolling
+               ? largestContactSlip(op_.list, geom_, config_.radius, dW_, dRate,
+                                    trial_.contacts.state, sliding, rolling, dt, cones)
+               : 0.0;
   };
   if (params_.integrator.error_model != choice::ErrorModel::Cones) {
     e.value = std::max(e.value, stretches(c.muS > 0, c.muR > 0));
@@ -212,8 +212,7 @@ StepInfo Simulation::step() {
       const double error = local.value;
       const StepController::Verdict verdict = control_.judge(error, dt, local.byFiniteCone);
       if (verdict.accepted) {
-        if (redoDiagnosis_.logging())
-          diagnoseTrial(*U, stepRate, rateAtStart, dt, error, true);
+        if (redoDiagnosis_.logging()) diagnoseTrial(*U, stepRate, rateAtStart, dt, error, true);
         break;
       }
       if (rejected == StepController::kMaxRejections)
