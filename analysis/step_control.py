@@ -45,7 +45,10 @@ def label(inp):
         return f"{method}, displacement, disp_max {g['disp_max']:g}{solve}"
     em = g.get("error_model", "smooth")
     model = f", {em} error model" if em != "smooth" else ""
-    return f"{method}, error, tol {g['tolerance']:g}, disp_max {g['disp_max']:g}{model}{solve}"
+    # Every row before session 32 ran "free" (the key did not exist).
+    onset = ", onset steps bounded" if g.get("spring_onset", "free") == "bounded" else ""
+    return (f"{method}, error, tol {g['tolerance']:g}, disp_max {g['disp_max']:g}{model}{solve}"
+            f"{onset}")
 
 
 def main():

@@ -129,23 +129,27 @@ TEST(Checkpoint, RestartContinuesBitIdentically) {
   // belongs to that order). "rate/error", "stress/error": integrator.step = "error", whose
   // proposed next step must carry over (a tolerance that rejects steps, to carry those too);
   // "/rkc": the same with integrator.method = "rkc" (4 stages); "/rkcauto": stages "auto",
-  // whose spectral radius estimate must carry over (re-estimated at step 25, after the restart).
+  // whose spectral radius estimate must carry over (re-estimated at step 25, after the restart);
+  // "/onset": "rkcauto" with today's spring_onset "bounded" (the others run "free").
   const fs::path dir = test::scratchDir("checkpoint_restart");
-  for (const std::string variant : {"stress", "rate", "stress/team", "rate/error", "stress/error",
-                                    "rate/rkc", "stress/rkc", "rate/rkcauto", "stress/rkcauto"}) {
+  for (const std::string variant :
+       {"stress", "rate", "stress/team", "rate/error", "stress/error", "rate/rkc", "stress/rkc",
+        "rate/rkcauto", "stress/rkcauto", "stress/onset"}) {
     const std::string control = variant.substr(0, variant.find('/'));
     const std::string how =
         variant.find('/') == std::string::npos ? "" : variant.substr(variant.find('/') + 1);
     Params p = frictionalParams(control);
     if (how == "team") p.solver.columns = choice::Columns::Team;
-    const bool rkc = how == "rkc" || how == "rkcauto";
+    const bool rkc = how == "rkc" || how == "rkcauto" || how == "onset";
     if (how == "error" || rkc) {
       p.integrator.step = choice::StepRule::Error;
       p.integrator.tolerance = 1e-5;
       p.integrator.disp_max = 0.05;
       // "/error": the midpoint with "smooth", whose short steps still end while k_n adapts;
-      // "/rkc*" carry the default "cones".
+      // "/rkc*" carry the default "cones". Onset steps "free": "bounded" leaves nothing to
+      // redo in 20 steps, and the redos' bookkeeping is what must survive the restart.
       if (how == "error") p.integrator.error_model = choice::ErrorModel::Smooth;
+      if (how != "onset") p.integrator.spring_onset = choice::SpringOnset::Free;
     }
     if (rkc) p.integrator.method = choice::Method::Rkc, p.integrator.stages = how == "rkc" ? 4 : 0;
     // rkc's steps are longer: fewer of them end while k_n "auto" still adapts.
@@ -176,12 +180,14 @@ TEST(Checkpoint, RestartContinuesBitIdentically) {
     EXPECT_GT(springs, 10) << variant << ": the test must carry stretched springs";
     EXPECT_NE(c.sim.kn, a.kn) << variant << ": k_n adapted in the second half";
     EXPECT_EQ(c.sim.solveHistory, 2) << variant << ": the warm-start history is carried";
-    if (how == "rkcauto") {
+    if (how == "rkcauto" || how == "onset") {
       EXPECT_GT(c.sim.spectralRadius, 0) << variant << ": the estimate is carried";
     }
     if (how == "error" || rkc) {
       EXPECT_GT(c.sim.nextStep, 0) << variant << ": the controller's proposal is carried";
-      EXPECT_GT(a.rejectedSteps, 0) << variant << ": the test must redo steps";
+      if (how != "onset") {
+        EXPECT_GT(a.rejectedSteps, 0) << variant << ": the test must redo steps";
+      }
     }
     EXPECT_EQ(c.sim.pivotLayout,
               how == "team" && Kokkos::DefaultHostExecutionSpace().concurrency() > 1
@@ -334,20 +340,21 @@ TEST(Checkpoint, RestartWithALargerStrainExtendsTheRun) {
 }
 
 TEST(Checkpoint, ARestartKeepsTheCheckpointsValueOfAKeyItsInputLeavesOut) {
-  // A run started under error_model "smooth" (the default before session 30) continues under
-  // it when the restart's input leaves the key out: the same series as straight under "smooth"
-  // (which "cones", today's default, does not give here: frictional, so its steps differ). A
-  // value given that differs from the checkpoint's is still refused.
+  // A run started under error_model "smooth" and spring_onset "free" (the defaults before
+  // sessions 30 and 32) continues under them when the restart's input leaves the keys out: the
+  // same series as straight under them (which today's defaults do not give here: frictional,
+  // so its steps differ). A value given that differs from the checkpoint's is still refused.
   const fs::path dir = test::scratchDir("checkpoint_defaults");
   const std::string straight = (dir / "straight").string(), parts = (dir / "parts").string(),
                     cones = (dir / "cones").string();
-  const std::string smooth = " --set integrator.error_model=smooth";
+  const std::string smooth =
+      " --set integrator.error_model=smooth --set integrator.spring_onset=free";
   ASSERT_EQ(
       shell("run " + kInput + kSmall + smooth + " --set run.strain=0.2 --out " + straight).status,
       0);
   ASSERT_EQ(shell("run " + kInput + kSmall + " --set run.strain=0.2 --out " + cones).status, 0);
   ASSERT_NE(slurp(fs::path(straight) / "series.csv"), slurp(fs::path(cones) / "series.csv"))
-      << "the two error models must differ here for the test to say something";
+      << "the two step controls must differ here for the test to say something";
   ASSERT_EQ(
       shell("run " + kInput + kSmall + smooth + " --set run.strain=0.1 --out " + parts).status, 0);
   const test::Outcome refused = shell("run " + kInput + kSmall +
@@ -359,9 +366,10 @@ TEST(Checkpoint, ARestartKeepsTheCheckpointsValueOfAKeyItsInputLeavesOut) {
   const test::Outcome r =
       shell("run " + kInput + kSmall + " --set run.strain=0.2 --restart " + parts);
   ASSERT_EQ(r.status, 0) << r.output;
-  EXPECT_NE(r.output.find("integrator.error_model = \"smooth\" as the checkpoint's run"),
-            std::string::npos)
-      << r.output;
+  for (const char* key : {"error_model = \"smooth\"", "spring_onset = \"free\""})
+    EXPECT_NE(r.output.find(std::string("integrator.") + key + " as the checkpoint's run"),
+              std::string::npos)
+        << r.output;
   EXPECT_EQ(slurp(fs::path(straight) / "series.csv"), slurp(fs::path(parts) / "series.csv"));
   EXPECT_NE(slurp(fs::path(parts) / "input.toml").find("error_model = 'smooth'"), std::string::npos)
       << "input.toml holds what the run continued with";

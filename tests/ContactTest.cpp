@@ -3,6 +3,7 @@
 // Coulomb cones, signs, dissipation, rigid rotation, history through rebuilds and wraps, pruning.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <random>
@@ -204,6 +205,34 @@ TEST(Contacts, AStretchChangeIsBoundedByItsConesDiameterOnlyWhenAsked) {
   rig.evaluate();
   EXPECT_EQ(slip(0.1, true, true, &rig.model.contact), 0.0);
   EXPECT_NEAR(slip(0.1, true, true, nullptr), 0.1 * ut, 1e-13) << "unbounded, still measured";
+}
+
+TEST(Contacts, TheOnsetSlipIsThatOfSpringsNotYetLoadedWithFiniteCones) {
+  // The rig of the test above: U_t = (v + a_i w) e_z, |U_r| = a_ij w. At the contact's first
+  // evaluation both stretches are zero: the onset slip is the larger of the two where both cones
+  // are finite, and each alone where only its cone is. A spring that has loaded (after one
+  // advance), an infinite cone, or a load below F_CL: none.
+  const double kn = 100, delta = 0.01, v = 1, w = 0.5;
+  const double ut = v + 1.0 * w, ur = (2 * 1.4 / 2.4) * w;
+  auto onset = [&](double muS, double muR, double fcl, int advances) {
+    Rig rig({1, 1.4});
+    rig.model.contact = law(kn, muS, muR);
+    rig.model.contact.criticalLoad = fcl;
+    rig.place({{10, 10, 10}, {12.4 - delta, 10, 10}});
+    rig.velocity(0, {}, {0, w, 0});
+    rig.velocity(1, {0, 0, v}, {});
+    rig.rebuild();
+    rig.evaluate();
+    for (int n = 0; n < advances; ++n) rig.advance(1e-3), rig.evaluate();
+    return largestOnsetSlip(rig.list, rig.geom, rig.a, rig.W, 0, rig.history.state,
+                            rig.model.contact);
+  };
+  EXPECT_NEAR(onset(0.5, 0.1, 0, 0), std::max(ut, ur), 1e-12);
+  EXPECT_NEAR(onset(0.5, 0, 0, 0), ut, 1e-12) << "sliding alone";
+  EXPECT_NEAR(onset(kInf, 0.1, 0, 0), ur, 1e-12) << "an infinite sliding cone: rolling alone";
+  EXPECT_EQ(onset(kInf, kInf, 0, 0), 0.0) << "no finite cone";
+  EXPECT_EQ(onset(0.5, 0.1, 0, 1), 0.0) << "the springs have loaded";
+  EXPECT_EQ(onset(0.5, 0.1, 2, 0), 0.0) << "below the critical load no friction acts";
 }
 
 TEST(Contacts, InfiniteSlidingFrictionNeverSlides) {

@@ -86,6 +86,9 @@ TEST(MemoryGuard, EstimateCoversTheLiveAllocationsOfAPackingAndARun) {
       useScheme(p, method);
       p.physics.mu_s = 1, p.physics.mu_r = 0.5;
       p.shear.control = choice::Control::Stress, p.shear.stress = 10;
+      // rkc's long first steps under "free" reach the run's peak within three steps (measured
+      // at φ = 0.50: 8311 B/particle; under "bounded", whose first steps are short, 5870).
+      p.integrator.spring_onset = choice::SpringOnset::Free;
       double views = 0, copy = 0;
       {
         AllocationMeter meter;

@@ -76,7 +76,8 @@ double largestDifference(const Trajectory& a, const Trajectory& b) {
 /// stays within the sum of its steps' local errors, steps × tol, and even the tight one takes
 /// fewer steps than the reference.
 void expectApproachesTheFineTrajectory(const std::string& method, std::int64_t stages = 6,
-                                       const std::string& errorModel = "smooth") {
+                                       const std::string& errorModel = "smooth",
+                                       const std::string& springOnset = "bounded") {
   Params fine = frictionalRate();
   fine.integrator.disp_max = 2e-5;
   const double until = 0.02 / fine.shear.rate;
@@ -89,6 +90,7 @@ void expectApproachesTheFineTrajectory(const std::string& method, std::int64_t s
   loose.integrator.disp_max = 0.05;
   loose.integrator.tolerance = 1e-5;
   loose.integrator.error_model = *choice::parse<choice::ErrorModel>(errorModel);
+  loose.integrator.spring_onset = *choice::parse<choice::SpringOnset>(springOnset);
   Params tight = loose;
   tight.integrator.tolerance = 1e-7;
   const Trajectory a = runTo(loose, until), b = runTo(tight, until);
@@ -153,6 +155,7 @@ TEST(StepControl, TheConesErrorModelIsTheSmoothOneAtInfiniteFriction) {
     p.integrator.step = choice::StepRule::Error;
     p.integrator.disp_max = 0.05;
     p.integrator.tolerance = 1e-5;
+    p.integrator.spring_onset = choice::SpringOnset::Free;  // "bounded" leaves no redo at μ = 1
     p.integrator.error_model = choice::ErrorModel::Smooth;
     const Trajectory smooth = runTo(p, 0.01 / p.shear.rate);
     p.integrator.error_model = choice::ErrorModel::Cones;
@@ -168,6 +171,39 @@ TEST(StepControl, TheConesErrorModelIsTheSmoothOneAtInfiniteFriction) {
     std::printf("mu %g: smooth %ld steps (%ld redone), cones %ld (%ld)\n", mu, smooth.steps,
                 smooth.rejected, cones.steps, cones.rejected);
   }
+}
+
+TEST(StepControl, ASpringsFirstLoadingStepIsBoundedOnlyWhereItsConeIsFinite) {
+  // spring_onset "bounded" against "free": at μs = μr = ∞ no cone is finite and the runs are
+  // the same bit for bit; at μs = 1, μr = 0.5 the steps where springs first load are shorter,
+  // and fewer steps are redone.
+  for (const double mu : {kInfinity, 1.0}) {
+    Params p = frictionalRate();
+    p.physics.mu_s = mu, p.physics.mu_r = std::isinf(mu) ? mu : 0.5;
+    p.integrator.method = choice::Method::Rkc;
+    p.integrator.step = choice::StepRule::Error;
+    p.integrator.disp_max = 0.05;
+    p.integrator.tolerance = 1e-5;
+    p.integrator.spring_onset = choice::SpringOnset::Free;
+    const Trajectory free = runTo(p, 0.01 / p.shear.rate);
+    p.integrator.spring_onset = choice::SpringOnset::Bounded;
+    const Trajectory bounded = runTo(p, 0.01 / p.shear.rate);
+    EXPECT_GT(free.rejected, 0) << "redos must occur for the test to say something";
+    if (std::isinf(mu)) {
+      EXPECT_EQ(bounded.steps, free.steps);
+      EXPECT_EQ(bounded.rejected, free.rejected);
+      EXPECT_EQ(bounded.displacement, free.displacement);
+    } else {
+      EXPECT_LT(bounded.rejected, free.rejected);
+    }
+    std::printf("mu_s %g: free %ld steps (%ld redone), bounded %ld (%ld)\n", mu, free.steps,
+                free.rejected, bounded.steps, bounded.rejected);
+  }
+}
+
+TEST(StepControl, FreeSpringOnsetsConvergeToTheFineTrajectory) {
+  // spring_onset = "free" (the default before session 32; the tests above run "bounded").
+  expectApproachesTheFineTrajectory("rkc", 0, "cones", "free");
 }
 
 namespace {
@@ -251,6 +287,7 @@ TEST(StepControl, RedoesAStepWhoseErrorExceedsTheTolerance) {
   p.integrator.step = choice::StepRule::Error;
   p.integrator.disp_max = 0.05;
   p.integrator.tolerance = 1e-8;
+  p.integrator.spring_onset = choice::SpringOnset::Free;  // the packing's springs would bound it
   Params bound = p;
   bound.integrator.tolerance = 0.1;  // the error never binds: the step is the bound's
   Simulation sim(p, generatePacking(p.system)), free(bound, generatePacking(bound.system));
@@ -286,6 +323,7 @@ TEST(StepControl, EachSchemeCountsItsVelocityEvaluations) {
   rkc.integrator.step = choice::StepRule::Error;
   rkc.integrator.disp_max = 0.05;
   rkc.integrator.tolerance = 1e-5;
+  rkc.integrator.spring_onset = choice::SpringOnset::Free;  // "bounded" redoes none here
   const long n = evaluations(rkc, steps, rejected);
   EXPECT_GT(rejected, 0) << "the count of redone trials is tested too";
   EXPECT_EQ(n, 6 * steps + 5 * rejected);
@@ -352,6 +390,10 @@ TEST(StepControl, TheControllerAcceptsProposesAndRedoesByEachErrorModel) {
   EXPECT_NEAR(cones.judge(4e-3, 0.1, false).redoFactor, 0.45, 1e-15);
   EXPECT_NEAR(cones.judge(4e-3, 0.1, true).redoFactor, 0.225, 1e-15);
   EXPECT_NEAR(stiff.judge(4e-3, 0.1, false).redoFactor, 0.225, 1e-15) << "stiff: always O(dt)";
+  // spring_onset = "bounded": a spring starting at slip 0.5 a per unit time halts it within the
+  // step, its stretch term about dt·0.5/2, so dt ≤ 2·0.9·1e-3/0.5 = 3.6e-3; no slip, no bound.
+  EXPECT_NEAR(smooth.onsetStep(0.5), 3.6e-3, 1e-17);
+  EXPECT_TRUE(std::isinf(smooth.onsetStep(0.0)));
 }
 
 TEST(StepControl, ATrialStageBeyondTheOverlapAbortIsRedoneNotFatal) {

@@ -296,6 +296,40 @@ inline double largestContactSlip(const NeighborList& list, const PairGeometries&
   return slip;
 }
 
+/// Largest slip speed, sliding |U_t| or rolling |U_r|, of the springs about to load for the
+/// first time: active, both stretches still zero (a contact's springs start at zero,
+/// constrainContacts), and a finite, positive cone. Such a spring's loading halts its slip within
+/// a step the error controller, which knows only past steps, cannot foresee (issue 34).
+inline double largestOnsetSlip(const NeighborList& list, const PairGeometries& geom,
+                               const View1<double>& radius, const View2<double>& W, double rate,
+                               const ContactStates& state, const ContactLaw& law) {
+  const int N = static_cast<int>(radius.extent(0));
+  auto offsets = list.offsets;
+  auto nbr = list.neighbors;
+  double slip = 0;
+  Kokkos::parallel_reduce(
+      "Contacts::largestOnsetSlip", RangePolicy(0, N),
+      KOKKOS_LAMBDA(const int i, double& m) {
+        for (int k = offsets(i); k < offsets(i + 1); ++k) {
+          const int j = nbr(k);
+          const ContactState& s = state(k);
+          if (j < i || !(s.flags & ContactState::kFrictionActive)) continue;
+          if (norm(s.xi) > 0 || norm(s.psi) > 0) continue;
+          double sCone, rCone;
+          law.coneRadii(geom(k), radius(i), radius(j), sCone, rCone);
+          const bool sliding = sCone > 0 && math::isfinite(sCone),
+                     rolling = rCone > 0 && math::isfinite(rCone);
+          if (!sliding && !rolling) continue;
+          Vec3 ut, ur;
+          contactVelocities(geom(k), radius(i), radius(j), load3(W, 6 * i, 0), load3(W, 6 * j, 0),
+                            load3(W, 6 * i + 3, 0), load3(W, 6 * j + 3, 0), rate, ut, ur);
+          m = math::max(m, math::max(sliding ? norm(ut) : 0.0, rolling ? norm(ur) : 0.0));
+        }
+      },
+      Kokkos::Max<double>(slip));
+  return math::max(slip, 0.0);  // none: the reduction's identity is the lowest double
+}
+
 /// Counts of contact states (pairs, not entries).
 struct ContactCensus {
   int contacts = 0;       ///< overlapping pairs

@@ -183,6 +183,16 @@ struct Table<ErrorModel> {
        "finite cone sets the error (so smooth, bit for bit, at mu = inf)"}};
 };
 
+enum class SpringOnset { Bounded, Free };
+template <>
+struct Table<SpringOnset> {
+  static constexpr Entry<SpringOnset> entries[] = {
+      {SpringOnset::Bounded, "bounded",
+       "a step in which a spring with a finite Coulomb cone first loads is at most "
+       "2 x 0.9 tolerance / its slip speed at the step's start"},
+      {SpringOnset::Free, "free", "the step as the error controller proposes it"}};
+};
+
 // ---- solver -----------------------------------------------------------------------------------
 
 enum class Preconditioner { Auto, BlockJacobi, Sgs, Dilu };

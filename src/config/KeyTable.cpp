@@ -180,6 +180,8 @@ const std::vector<KeySpec>& keySpecs() {
                 "springs [a]"),
       choiceKey(&P::integrator, &P::Integrator::error_model, "integrator", "error_model",
                 "step = \"error\": how the error of contact springs is estimated"),
+      choiceKey(&P::integrator, &P::Integrator::spring_onset, "integrator", "spring_onset",
+                "step = \"error\": the step in which a contact spring first loads"),
 
       numberKey(&P::solver, &P::Solver::tolerance, "solver", "tolerance", {0, 1e-2, true, false},
                 "PCG relative residual (stress control: of the combined velocities, shared "

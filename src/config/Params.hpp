@@ -131,10 +131,17 @@ struct Params {
     /// cones (the default since session 30) does so only where a finite cone's spring sets the
     /// error: 1.2-1.3x less CG work at the same answers (perf/NOTES.md, issue 34)
     choice::ErrorModel error_model = choice::ErrorModel::Cones;
+    /// step = error: bounded (the default since session 32) shortens the step in which a
+    /// spring with a finite cone first loads, which the controller cannot foresee and which
+    /// caused most redos: 5-8% redone instead of 27-28% (perf/NOTES.md, issue 34)
+    choice::SpringOnset spring_onset = choice::SpringOnset::Bounded;
 
     bool errorControlled() const { return step == choice::StepRule::Error; }
     /// stiff and cones: a spring's stretch term is at most its cone's diameter.
     bool conesBoundStretches() const { return error_model != choice::ErrorModel::Smooth; }
+    bool boundsSpringOnsets() const {
+      return errorControlled() && spring_onset == choice::SpringOnset::Bounded;
+    }
     bool autoStages() const { return stages == 0; }
   } integrator;
 

@@ -50,22 +50,22 @@ ColumnSolve columnSolve(choice::Columns choice, ColumnSolve automatic) {
 
 Simulation::Simulation(const Params& p, Configuration c)
     : params_(p),
-      config_(std::move(c)),
+      live_{c.box, c.x, {}},
+      radius_(c.radius),
       control_(p.integrator),
       // The softest spring "auto" may use holds one force unit (F0, or the hydrodynamic
       // 6πη0a²γ̇) at the target overlap. Without this floor, a dilute flow whose few contacts
       // stay shallow (lubrication keeps them so) softens k_n without bound until the
       // contacts, and their friction, vanish.
       stiffness_(p, (p.physics.F0 > 0 ? p.physics.F0 : p.shear.rate) / p.physics.overlap_target,
-                 config_.strain),
+                 c.strain),
       precond_(preconditionerKind(p.solver.preconditioner)),
       warmStart_(p.solver.warm_start) {
   const auto& ph = params_.physics;
-  const int N = static_cast<int>(config_.radius.extent(0));
-  seeds_ = std::move(config_.springs);
-  config_.springs.clear();
+  const int N = static_cast<int>(radius_.extent(0));
+  seeds_ = std::move(c.springs);
   integrator_ = makeIntegrator(params_.integrator, 6 * N);
-  strain_ = config_.strain;
+  strain_ = c.strain;
   // Units (docs/model.md): F0 > 0: force F0, rate γ̇0 = F0/(6πη0a²), stress σ0 = F0/(6πa²).
   // F0 = 0: force 6πη0a²γ̇, the rate is the imposed one, stress η0γ̇ = γ̇/(6π).
   // Under stress control γ̇ follows from the stress balance at every solve (docs/model.md
@@ -99,7 +99,7 @@ Simulation::Simulation(const Params& p, Configuration c)
   forceModel_.contact.meanRadiusSprings = ph.spring_scaling == choice::SpringScaling::MeanRadius;
   forceModel_.contact.rollingOverRadii = ph.rolling_lever == choice::RollingLever::Radii;
   forceModel_.contact.projectSprings = ph.spring_turning == choice::SpringTurning::Project;
-  op_.radius = config_.radius;
+  op_.radius = radius_;
   op_.sixPiEta = 1.0;
   op_.squeezeLog = ph.squeeze_log_term == choice::SqueezeLogTerm::Included;
   op_.contactLever = ph.stresslet_lever == choice::StressletLever::Contact;
@@ -121,10 +121,10 @@ Simulation::Simulation(const Params& p, Configuration c)
   rhs_ = View2<double>("Simulation::rhs", 6 * N, columns);
   trial_.x = Positions("Simulation::trialX", N);
   displacement_ = View2<double>("Simulation::displacement", N, 3);
-  const double aMax = largestRadius(config_.radius);
+  const double aMax = largestRadius(radius_);
   largestRadius_ = aMax;
   cutoffMax_ = 2 * aMax * (1 + 0.5 * ph.lub_cutoff) + params_.neighbor.skin;
-  const Box& b = config_.box;
+  const Box& b = live_.box;
   if (std::min({b.Lx, b.Ly, b.Lz}) < 2 * cutoffMax_)
     throw InputError(fmt::format(
         "system.N = {}: the box ({:.2f} x {:.2f} x {:.2f} a) is narrower than twice the "
@@ -154,18 +154,24 @@ void Simulation::refreshNeighbors() {
   trial_.contacts = ContactHistory{};
   {
     NeighborList old = op_.list;
-    ContactStates oldState = contacts_.state;
+    ContactStates oldState = live_.contacts.state;
     if (!seeds_.empty()) {  // the first build: the configuration's springs are the history
-      seededHistory(seeds_, static_cast<int>(config_.radius.extent(0)), old, oldState);
+      seededHistory(seeds_, static_cast<int>(radius_.extent(0)), old, oldState);
       seeds_.clear();
     }
-    buildNeighborList(config_.box, config_.x, config_.radius, params_.physics.lub_cutoff,
+    buildNeighborList(live_.box, live_.x, radius_, params_.physics.lub_cutoff,
                       params_.neighbor.skin, op_.list);
-    carryContactHistory(old, oldState, op_.list, contacts_);
+    carryContactHistory(old, oldState, op_.list, live_.contacts);
   }
   resetTrialSprings();
   driftSinceBuild_ = strainSinceBuild_ = 0;
   needBuild_ = false;
+}
+
+Configuration Simulation::configuration() const {
+  Configuration c;
+  c.box = live_.box, c.x = live_.x, c.radius = radius_, c.strain = strain_;
+  return c;
 }
 
 StepInfo Simulation::solve(const State& state, double at, bool refactor) {
@@ -174,13 +180,13 @@ StepInfo Simulation::solve(const State& state, double at, bool refactor) {
   const auto& ph = params_.physics;
   {
     PhaseScope timed(timing_, Phase::Coefficients);
-    computePairGeometry(state.box, state.x, config_.radius, op_.list, geom_);
+    computePairGeometry(state.box, state.x, radius_, op_.list, geom_);
     op_.update(geom_, ph.lub_cutoff, ph.lub_regularization);
   }
   {
     PhaseScope timed(timing_, Phase::Forces);
-    constrainContacts(forceModel_.contact, op_.list, geom_, config_.radius, state.contacts);
-    computePairForces(forceModel_, config_.radius, op_.list, geom_, state.contacts, forces_);
+    constrainContacts(forceModel_.contact, op_.list, geom_, radius_, state.contacts);
+    computePairForces(forceModel_, radius_, op_.list, geom_, state.contacts, forces_);
   }
   int bad = 0;
   {
@@ -263,7 +269,7 @@ int Simulation::solveVelocities(const View2<double>& x, double at, double& resid
 StressSum Simulation::stressSum(const View2<double>& W, int column, double rate, bool nonHydro,
                                 const ContactHistory& contacts) const {
   StressSum sum;
-  sum.radius = config_.radius;
+  sum.radius = radius_;
   sum.list = op_.list;
   sum.geom = geom_;
   sum.lub = op_.pairs;
@@ -283,7 +289,7 @@ StressSum Simulation::stressSum(const View2<double>& W, int column, double rate,
 }
 
 StressReport Simulation::report(const StressParts& s) const {
-  const double scale = 1 / (config_.box.volume() * stressUnit_);
+  const double scale = 1 / (live_.box.volume() * stressUnit_);
   return {s.part[kHydro] * scale, s.part[kRepulsion] * scale, s.part[kContact] * scale};
 }
 
@@ -299,20 +305,19 @@ double Simulation::shearStress(const Sym3& particleStress, double rate) const {
 
 StepInfo Simulation::evaluate() {
   refreshNeighbors();
-  return solve(live(), time_);
+  return solve(live_, time_);
 }
 
 ContactNetwork Simulation::network(int threshold) {
-  computePairGeometry(config_.box, config_.x, config_.radius, op_.list, geom_);
-  return contactNetwork(op_.list, geom_, static_cast<int>(config_.radius.extent(0)), threshold);
+  computePairGeometry(live_.box, live_.x, radius_, op_.list, geom_);
+  return contactNetwork(op_.list, geom_, static_cast<int>(radius_.extent(0)), threshold);
 }
 
 ContactCensus Simulation::census() {
   // States as of the last velocity evaluation: constraining them here would make the
   // trajectory depend on how often it is observed.
-  computePairGeometry(config_.box, config_.x, config_.radius, op_.list, geom_);
-  return contactCensus(op_.list, geom_, config_.radius, params_.physics.lub_cutoff,
-                       contacts_.state);
+  computePairGeometry(live_.box, live_.x, radius_, op_.list, geom_);
+  return contactCensus(op_.list, geom_, radius_, params_.physics.lub_cutoff, live_.contacts.state);
 }
 
 void Simulation::clearDisplacement() {
@@ -320,8 +325,8 @@ void Simulation::clearDisplacement() {
 }
 
 ContactRecords Simulation::forceNetwork() {
-  computePairGeometry(config_.box, config_.x, config_.radius, op_.list, geom_);
-  return contactRecords(forceModel_.contact, op_.list, geom_, config_.radius, contacts_.state);
+  computePairGeometry(live_.box, live_.x, radius_, op_.list, geom_);
+  return contactRecords(forceModel_.contact, op_.list, geom_, radius_, live_.contacts.state);
 }
 
 }  // namespace shearjam

@@ -89,10 +89,11 @@ class Simulation {
   double knFloor() const { return stiffness_.floor(); }
   const ContactLaw& contactLaw() const { return forceModel_.contact; }
   /// Spring history (valid on entries i < j of neighborList()).
-  const ContactHistory& contacts() const { return contacts_; }
+  const ContactHistory& contacts() const { return live_.contacts; }
   const NeighborList& neighborList() const { return op_.list; }
-  const Box& box() const { return config_.box; }
-  const Configuration& configuration() const { return config_; }
+  const Box& box() const { return live_.box; }
+  /// The live configuration (its views are the engine's: handles, not copies).
+  Configuration configuration() const;
   /// Non-affine velocities W (6N × 1: U − U∞, Ω − Ω∞ per particle).
   const View2<double>& velocities() const { return W_; }
   /// Σ W dt of the translations since clearDisplacement() (N × 3, internal units): divided by
@@ -127,8 +128,6 @@ class Simulation {
   /// preconditioner keeps the start's DILU pivots: measured, the same CG iterations per solve
   /// and no sequential factorization pass.
   StepInfo solve(const State& s, double at, bool refactor = true);
-  /// The live state (the configuration's box and positions, the springs), as handles.
-  State live() const { return State{config_.box, config_.x, contacts_}; }
   /// PCG on rhs_ into x (its initial guess: warmStart_) for time `at`; throws when it does
   /// not converge. `unit`: the columns' residual units (Preconditioner::
   /// solve's scale); `again`: the same solve continued (counted as a re-solve, not a solve).
@@ -153,7 +152,8 @@ class Simulation {
   void resetTrialSprings();
 
   Params params_;
-  Configuration config_;
+  State live_;  ///< the accepted state: box, positions, springs
+  View1<double> radius_;
   double rate_ = 1;              ///< γ̇ in internal units
   double rateUnit_ = 1;          ///< internal rate per reported unit
   ImposedStress imposedStress_;  ///< shear.control = "stress": the rate that holds σ_xy
@@ -184,8 +184,7 @@ class Simulation {
   CgWorkspace cgWork_;
   PairGeometries geom_;
   PartForces forces_;
-  ContactHistory contacts_;  ///< the live springs
-  State trial_;              ///< a stage's state, or the step's end before it is taken
+  State trial_;  ///< a stage's state, or the step's end before it is taken
   View2<double> W_, rhs_;
   View2<double> W0_, dW_;       ///< step = "error": the step's first velocities, U½ − U₀
   View2<double> displacement_;  ///< N × 3 non-affine displacement since the last clear

@@ -30,13 +30,13 @@ BlockMatrices blocksFromHost(const std::vector<double>& v, const char* label) {
 
 SimulationState Simulation::state() const {
   SimulationState s;
-  s.box = config_.box;
-  const auto x = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), config_.x);
+  s.box = live_.box;
+  const auto x = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), live_.x);
   const int N = static_cast<int>(x.extent(0));
   s.x.resize(3 * static_cast<size_t>(N));
   for (int i = 0; i < N; ++i)
     for (int d = 0; d < 3; ++d) s.x[3 * i + d] = x(i, d);
-  s.radius = toHostVector(config_.radius);
+  s.radius = toHostVector(radius_);
   s.strain = strain_, s.time = time_, s.rate = rate_, s.steps = steps_;
   s.evaluations = evaluations_;
   s.nextStep = control_.nextStep(), s.rejectedSteps = rejectedSteps_;
@@ -52,7 +52,7 @@ SimulationState Simulation::state() const {
     s.offsets = toHostVector(op_.list.offsets);
     s.neighbors = toHostVector(op_.list.neighbors);
     s.neighbors.resize(static_cast<size_t>(op_.list.pairs));
-    const auto c = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), contacts_.state);
+    const auto c = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), live_.contacts.state);
     for (int k = 0; k < op_.list.pairs; ++k) {
       const ContactState& e = c(k);
       s.xi.insert(s.xi.end(), {e.xi.x, e.xi.y, e.xi.z});
@@ -75,16 +75,16 @@ SimulationState Simulation::state() const {
 }
 
 void Simulation::restore(const SimulationState& s) {
-  const int N = static_cast<int>(config_.radius.extent(0));
+  const int N = static_cast<int>(radius_.extent(0));
   if (s.particles() != N || s.x.size() != 3 * s.radius.size())
     throw std::runtime_error(
         fmt::format("state: {} particles, but this simulation has {}", s.particles(), N));
-  config_.box = s.box;
-  auto x = Kokkos::create_mirror_view(config_.x);
+  live_.box = s.box;
+  auto x = Kokkos::create_mirror_view(live_.x);
   for (int i = 0; i < N; ++i)
     for (int d = 0; d < 3; ++d) x(i, d) = s.x[3 * i + d];
-  Kokkos::deep_copy(config_.x, x);
-  fromHost(s.radius, config_.radius, "radius");
+  Kokkos::deep_copy(live_.x, x);
+  fromHost(s.radius, radius_, "radius");
   strain_ = s.strain, time_ = s.time, rate_ = s.rate, steps_ = s.steps;
   evaluations_ = s.evaluations;
   control_.setNextStep(s.nextStep), rejectedSteps_ = s.rejectedSteps;
@@ -119,7 +119,7 @@ void Simulation::restore(const SimulationState& s) {
     }
     Kokkos::deep_copy(states, h);
     op_.list = list;
-    carryContactHistory(list, states, list, contacts_);  // same list: copies, finds mirrors
+    carryContactHistory(list, states, list, live_.contacts);  // same list: copies, finds mirrors
     states = ContactStates();
     resetTrialSprings();
   }

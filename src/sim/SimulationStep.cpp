@@ -33,24 +33,24 @@ void Simulation::restoreStepStart(double rate, double rateChange) {
 
 void Simulation::advance(const View2<double>& W, double rate, double dt) {
   PhaseScope timed(timing_, Phase::Advance);
-  trial_.box = config_.box;
+  trial_.box = live_.box;
   trial_.box.shear(rate * dt);
-  advancePositions(trial_.box, config_.x, W, rate, dt, trial_.x);
-  advanceContacts(op_.list, geom_, config_.radius, W, rate, dt, contacts_.state,
+  advancePositions(trial_.box, live_.x, W, rate, dt, trial_.x);
+  advanceContacts(op_.list, geom_, radius_, W, rate, dt, live_.contacts.state,
                   trial_.contacts.state);
 }
 
 void Simulation::takeTrial() {
-  config_.box = trial_.box;
-  std::swap(config_.x, trial_.x);
-  std::swap(contacts_.state, trial_.contacts.state);
+  live_.box = trial_.box;
+  std::swap(live_.x, trial_.x);
+  std::swap(live_.contacts.state, trial_.contacts.state);
 }
 
 void Simulation::resetTrialSprings() {
   // Its callers have just dropped the old trial springs (the peak memory): always made anew.
-  trial_.contacts.state = ContactStates("Simulation::trialSprings", contacts_.state.extent(0));
-  Kokkos::deep_copy(trial_.contacts.state, contacts_.state);
-  trial_.contacts.mirror = contacts_.mirror;
+  trial_.contacts.state = ContactStates("Simulation::trialSprings", live_.contacts.state.extent(0));
+  Kokkos::deep_copy(trial_.contacts.state, live_.contacts.state);
+  trial_.contacts.mirror = live_.contacts.mirror;
 }
 
 double Simulation::stepSize(const View2<double>& W, double& wMax) const {
@@ -72,8 +72,8 @@ double Simulation::stepSize(const View2<double>& W, double& wMax) const {
     const Params::Integrator& in = params_.integrator;
     const bool both = !in.errorControlled() && in.slip_bound == choice::SlipBound::Friction;
     const bool rolling = in.errorControlled() ? c.muR > 0 : both;
-    speed = std::max(speed, largestContactSlip(op_.list, geom_, config_.radius, W, rate_,
-                                               contacts_.state, both || c.muS > 0, rolling));
+    speed = std::max(speed, largestContactSlip(op_.list, geom_, radius_, W, rate_,
+                                               live_.contacts.state, both || c.muS > 0, rolling));
   }
   return dMax / (speed > 0 ? speed : rateUnit_);
 }
@@ -96,8 +96,8 @@ LocalError Simulation::localError(const View2<double>& U, double rate, double dt
   const ContactLaw* cones = params_.integrator.conesBoundStretches() ? &c : nullptr;
   auto stretches = [&](bool sliding, bool rolling) {
     return sliding || rolling
-               ? largestContactSlip(op_.list, geom_, config_.radius, dW_, dRate,
-                                    trial_.contacts.state, sliding, rolling, dt, cones)
+               ? largestContactSlip(op_.list, geom_, radius_, dW_, dRate, trial_.contacts.state,
+                                    sliding, rolling, dt, cones)
                : 0.0;
   };
   if (params_.integrator.error_model != choice::ErrorModel::Cones) {
@@ -118,8 +118,8 @@ void Simulation::diagnoseTrial(const View2<double>& U, double rate, double rate0
   PhaseScope timed(timing_, Phase::Advance);
   StepTrial t;  // the live state is the step's start; the trial's, its last stage
   t.list = &op_.list, t.history = &trial_.contacts, t.law = &forceModel_.contact;
-  t.radius = config_.radius, t.start = config_.box, t.x0 = config_.x;
-  t.from = contacts_.state, t.lastGeom = geom_;
+  t.radius = radius_, t.start = live_.box, t.x0 = live_.x;
+  t.from = live_.contacts.state, t.lastGeom = geom_;
   t.U = U, t.dU = dW_;  // localError's U − U₀
   t.rate = rate, t.rate0 = rate0, t.dt = dt, t.error = error, t.largestRadius = largestRadius_;
   t.coneBounded = params_.integrator.conesBoundStretches();
@@ -153,7 +153,7 @@ StepInfo Simulation::step() {
   ProfilingRegion region("Simulation::step");
   refreshNeighbors();
   // Refactor every solver.refactor_interval steps (and at a new order, SymmetricGaussSeidel)
-  StepInfo info = solve(live(), time_, steps_ % params_.solver.refactor_interval == 0);
+  StepInfo info = solve(live_, time_, steps_ % params_.solver.refactor_interval == 0);
   double wMax = 0;
   double dt = stepSize(W_, wMax);
   auto requireFinite = [&](double speed) {
@@ -172,6 +172,11 @@ StepInfo Simulation::step() {
     if (controlled) {
       keepStepStart();
       dt = control_.limit(dt);
+      // Before prepare(): geom_ and the springs are still the live state's.
+      if (params_.integrator.boundsSpringOnsets() && forceModel_.contact.frictional())
+        dt = std::min(
+            dt, control_.onsetStep(largestOnsetSlip(op_.list, geom_, radius_, W0_, rate_,
+                                                    live_.contacts.state, forceModel_.contact)));
     }
     StepStages stages(*this);
     // U₀ as kept (error control), else the live velocities (uncontrolled midpoint).

@@ -7,6 +7,8 @@
 /// tolerance; with error_model = "stiff" a redo assumes O(dt) instead, as a young spring's loading,
 /// shorter than the step, gives, and with "cones" only when such a spring sets the error
 /// (perf/NOTES.md, issue 34).
+#include <limits>
+
 #include "config/Params.hpp"
 
 namespace shearjam {
@@ -32,6 +34,13 @@ class StepController {
 
   /// The step the last accepted one proposes: at most this (0 before the first).
   double limit(double dt) const { return nextStep_ > 0 && nextStep_ < dt ? nextStep_ : dt; }
+  /// The longest step in which a spring that starts to load at slip speed `slip` keeps the
+  /// tolerance (spring_onset = "bounded"): its stretch term dt·|U_s − U_s0| is about dt·slip/2
+  /// when the slip halts within the step, so dt ≤ 2·kSafety·tol/slip (perf/NOTES.md, issue 34:
+  /// factors 0.9 to 4 measured, 1.8 did least work).
+  double onsetStep(double slip) const {
+    return slip > 0 ? 2 * kSafety * tolerance_ / slip : std::numeric_limits<double>::infinity();
+  }
   double tolerance() const { return tolerance_; }
 
   /// The proposal, for checkpoints.
