@@ -20,17 +20,12 @@ import argparse
 import csv
 import math
 import os
-import sys
 
 import numpy as np
 
-here = os.path.dirname(os.path.abspath(__file__))
-sys.path.insert(0, here)
-import phij  # noqa: E402
-import plot_style  # noqa: E402  (matplotlib with the Agg backend, the shared conventions)
-from plot_style import plt  # noqa: E402
-import sweeps  # noqa: E402
-from sweeps import number  # noqa: E402
+from shearjam_analysis import phij, plot_style, sweeps  # plot_style: matplotlib with Agg
+from shearjam_analysis.plot_style import plt
+from shearjam_analysis.sweeps import number
 
 PAIRS = ("physics.mu_s", "physics.mu_r")
 ISOSTATIC = {("0", "0"): 6.0, ("inf", "0"): 4.0, ("inf", "inf"): 2.4}
@@ -226,8 +221,8 @@ def fig2d(table, out, include_unsteady):
 
 
 def fig4(table, out):
-    import plot_network  # noqa: E402
-    import shearjam_run  # noqa: E402
+    import plot_network  # the network panels (analysis/plot_network.py)
+    from shearjam_analysis import runs
     groups = sweeps.group(table, list(PAIRS))
     top = max(number(r, "shear.stress") for r in table["rows"])
     fig, axes = plt.subplots(2, 2, figsize=(10, 9))
@@ -236,7 +231,7 @@ def fig4(table, out):
         ax = axes[0][k]
         snap = [r for r in finished(rows) if number(r, "shear.stress") == top]
         if snap:
-            run = shearjam_run.load(snap[0]["dir"])
+            run = runs.load(snap[0]["dir"])
             seg, force = plot_network.network(run, run.frames - 1)
             plot_network.draw(ax, run, seg, force)
             ax.set_title(f"{PREVIEW}{pair_label(values)} sigma/sigma0 = {top:g}: {len(force)} frictional "

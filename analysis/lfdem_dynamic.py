@@ -10,7 +10,7 @@ are instantaneous values at the output strain; shearjam's series.csv rows are av
 output interval of every step (contacts_per_particle alone is instantaneous, at the row's end).
 The window is the same strain for all: LF_DEM's rows with FROM < strain <= TO, shearjam's rows
 whose interval lies in [FROM, TO]. FROM defaults to the first run's run.transient_strain, TO to
-the shortest run's end. Errors are blocked standard errors (analysis/paired.py blocked_error:
+the shortest run's end. Errors are blocked standard errors (shearjam_analysis.statistics.blocked_error:
 the largest over power-of-2 block sizes that leave >= 8 blocks). The differences from LF_DEM are
 in combined sigmas, sqrt(err_a^2 + err_b^2). Where a run has LF_DEM's row count in the window,
 the row-by-row difference (run - LF_DEM) and its blocked error are given too ("paired"): the right
@@ -18,16 +18,14 @@ test when both codes follow one trajectory (same configuration, same scheme), si
 fluctuations are shared; the sampling difference (instant vs interval average) only adds noise to
 it. Prints a Markdown table."""
 import argparse
-import csv
 import json
 import math
 import os
-import sys
 
 import numpy as np
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from paired import blocked_error  # noqa: E402
+from shearjam_analysis.statistics import blocked_error
+from shearjam_analysis.tables import read_numbers as read_csv
 
 # quantity: (LF_DEM column, shearjam series.csv column)
 QUANTITIES = {
@@ -38,12 +36,6 @@ QUANTITIES = {
     "pressure": ("pressure", "pressure"),
     "contacts/particle": ("contact_number", "contacts_per_particle"),
 }
-
-
-def read_csv(path):
-    with open(path, newline="") as f:
-        lines = [l for l in f.read().splitlines() if l and not l.startswith("#")]
-    return [{k: float(v) for k, v in row.items()} for row in csv.DictReader(lines)]
 
 
 def spacing(strains):

@@ -13,9 +13,6 @@ differences from LF_DEM (the share of each convention).
 LF_DEM's frame has the gradient along z: (x, y, z)_LF = (x, z, y) here, and the swap flips the
 sign of pseudovectors (its Omega_inf = +gammadot/2 e_y, ours -gammadot/2 e_z)."""
 import argparse
-import csv
-import json
-import math
 import os
 import subprocess
 import sys
@@ -23,33 +20,26 @@ import tempfile
 
 import numpy as np
 
+from shearjam_analysis.tables import read_json, read_numbers
+
 ROOT = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..")
-
-
-def read_lfdem_csv(path):
-    """Rows of one of the case's CSVs as dicts of floats ('#' lines are comments; CRLF)."""
-    with open(path, newline="") as f:
-        lines = [l for l in f.read().splitlines() if l and not l.startswith("#")]
-    return [{k: float(v) for k, v in row.items()} for row in csv.DictReader(lines)]
 
 
 def lfdem_case(case_dir):
     """LF_DEM's non-affine U, Omega in shearjam's frame, and its data row."""
-    p = read_lfdem_csv(os.path.join(case_dir, "particles.csv"))
+    p = read_numbers(os.path.join(case_dir, "particles.csv"))
     U = np.array([[r["derived_na_velocity_x"], r["derived_na_velocity_z"], r["derived_na_velocity_y"]]
                   for r in p])
     W = -np.array([[r["derived_na_angular_velocity_x"], r["derived_na_angular_velocity_z"],
                     r["derived_na_angular_velocity_y"]] for r in p])
-    return U, W, read_lfdem_csv(os.path.join(case_dir, "data_row.csv"))[0]
+    return U, W, read_numbers(os.path.join(case_dir, "data_row.csv"))[0]
 
 
 def evaluation(eval_dir):
-    with open(os.path.join(eval_dir, "evaluation.json")) as f:
-        e = json.load(f)
-    with open(os.path.join(eval_dir, "evaluation.csv"), newline="") as f:
-        rows = list(csv.DictReader(f))
-    U = np.array([[float(r["U_" + c]) for c in "xyz"] for r in rows])
-    W = np.array([[float(r["Omega_" + c]) for c in "xyz"] for r in rows])
+    e = read_json(os.path.join(eval_dir, "evaluation.json"))
+    rows = read_numbers(os.path.join(eval_dir, "evaluation.csv"))
+    U = np.array([[r["U_" + c] for c in "xyz"] for r in rows])
+    W = np.array([[r["Omega_" + c] for c in "xyz"] for r in rows])
     return U, W, e
 
 

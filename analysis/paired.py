@@ -9,33 +9,20 @@ resolved far below either run's error.
 
 The two series must agree in strain and dt row by row (else: not one trajectory, refused)."""
 import argparse
-import csv
 import json
-import math
 import os
 import sys
 
 import numpy as np
 
+from shearjam_analysis.statistics import blocked_error
+from shearjam_analysis.tables import read_rows
+
 OBSERVABLES = ("eta_r", "N1", "N2")
 
 
-def blocked_error(x):
-    """Standard error of the mean of a correlated series: the largest over block sizes (powers of
-    2) that leave at least 8 blocks (Flyvbjerg & Petersen 1989)."""
-    x = np.asarray(x, dtype=float)
-    best, size = 0.0, 1
-    while len(x) // size >= 8:
-        n = len(x) // size
-        means = x[: n * size].reshape(n, size).mean(axis=1)
-        best = max(best, means.std(ddof=1) / math.sqrt(n))
-        size *= 2
-    return best
-
-
 def rows(run):
-    with open(os.path.join(run, "series.csv")) as f:
-        return list(csv.DictReader(f))
+    return read_rows(os.path.join(run, "series.csv"))
 
 
 def paired(a, b, transient):

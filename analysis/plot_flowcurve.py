@@ -9,14 +9,14 @@ carries the parameters all curves share, the legends those that differ (--label 
 Needs only matplotlib (Debian: python3-matplotlib); without it, one line and exit status 3.
 """
 import argparse
-import csv
 import os
 import sys
 import tomllib
 
 try:
-    import plot_style
-    from plot_style import plt
+    from shearjam_analysis import plot_style
+    from shearjam_analysis.plot_style import plt
+    from shearjam_analysis.tables import read_numbers
 except ImportError as e:  # one line, exit 3: `shearjam flowcurve` goes on without the picture
     print(f"no flowcurve.png: {sys.executable} cannot import matplotlib ({e}); "
           "install python3-matplotlib or set SHEARJAM_PYTHON to a python3 that has it")
@@ -24,11 +24,10 @@ except ImportError as e:  # one line, exit 3: `shearjam flowcurve` goes on witho
 
 
 def read(path):
-    with open(path, newline="") as f:
-        rows = list(csv.DictReader(f))
+    rows = read_numbers(path)
     if not rows:
         sys.exit(f"{path}: no rows")
-    return {k: [float(r[k]) for r in rows] for k in rows[0]}
+    return {k: [r[k] for r in rows] for k in rows[0]}
 
 
 def read_input(csv_path):

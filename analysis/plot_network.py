@@ -19,14 +19,13 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 from matplotlib.collections import LineCollection  # noqa: E402
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-import shearjam_run  # noqa: E402
+from shearjam_analysis import runs  # noqa: E402
 
 
 def network(run, frame):
     """Segments (C x 2 x 2, x-y) and force magnitudes of the frictional contacts of a frame."""
     c = run.contacts(frame)
-    frictional = (c["state"] & shearjam_run.FRICTION_ACTIVE) != 0
+    frictional = (c["state"] & runs.FRICTION_ACTIVE) != 0
     start = run.position[frame][c["pair"][frictional, 0]]
     end = start + c["branch"][frictional]
     force = np.hypot(c["normal_force"][frictional],
@@ -59,7 +58,7 @@ def main():
     a = ap.parse_args()
     fig, axes = plt.subplots(1, len(a.runs), figsize=(5 * len(a.runs), 5), squeeze=False)
     for k, (d, ax) in enumerate(zip(a.runs, axes[0])):
-        run = shearjam_run.load(d)
+        run = runs.load(d)
         if run.frames == 0:
             sys.exit(f"{d}: no trajectory frames")
         frame = a.frame % run.frames

@@ -9,7 +9,6 @@ panels show: plot_style.save). `shearjam run` calls it after every run. Without 
 prints one line saying so and exits with status 3 (the run's results are not affected).
 """
 import argparse
-import csv
 import json
 import os
 import sys
@@ -17,8 +16,9 @@ import sys
 NO_MATPLOTLIB = 3  # the exit status that says "no picture: matplotlib is missing"
 
 try:
-    import plot_style
-    from plot_style import plt
+    from shearjam_analysis import plot_style
+    from shearjam_analysis.plot_style import plt
+    from shearjam_analysis.tables import read_numbers
 except ImportError as e:
     print(f"no run.png: {sys.executable} cannot import matplotlib ({e}); "
           "install python3-matplotlib or set SHEARJAM_PYTHON to a python3 that has it")
@@ -26,9 +26,8 @@ except ImportError as e:
 
 
 def read_series(path):
-    with open(path, newline="") as f:
-        rows = list(csv.DictReader(f))
-    return {k: [float(r[k]) for r in rows] for k in (rows[0] if rows else [])}
+    rows = read_numbers(path)
+    return {k: [r[k] for r in rows] for k in (rows[0] if rows else [])}
 
 
 def title(summary):

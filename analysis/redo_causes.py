@@ -16,7 +16,8 @@ would have passed.
 """
 import argparse
 import collections
-import csv
+
+from shearjam_analysis.tables import read_rows
 
 
 def quantiles(values, ps=(0.1, 0.25, 0.5, 0.75, 0.9)):
@@ -41,7 +42,7 @@ def main():
     ap.add_argument("--kt-ratio", type=float, default=0.5, help="physics.kt_ratio")
     ap.add_argument("--kr-ratio", type=float, default=0.5, help="physics.kr_ratio")
     a = ap.parse_args()
-    rows = list(csv.DictReader(open(a.log)))
+    rows = read_rows(a.log)
     acc = [r for r in rows if r["accepted"] == "1"]
     rej = [r for r in rows if r["accepted"] == "0"]
     n = len(rej)

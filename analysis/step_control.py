@@ -12,11 +12,12 @@ writes it.
   /usr/bin/python3 analysis/step_control.py docs/validation/step_control/reference
 """
 import argparse
-import csv
 import json
 import math
 import os
 import sys
+
+from shearjam_analysis.tables import read_numbers
 
 OBSERVABLES = ["eta_r", "N1", "N2", "Z", "frictional_fraction"]
 
@@ -25,13 +26,12 @@ def window_steps_per_strain(series_path, transient):
     """Steps per strain after the transient: each row's time over its mean dt."""
     steps = strain = 0.0
     last_strain = last_time = None
-    with open(series_path) as f:
-        for row in csv.DictReader(f):
-            s, t, dt = float(row["strain"]), float(row["time"]), float(row["dt"])
-            if last_strain is not None and last_strain >= transient and dt > 0:
-                steps += (t - last_time) / dt
-                strain += s - last_strain
-            last_strain, last_time = s, t
+    for row in read_numbers(series_path):
+        s, t, dt = row["strain"], row["time"], row["dt"]
+        if last_strain is not None and last_strain >= transient and dt > 0:
+            steps += (t - last_time) / dt
+            strain += s - last_strain
+        last_strain, last_time = s, t
     return steps / strain if strain > 0 else float("nan")
 
 

@@ -14,13 +14,11 @@ import argparse
 import json
 import math
 import os
-import sys
+
+from shearjam_analysis import phij, sweeps
+from shearjam_analysis.sweeps import number
 
 here = os.path.dirname(os.path.abspath(__file__))
-sys.path.insert(0, here)
-import phij  # noqa: E402
-import sweeps  # noqa: E402
-from sweeps import number  # noqa: E402
 
 # Singh et al., Fig. 1: phi_J and the isostatic Z of each constraint type.
 PAPER = {("0", "0"): (0.6477, 6.0), ("inf", "0"): (0.5702, 4.0), ("inf", "inf"): (0.3648, 2.4)}

@@ -9,13 +9,11 @@ import json
 import csv
 import math
 import os
-import sys
 import tempfile
 import unittest
 
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "analysis"))
-import figures  # noqa: E402
-import sweeps  # noqa: E402
+import figures  # analysis/ on PYTHONPATH (tests/CMakeLists.txt)
+from shearjam_analysis import sweeps
 
 
 class UnsteadySweep(unittest.TestCase):

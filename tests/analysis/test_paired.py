@@ -7,14 +7,13 @@ either's error; series that are not one trajectory are refused."""
 import csv
 import math
 import os
-import sys
 import tempfile
 import unittest
 
 import numpy as np
 
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "analysis"))
-import paired  # noqa: E402
+import paired  # analysis/ on PYTHONPATH (tests/CMakeLists.txt)
+from shearjam_analysis.statistics import blocked_error
 
 
 def write_run(d, strain, eta, n1, n2, dt):
@@ -29,7 +28,7 @@ def write_run(d, strain, eta, n1, n2, dt):
 class Blocking(unittest.TestCase):
     def test_white_noise(self):
         x = np.random.default_rng(1).normal(0, 2, 4096)
-        self.assertAlmostEqual(paired.blocked_error(x) / (2 / 64), 1, delta=0.15)
+        self.assertAlmostEqual(blocked_error(x) / (2 / 64), 1, delta=0.15)
 
     def test_correlated(self):
         # The largest over block sizes is conservative: its few-block estimates are noisy, and
@@ -42,7 +41,7 @@ class Blocking(unittest.TestCase):
             x = np.zeros(n)
             for k in range(1, n):
                 x[k] = r * x[k - 1] + noise[k]
-            ratios.append(paired.blocked_error(x) / expected)
+            ratios.append(blocked_error(x) / expected)
             self.assertLess(x.std() / math.sqrt(n), 0.5 * expected, "the naive error misses it")
         self.assertAlmostEqual(float(np.median(ratios)), 1, delta=0.1)
         self.assertGreater(min(ratios), 0.85)

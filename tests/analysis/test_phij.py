@@ -4,14 +4,11 @@
 error (and within 0.01), with chi2/dof near 1; exact data give phi_J to 1e-12; points that are
 not steady are left out unless asked."""
 import math
-import os
-import sys
 import unittest
 
 import numpy as np
 
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "analysis"))
-import phij  # noqa: E402
+from shearjam_analysis import phij  # analysis/ on PYTHONPATH (tests/CMakeLists.txt)
 
 
 class PhiJFit(unittest.TestCase):

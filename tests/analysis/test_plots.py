@@ -15,10 +15,8 @@ import tempfile
 import unittest
 
 ANALYSIS = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "analysis")
-sys.path.insert(0, ANALYSIS)
-import figures  # noqa: E402
-import plot_style  # noqa: E402
-import sweeps  # noqa: E402
+import figures  # analysis/ on PYTHONPATH (tests/CMakeLists.txt)
+from shearjam_analysis import plot_style, sweeps
 
 INPUT = {"system": {"N": 120, "phi": 0.47, "seed": 3},
          "physics": {"mu_s": 1.0, "mu_r": 0.5, "debye_length": 0.02,

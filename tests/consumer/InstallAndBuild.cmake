@@ -14,7 +14,8 @@ endfunction()
 file(REMOVE_RECURSE ${WORK_DIR})
 set(prefix ${WORK_DIR}/prefix)
 step("install" ${CMAKE_COMMAND} --install ${BUILD_DIR} --prefix ${prefix})
-foreach(f bin/shearjam share/shearjam/analysis/plot_flowcurve.py include/shearjam/kernels/core/Box.hpp
+foreach(f bin/shearjam share/shearjam/analysis/plot_flowcurve.py
+    share/shearjam/analysis/shearjam_analysis/tables.py include/shearjam/kernels/core/Box.hpp
     include/shearjam/sim/Configuration.hpp lib/cmake/shearjam/shearjamConfig.cmake)
   if(NOT EXISTS ${prefix}/${f})
     file(GLOB_RECURSE found RELATIVE ${prefix} ${prefix}/*)

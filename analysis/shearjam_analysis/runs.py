@@ -1,9 +1,8 @@
-#!/usr/bin/python3
 # SPDX-License-Identifier: BSD-3-Clause
 """Loads a shearjam run directory into numpy arrays (Debian's python3-h5py and numpy only).
 
-    import shearjam_run
-    run = shearjam_run.load("runs/quickstart")
+    from shearjam_analysis import runs
+    run = runs.load("runs/quickstart")
     run.summary["eta_r"]             # summary.json as a dict
     run.series["eta_r"]              # series.csv: one array per column
     run.strain, run.time             # per trajectory frame (F)
@@ -18,15 +17,15 @@
     run.nonaffine_velocity           # F x N x 3: velocity minus the affine gammadot*y e_x
 
 Contact state bits: 1 in contact, 2 sliding, 4 rolling capped, 8 friction active.
-Run as a script it prints a short description of the run.
+`python3 -m shearjam_analysis.runs DIR...` prints a short description of each run.
 """
-import csv
-import json
 import os
 import sys
 
 import h5py
 import numpy as np
+
+from .tables import read_columns, read_json
 
 IN_CONTACT, SLIDING, ROLLING_CAPPED, FRICTION_ACTIVE = 1, 2, 4, 8
 
@@ -34,8 +33,8 @@ IN_CONTACT, SLIDING, ROLLING_CAPPED, FRICTION_ACTIVE = 1, 2, 4, 8
 class Run:
     def __init__(self, directory):
         self.directory = directory
-        self.summary = _json(os.path.join(directory, "summary.json"))
-        self.series = _csv(os.path.join(directory, "series.csv"))
+        self.summary = read_json(os.path.join(directory, "summary.json"), missing_ok=True)
+        self.series = read_columns(os.path.join(directory, "series.csv"), missing_ok=True)
         path = os.path.join(directory, "trajectory.h5")
         self._file = h5py.File(path, "r") if os.path.exists(path) else None
         if self._file is None:
@@ -101,21 +100,6 @@ def load(directory):
     return Run(directory)
 
 
-def _json(path):
-    if not os.path.exists(path):
-        return {}
-    with open(path) as f:
-        return json.load(f)
-
-
-def _csv(path):
-    if not os.path.exists(path):
-        return {}
-    with open(path, newline="") as f:
-        rows = list(csv.DictReader(f))
-    if not rows:
-        return {}
-    return {k: np.array([float(r[k]) for r in rows]) for k in rows[0]}
 
 
 if __name__ == "__main__":
