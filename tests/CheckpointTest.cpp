@@ -171,7 +171,7 @@ TEST(Checkpoint, RestartContinuesBitIdentically) {
     for (int k = 0; k < n; ++k) {
       const StepInfo a = straight.step(), b = second.step();
       ASSERT_EQ(a.dt, b.dt) << variant << " step " << k;
-      ASSERT_EQ(a.stress.contact.xy, b.stress.contact.xy) << variant << " step " << k;
+      ASSERT_EQ(a.stress.part[kContact].xy, b.stress.part[kContact].xy) << variant << " step " << k;
     }
     const SimulationState a = straight.state(), b = second.state();
     expectSameState(a, b);
@@ -239,8 +239,8 @@ TEST(Checkpoint, RoundTripsTheRunBookkeeping) {
   c.sim.x = {0.1, 0.2, 0.3, 1, 2, 3, 4, 5, 6};
   c.sim.offsets = {0, 0, 0, 0};
   c.sim.W.assign(18, 0.5);
-  c.run.total.time = 1.5, c.run.total.steps = 12, c.run.total.hydro.xy = -3.25;
-  c.run.steady.contact.yz = 2.5, c.run.interval.maxOverlap = 0.01;
+  c.run.total.time = 1.5, c.run.total.steps = 12, c.run.total.part[kHydro].xy = -3.25;
+  c.run.steady.part[kContact].yz = 2.5, c.run.interval.maxOverlap = 0.01;
   c.run.samples.eta = {1, 2, 3}, c.run.samples.time = {0.1, 0.2, 0.3};
   c.run.startStrain = 0.5, c.run.nextOutput = 0.55, c.run.nextCheckpoint = 1.0;
   c.run.seriesBytes = 12345, c.run.frames = 9, c.run.wallSeconds = 77, c.run.jammed = 1;
@@ -253,8 +253,8 @@ TEST(Checkpoint, RoundTripsTheRunBookkeeping) {
   EXPECT_EQ(r.sim.x, c.sim.x);
   EXPECT_EQ(r.run.total.time, 1.5);
   EXPECT_EQ(r.run.total.steps, 12);
-  EXPECT_EQ(r.run.total.hydro.xy, -3.25);
-  EXPECT_EQ(r.run.steady.contact.yz, 2.5);
+  EXPECT_EQ(r.run.total.part[kHydro].xy, -3.25);
+  EXPECT_EQ(r.run.steady.part[kContact].yz, 2.5);
   EXPECT_EQ(r.run.interval.maxOverlap, 0.01);
   EXPECT_EQ(r.run.samples.eta, c.run.samples.eta);
   EXPECT_EQ(r.run.samples.time, c.run.samples.time);

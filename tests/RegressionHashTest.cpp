@@ -126,7 +126,7 @@ std::string fingerprintOf(const Params& p) {
   while (sim.strain() < 0.02) {
     const StepInfo s = sim.step();
     h.add(s.rate), h.add(s.dt), h.add(s.cgIterations);
-    h.add(s.stress.hydro), h.add(s.stress.repulsion), h.add(s.stress.contact);
+    h.add(s.stress.part[kHydro]), h.add(s.stress.part[kRepulsion]), h.add(s.stress.part[kContact]);
   }
   const SimulationState st = sim.state();
   for (double v : st.x) h.add(v);

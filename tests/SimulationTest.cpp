@@ -41,8 +41,8 @@ TEST(Simulation, SingleSphereFollowsTheShearWithEinsteinStress) {
   // Only the rigid sphere's own stresslet (20/3)πη a³E∞: η_r = 1 + (5/2)φ exactly.
   const double phi = 4.0 / 3 * kPi * a * a * a / (L * L * L);
   EXPECT_NEAR(sim.relativeViscosity(info.stress.total(), sim.rate()), 1 + 2.5 * phi, 1e-14);
-  EXPECT_EQ(info.stress.repulsion.xy, 0.0);
-  EXPECT_EQ(info.stress.contact.xy, 0.0);
+  EXPECT_EQ(info.stress.part[kRepulsion].xy, 0.0);
+  EXPECT_EQ(info.stress.part[kContact].xy, 0.0);
   // It moves with u∞ = γ̇ y e_x.
   const StepInfo s = sim.step();
   auto x = Kokkos::create_mirror_view_and_copy(HostSpace(), sim.configuration().x);
@@ -302,7 +302,8 @@ TEST(Simulation, FrictionalRunKeepsSpringsOnTheConesAndIsDeterministic) {
   int sliding = 0, sticking = 0;
   for (int n = 0; n < 150; ++n) {
     const StepInfo sa = a.step(), sb = b.step();
-    ASSERT_EQ(sa.stress.contact.xy, sb.stress.contact.xy) << "same input, same threads";
+    ASSERT_EQ(sa.stress.part[kContact].xy, sb.stress.part[kContact].xy)
+        << "same input, same threads";
     if (n % 50 == 49) {
       a.evaluate(), b.evaluate();  // springs constrained at the current positions
       EXPECT_GT(checkContacts(a), 10);

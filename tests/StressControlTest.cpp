@@ -108,10 +108,8 @@ TEST(StressControl, EveryStepHoldsTheImposedStress) {
       const StepInfo e = sim.evaluate();  // at the step's end, where the state is rebuilt
       const StressReport own = Rebuilt(sim, p).stress();
       EXPECT_NEAR(sim.shearStress(own.total(), e.rate), 10.0, 1e-9) << choice::name(method) << n;
-      const std::pair<Sym3, Sym3> parts[3] = {{e.stress.hydro, own.hydro},
-                                              {e.stress.repulsion, own.repulsion},
-                                              {e.stress.contact, own.contact}};
-      for (const auto& [reported, passed] : parts) {
+      for (int part = 0; part < kStressParts; ++part) {
+        const Sym3 &reported = e.stress.part[part], &passed = own.part[part];
         const double tol = 1e-9 * (1 + std::fabs(passed.xy));
         EXPECT_NEAR(reported.xx, passed.xx, tol) << choice::name(method) << n;
         EXPECT_NEAR(reported.yy, passed.yy, tol) << choice::name(method) << n;

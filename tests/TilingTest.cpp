@@ -145,9 +145,11 @@ TEST(Tiling, ATiledStateStepsLikeTheOriginal) {
     const StepInfo a = original.step(), b = replica.step();
     EXPECT_NEAR(b.rate, a.rate, 1e-6 * std::fabs(a.rate)) << "step " << k;
     EXPECT_NEAR(b.dt, a.dt, 1e-6 * a.dt) << "step " << k;
-    EXPECT_NEAR(b.stress.contact.xy, a.stress.contact.xy, 1e-6 * std::fabs(a.stress.contact.xy))
+    EXPECT_NEAR(b.stress.part[kContact].xy, a.stress.part[kContact].xy,
+                1e-6 * std::fabs(a.stress.part[kContact].xy))
         << "step " << k;
-    EXPECT_NEAR(b.stress.hydro.xy, a.stress.hydro.xy, 1e-6 * std::fabs(a.stress.hydro.xy))
+    EXPECT_NEAR(b.stress.part[kHydro].xy, a.stress.part[kHydro].xy,
+                1e-6 * std::fabs(a.stress.part[kHydro].xy))
         << "step " << k;
   }
 }

@@ -58,6 +58,9 @@ struct Sym3 {
   }
 };
 
+/// Sym3's components in the order every output lists them.
+inline constexpr const char* kSym3Components[6] = {"xx", "yy", "zz", "xy", "xz", "yz"};
+
 /// sym(a ⊗ b) = (a b + b a)/2.
 KOKKOS_INLINE_FUNCTION Sym3 symOuter(const Vec3& a, const Vec3& b) {
   return {a.x * b.x,

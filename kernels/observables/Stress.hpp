@@ -20,6 +20,8 @@
 namespace shearjam {
 
 enum StressPart { kHydro = 0, kRepulsion = 1, kContact = 2, kStressParts = 3 };
+/// The parts' names as every output spells them (series columns, summary fields, datasets).
+inline constexpr const char* kStressPartNames[kStressParts] = {"hydro", "repulsion", "contact"};
 
 enum class StressletRoute { Dipole, Resistance };
 

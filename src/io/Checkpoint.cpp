@@ -87,8 +87,7 @@ std::uint64_t attributesDigest(const Checkpoint& c) {
 
 void writeInterval(CheckedGroup& loc, const std::string& name, const Interval& v) {
   std::vector<double> d{v.time, v.strain, v.maxOverlap};
-  for (const Sym3* s : {&v.hydro, &v.repulsion, &v.contact})
-    d.insert(d.end(), {s->xx, s->yy, s->zz, s->xy, s->xz, s->yz});
+  for (const Sym3& s : v.part) d.insert(d.end(), {s.xx, s.yy, s.zz, s.xy, s.xz, s.yz});
   loc.write(name + "_sums", d, dims1(d.size()));
   loc.write(name + "_counts", std::vector<long>{v.steps, v.cgIterations}, {2});
 }
@@ -96,14 +95,13 @@ void writeInterval(CheckedGroup& loc, const std::string& name, const Interval& v
 Interval readInterval(const CheckedGroup& loc, const std::string& name) {
   const std::vector<double> d = loc.read<double>(name + "_sums");
   const std::vector<long> c = loc.read<long>(name + "_counts");
-  if (d.size() != 21 || c.size() != 2)
+  if (d.size() != 3 + 6 * kStressParts || c.size() != 2)
     throw std::runtime_error(fmt::format("{}: malformed running sums", name));
   Interval v;
   v.time = d[0], v.strain = d[1], v.maxOverlap = d[2];
-  Sym3* parts[3] = {&v.hydro, &v.repulsion, &v.contact};
-  for (int p = 0; p < 3; ++p) {
+  for (int p = 0; p < kStressParts; ++p) {
     const double* s = d.data() + 3 + 6 * p;
-    *parts[p] = Sym3{s[0], s[1], s[2], s[3], s[4], s[5]};
+    v.part[p] = Sym3{s[0], s[1], s[2], s[3], s[4], s[5]};
   }
   v.steps = c[0], v.cgIterations = c[1];
   return v;

@@ -23,19 +23,20 @@ std::filesystem::path writeEvaluation(const std::filesystem::path& dir, const Ev
     for (int c = 0; c < 6; ++c) csv += fmt::format(",{:.17g}", e.velocity[6 * i + c]);
     csv += '\n';
   }
-  Sym3 total = e.hydro;
-  total += e.repulsion;
-  total += e.contact;
+  const Sym3 total = e.stress.total();
+  std::string parts;  // "hydro": [...], ..., "total": [...]
+  for (int p = 0; p < kStressParts; ++p)
+    parts += fmt::format("\"{}\": {}, ", kStressPartNames[p], tensorJson(e.stress.part[p]));
+  parts += fmt::format("\"total\": {}", tensorJson(total));
   const std::string json = fmt::format(
       "{{\n  \"N\": {},\n  \"shear_rate\": {:.17g},\n  \"eta_r\": {:.17g},\n"
       "  \"N1\": {:.17g},\n  \"N2\": {:.17g},\n  \"cg_iterations\": {},\n"
-      "  \"stress\": {{\"hydro\": {}, \"repulsion\": {}, \"contact\": {}, \"total\": {}}},\n"
+      "  \"stress\": {{{}}},\n"
       "  \"units\": \"velocities U - U_inf, Omega - Omega_inf in the run's units (a gammadot for "
       "F0 = 0, else F0/(6 pi eta0 a)); particle stress in eta0 gammadot (F0 = 0) or sigma0; N1 = "
       "xx - yy, N2 = yy - zz of the particle stress\",\n  \"input\": {}\n}}\n",
       e.radius.size(), e.rate, e.etaR, total.xx - total.yy, total.yy - total.zz, e.cgIterations,
-      tensorJson(e.hydro), tensorJson(e.repulsion), tensorJson(e.contact), tensorJson(total),
-      e.inputJson);
+      parts, e.inputJson);
   writeFileAtomically(dir / "evaluation.json", json);
   writeFileAtomically(dir / "evaluation.csv", csv);
   return dir / "evaluation.csv";

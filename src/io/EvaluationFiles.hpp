@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "core/Vec3.hpp"
+#include "sim/StepInfo.hpp"
 
 namespace shearjam {
 
@@ -18,7 +18,7 @@ struct Evaluation {
   std::vector<double> velocity;  ///< 6 per particle, non-affine U − U∞, Ω − Ω∞ [run's units]
   double rate = 0;               ///< γ̇ [run's unit]
   double etaR = 0;               ///< σ_xy/(η0 γ̇), solvent included
-  Sym3 hydro, repulsion, contact;  ///< particle stress by part [run's stress unit]
+  StressReport stress;           ///< particle stress by part [run's stress unit]
   int cgIterations = 0;
 };
 

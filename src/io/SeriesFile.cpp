@@ -8,13 +8,15 @@
 namespace shearjam {
 namespace fs = std::filesystem;
 namespace {
-const char* const kHeader =
-    "strain,time,shear_rate,eta_r,N1,N2,pressure,Z,contacts_per_particle,"
-    "frictional_fraction,sticking_fraction,rolling_capped_fraction,max_overlap,dt,"
-    "cg_iterations,kn,"
-    "hydro_xx,hydro_yy,hydro_zz,hydro_xy,hydro_xz,hydro_yz,"
-    "repulsion_xx,repulsion_yy,repulsion_zz,repulsion_xy,repulsion_xz,repulsion_yz,"
-    "contact_xx,contact_yy,contact_zz,contact_xy,contact_xz,contact_yz\n";
+std::string header() {
+  std::string h =
+      "strain,time,shear_rate,eta_r,N1,N2,pressure,Z,contacts_per_particle,"
+      "frictional_fraction,sticking_fraction,rolling_capped_fraction,max_overlap,dt,"
+      "cg_iterations,kn";
+  for (const char* part : kStressPartNames)  // hydro_xx, ..., contact_yz
+    for (const char* c : kSym3Components) h += fmt::format(",{}_{}", part, c);
+  return h + '\n';
+}
 }  // namespace
 
 std::string csvComponents(const Sym3& s) {
@@ -27,7 +29,7 @@ SeriesFile::SeriesFile(const fs::path& path, std::ios::openmode mode)
 
 SeriesFile SeriesFile::create(const fs::path& path) {
   SeriesFile f(path, std::ios::trunc);
-  f.out_ << kHeader;
+  f.out_ << header();
   f.flush();
   return f;
 }
@@ -45,13 +47,14 @@ SeriesFile SeriesFile::resume(const fs::path& path, long bytes, const std::strin
 
 void SeriesFile::write(const SeriesRow& r) {
   out_ << fmt::format(
-              "{:.8g},{:.8g},{:.8g},{:.8g},{:.8g},{:.8g},{:.8g},{:.6g},{:.6g},{:.6g},{:.6g},"
-              "{:.6g},{:.6g},{:.4g},{:.6g},{:.6g},",
-              r.strain, r.time, r.shearRate, r.etaR, r.N1, r.N2, r.pressure, r.Z,
-              r.contactsPerParticle, r.frictionalFraction, r.stickingFraction,
-              r.rollingCappedFraction, r.maxOverlap, r.dt, r.cgIterations, r.kn)
-       << csvComponents(r.stress.hydro) << ',' << csvComponents(r.stress.repulsion) << ','
-       << csvComponents(r.stress.contact) << '\n';
+      "{:.8g},{:.8g},{:.8g},{:.8g},{:.8g},{:.8g},{:.8g},{:.6g},{:.6g},{:.6g},{:.6g},"
+      "{:.6g},{:.6g},{:.4g},{:.6g},{:.6g},",
+      r.strain, r.time, r.shearRate, r.etaR, r.N1, r.N2, r.pressure, r.Z, r.contactsPerParticle,
+      r.frictionalFraction, r.stickingFraction, r.rollingCappedFraction, r.maxOverlap, r.dt,
+      r.cgIterations, r.kn);
+  for (int p = 0; p < kStressParts; ++p)
+    out_ << (p > 0 ? "," : "") << csvComponents(r.stress.part[p]);
+  out_ << '\n';
   flush();
 }
 

@@ -255,9 +255,9 @@ void Trajectory::write(const Frame& f) {
       {"observables/N2", f.N2},      {"observables/pressure", f.pressure},
       {"observables/Z", f.Z},        {"observables/lees_edwards_offset", f.box.offset}};
   for (const auto& [group, v] : scalars) set(group).append(std::vector<double>{v});
-  set("observables/stress_hydro").append(tensor(f.stress.hydro));
-  set("observables/stress_repulsion").append(tensor(f.stress.repulsion));
-  set("observables/stress_contact").append(tensor(f.stress.contact));
+  for (int p = 0; p < kStressParts; ++p)
+    set((std::string("observables/stress_") + kStressPartNames[p]).c_str())
+        .append(tensor(f.stress.part[p]));
   set("observables/contacts/count").append(std::vector<int>{f.contacts});
   set("connectivity/contacts").append(f.pair, C);
   set("observables/contacts/branch").append(f.branch, C);

@@ -21,7 +21,7 @@ Evaluation evaluateConfiguration(const Params& params) {
   for (double& v : e.velocity) v /= sim.rateUnit();
   e.rate = info.rate / sim.rateUnit();
   e.etaR = sim.relativeViscosity(info.stress.total(), info.rate);
-  e.hydro = info.stress.hydro, e.repulsion = info.stress.repulsion, e.contact = info.stress.contact;
+  e.stress = info.stress;
   e.cgIterations = info.cgIterations;
   return e;
 }

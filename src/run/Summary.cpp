@@ -55,7 +55,7 @@ RunSummary summarize(const Simulation& sim, const RunState& st, const Params& pa
   r.eta_r = window.time > 0 ? sim.relativeViscosity(parts.total(), window.rate()) : 0;
   r.shearRate = window.time > 0 ? window.rate() / sim.rateUnit() : 0;
   r.shearStress = sim.shearStress(parts.total(), window.time > 0 ? window.rate() : 0);
-  r.hydro = parts.hydro, r.repulsion = parts.repulsion, r.contact = parts.contact;
+  r.stress = parts;
   // Stress control: the error of η_r = σ/(η0⟨γ̇⟩) is that of ⟨γ̇⟩; rate control: that of σ.
   const MeanError& mErr = sim.stressControlled() ? mRate : mEta;
   r.blockSize = mErr.blockSize, r.errConverged = mErr.plateau, r.samples = mEta.samples;
@@ -146,13 +146,12 @@ std::string summaryJson(const Params& params, const RunSummary& r, int rattlerTh
   flag("frictional_fraction_err_converged", r.frictionalFractionErrConverged);
   field("sticking_fraction", r.stickingFraction);
   field("rolling_capped_fraction", r.rollingCappedFraction);
-  field("sigma_xy_hydro", r.hydro.xy), field("sigma_xy_repulsion", r.repulsion.xy);
-  field("sigma_xy_contact", r.contact.xy);
-  t += fmt::format(
-      "  \"stress_hydro\": [{}],\n  \"stress_repulsion\": [{}],\n"
-      "  \"stress_contact\": [{}],\n  \"stress_components\": "
-      "\"xx,yy,zz,xy,xz,yz (particle parts)\",\n",
-      csvComponents(r.hydro), csvComponents(r.repulsion), csvComponents(r.contact));
+  for (int p = 0; p < kStressParts; ++p)
+    field(("sigma_xy_" + std::string(kStressPartNames[p])).c_str(), r.stress.part[p].xy);
+  for (int p = 0; p < kStressParts; ++p)
+    t += fmt::format("  \"stress_{}\": [{}],\n", kStressPartNames[p],
+                     csvComponents(r.stress.part[p]));
+  t += "  \"stress_components\": \"xx,yy,zz,xy,xz,yz (particle parts)\",\n";
   field("max_overlap", r.maxOverlap), field("kn", r.kn);
   field("strain", r.strain), field("strain_averaged", r.strainAveraged);
   t += fmt::format("  \"samples\": {},\n  \"steps\": {},\n  \"rejected_steps\": {},\n", r.samples,

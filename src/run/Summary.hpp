@@ -9,6 +9,7 @@
 #include "config/Params.hpp"
 #include "core/Vec3.hpp"
 #include "sim/RedoDiagnosis.hpp"
+#include "sim/StepInfo.hpp"
 
 namespace shearjam {
 
@@ -30,8 +31,8 @@ struct RunSummary {
   double stickingFraction = 0, rollingCappedFraction = 0;
   double shearRate = 0, shearRateErr = 0;  ///< ⟨γ̇⟩ in the run's rate unit
   double shearStress = 0;
-  Sym3 hydro, repulsion, contact;  ///< mean particle stress by part over the window
-  bool jammed = false;             ///< stress control: stopped as shear-jammed
+  StressReport stress;  ///< mean particle stress by part over the window
+  bool jammed = false;  ///< stress control: stopped as shear-jammed
   double strain = 0, strainAveraged = 0, kn = 0;
   long steps = 0;
   long rejectedSteps = 0;  ///< integrator.step = "error": steps redone smaller

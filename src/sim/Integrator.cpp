@@ -54,9 +54,7 @@ class Heun final : public Integrator {
       part += atStart;
       part = part * 0.5;
     };
-    mean(s.hydro, first.stress.hydro);
-    mean(s.repulsion, first.stress.repulsion);
-    mean(s.contact, first.stress.contact);
+    for (int p = 0; p < kStressParts; ++p) mean(s.part[p], first.stress.part[p]);
     r.info.maxOverlap = std::max(r.info.maxOverlap, first.maxOverlap);
     return r;
   }

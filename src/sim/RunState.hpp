@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <array>
 #include <cstddef>
+#include <string>
 #include <vector>
 
 #include "sim/Simulation.hpp"
@@ -16,7 +17,7 @@ namespace shearjam {
 struct Interval {
   double time = 0, strain = 0, maxOverlap = -1e300;
   long steps = 0, cgIterations = 0;
-  Sym3 hydro, repulsion, contact;
+  Sym3 part[kStressParts];  ///< ∫ stress dt by part
 
   void add(const StepInfo& s) {
     time += s.dt;
@@ -24,13 +25,13 @@ struct Interval {
     ++steps;
     cgIterations += s.cgIterations;
     maxOverlap = std::max(maxOverlap, s.maxOverlap);
-    hydro += s.stress.hydro * s.dt;
-    repulsion += s.stress.repulsion * s.dt;
-    contact += s.stress.contact * s.dt;
+    for (int p = 0; p < kStressParts; ++p) part[p] += s.stress.part[p] * s.dt;
   }
   double rate() const { return strain / time; }
   StressReport mean() const {
-    return {hydro * (1 / time), repulsion * (1 / time), contact * (1 / time)};
+    StressReport r;
+    for (int p = 0; p < kStressParts; ++p) r.part[p] = part[p] * (1 / time);
+    return r;
   }
 };
 
@@ -39,14 +40,14 @@ struct Interval {
 struct Samples {
   std::vector<double> time, eta, rate, n1, n2, pressure, z, frictional, sticking, rolling;
   std::vector<double> strain;  ///< the strain at the interval's end
-  /// The interval's mean stress by part, hydro, repulsion, contact × xx, yy, zz, xy, xz, yz (to
-  /// rebuild the averaging window's sums from any row on).
-  std::array<std::vector<double>, 18> parts;
+  /// The interval's mean stress by part × xx, yy, zz, xy, xz, yz (to rebuild the averaging
+  /// window's sums from any row on).
+  std::array<std::vector<double>, 6 * kStressParts> parts;
 
   void addParts(const StressReport& s) {
-    const Sym3 p[3] = {s.hydro, s.repulsion, s.contact};
-    for (int k = 0; k < 3; ++k) {
-      const double c[6] = {p[k].xx, p[k].yy, p[k].zz, p[k].xy, p[k].xz, p[k].yz};
+    for (int k = 0; k < kStressParts; ++k) {
+      const Sym3& p = s.part[k];
+      const double c[6] = {p.xx, p.yy, p.zz, p.xy, p.xz, p.yz};
       for (int q = 0; q < 6; ++q) parts[6 * k + q].push_back(c[q]);
     }
   }
@@ -55,11 +56,10 @@ struct Samples {
     Interval w;
     for (std::size_t i = from; i < time.size(); ++i) {
       w.time += time[i], w.strain += rate[i] * time[i];
-      Sym3* p[3] = {&w.hydro, &w.repulsion, &w.contact};
-      for (int k = 0; k < 3; ++k)
-        *p[k] += Sym3{parts[6 * k][i],     parts[6 * k + 1][i], parts[6 * k + 2][i],
-                      parts[6 * k + 3][i], parts[6 * k + 4][i], parts[6 * k + 5][i]} *
-                 time[i];
+      for (int k = 0; k < kStressParts; ++k)
+        w.part[k] += Sym3{parts[6 * k][i],     parts[6 * k + 1][i], parts[6 * k + 2][i],
+                          parts[6 * k + 3][i], parts[6 * k + 4][i], parts[6 * k + 5][i]} *
+                     time[i];
     }
     return w;
   }
@@ -71,12 +71,14 @@ struct Samples {
     f("pressure", pressure), f("Z", z), f("frictional_fraction", frictional);
     f("sticking_fraction", sticking), f("rolling_capped_fraction", rolling);
     f("strain", strain);
-    static const char* const names[18] = {
-        "hydro_xx",     "hydro_yy",     "hydro_zz",     "hydro_xy",     "hydro_xz",
-        "hydro_yz",     "repulsion_xx", "repulsion_yy", "repulsion_zz", "repulsion_xy",
-        "repulsion_xz", "repulsion_yz", "contact_xx",   "contact_yy",   "contact_zz",
-        "contact_xy",   "contact_xz",   "contact_yz"};
-    for (int k = 0; k < 18; ++k) f(names[k], parts[k]);
+    static const auto names = [] {  // hydro_xx, ..., contact_yz
+      std::array<std::string, 6 * kStressParts> n;
+      for (int k = 0; k < kStressParts; ++k)
+        for (int q = 0; q < 6; ++q)
+          n[6 * k + q] = std::string(kStressPartNames[k]) + "_" + kSym3Components[q];
+      return n;
+    }();
+    for (int k = 0; k < 6 * kStressParts; ++k) f(names[k].c_str(), parts[k]);
   }
 };
 

@@ -50,9 +50,8 @@ void fillProbe(const View2<double>& v) {
 
 StressReport interpolate(const StressReport& a, const StressReport& b, double w) {
   StressReport r;
-  r.hydro = a.hydro * (1 - w), r.hydro += b.hydro * w;
-  r.repulsion = a.repulsion * (1 - w), r.repulsion += b.repulsion * w;
-  r.contact = a.contact * (1 - w), r.contact += b.contact * w;
+  for (int p = 0; p < kStressParts; ++p)
+    r.part[p] = a.part[p] * (1 - w), r.part[p] += b.part[p] * w;
   return r;
 }
 }  // namespace

@@ -290,7 +290,9 @@ StressSum Simulation::stressSum(const View2<double>& W, int column, double rate,
 
 StressReport Simulation::report(const StressParts& s) const {
   const double scale = 1 / (live_.box.volume() * stressUnit_);
-  return {s.part[kHydro] * scale, s.part[kRepulsion] * scale, s.part[kContact] * scale};
+  StressReport r;
+  for (int p = 0; p < kStressParts; ++p) r.part[p] = s.part[p] * scale;
+  return r;
 }
 
 double Simulation::relativeViscosity(const Sym3& particleStress, double meanRate) const {

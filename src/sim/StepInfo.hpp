@@ -6,13 +6,13 @@
 
 namespace shearjam {
 
-/// Stress by part in units of the run's stress unit (σ0, or η0γ̇ for F0 = 0), particle parts only.
+/// Stress by part (StressPart, named by kStressPartNames) in units of the run's stress unit (σ0,
+/// or η0γ̇ for F0 = 0), particle parts only.
 struct StressReport {
-  Sym3 hydro, repulsion, contact;
+  Sym3 part[kStressParts];
   Sym3 total() const {
-    Sym3 t = hydro;
-    t += repulsion;
-    t += contact;
+    Sym3 t = part[0];
+    for (int p = 1; p < kStressParts; ++p) t += part[p];
     return t;
   }
 };
