@@ -172,21 +172,31 @@ TEST(Contacts, SlidingForceGrowsAsKtTimesSlipThenStaysOnTheCone) {
   }
 }
 
-TEST(Contacts, AStretchChangeIsBoundedByItsConesDiameterOnlyWhenAsked) {
-  // Radii 1 and 1.4 along x (n = e_x), overlap δ, LF_DEM's springs (k × 1.2) and a critical load:
-  // the cones hold μ (k_n 1.2 δ − F_CL) / (k 1.2). j slides along +z at v, i spins about +y at w:
-  // U_t = (v + a_i w) e_z, |U_r| = a_ij w. Times dt, each stretch change, at most twice its cone
-  // when the law is passed (the step's error estimate under error_model = "stiff").
-  const double kn = 100, delta = 0.01, muS = 0.5, muR = 0.1, fcl = 0.2, v = 1, w = 0.5;
+namespace {
+/// Radii 1 and 1.4 along x, overlapping by δ: j slides along +z at v, i spins about +y at w;
+/// evaluated once (the springs just started). `lfdem`: LF_DEM's mean-radius springs.
+Rig slidingSpinningPair(double kn, double delta, double muS, double muR, double fcl, double v,
+                        double w, bool lfdem) {
   Rig rig({1, 1.4});
   rig.model.contact = law(kn, muS, muR);
-  rig.model.contact.meanRadiusSprings = true;
+  rig.model.contact.meanRadiusSprings = lfdem;
   rig.model.contact.criticalLoad = fcl;
   rig.place({{10, 10, 10}, {12.4 - delta, 10, 10}});
   rig.velocity(0, {}, {0, w, 0});
   rig.velocity(1, {0, 0, v}, {});
   rig.rebuild();
   rig.evaluate();
+  return rig;
+}
+}  // namespace
+
+TEST(Contacts, AStretchChangeIsBoundedByItsConesDiameterOnlyWhenAsked) {
+  // Radii 1 and 1.4 along x (n = e_x), overlap δ, LF_DEM's springs (k × 1.2) and a critical load:
+  // the cones hold μ (k_n 1.2 δ − F_CL) / (k 1.2). j slides along +z at v, i spins about +y at w:
+  // U_t = (v + a_i w) e_z, |U_r| = a_ij w. Times dt, each stretch change, at most twice its cone
+  // when the law is passed (the step's error estimate under error_model = "stiff").
+  const double kn = 100, delta = 0.01, muS = 0.5, muR = 0.1, fcl = 0.2, v = 1, w = 0.5;
+  Rig rig = slidingSpinningPair(kn, delta, muS, muR, fcl, v, w, true);
   const ContactLaw& c = rig.model.contact;
   const double load = kn * 1.2 * delta - fcl;
   const double slidingCone = muS * load / (c.kt * 1.2), rollingCone = muR * load / (c.kr * 1.2);
@@ -215,14 +225,7 @@ TEST(Contacts, TheOnsetSlipIsThatOfSpringsNotYetLoadedWithFiniteCones) {
   const double kn = 100, delta = 0.01, v = 1, w = 0.5;
   const double ut = v + 1.0 * w, ur = (2 * 1.4 / 2.4) * w;
   auto onset = [&](double muS, double muR, double fcl, int advances) {
-    Rig rig({1, 1.4});
-    rig.model.contact = law(kn, muS, muR);
-    rig.model.contact.criticalLoad = fcl;
-    rig.place({{10, 10, 10}, {12.4 - delta, 10, 10}});
-    rig.velocity(0, {}, {0, w, 0});
-    rig.velocity(1, {0, 0, v}, {});
-    rig.rebuild();
-    rig.evaluate();
+    Rig rig = slidingSpinningPair(kn, delta, muS, muR, fcl, v, w, false);
     for (int n = 0; n < advances; ++n) rig.advance(1e-3), rig.evaluate();
     return largestOnsetSlip(rig.list, rig.geom, rig.a, rig.W, 0, rig.history.state,
                             rig.model.contact);

@@ -145,16 +145,30 @@ TEST(StepControl, TheConesErrorModelConvergesToTheFineTrajectory) {
   expectApproachesTheFineTrajectory("rkc", 0, "cones");
 }
 
+namespace {
+/// frictionalRate() with {μs, μr}, stepped by rkc under error control at 1e-5 (disp_max 0.05).
+Params errorControlledRkc(double muS, double muR) {
+  Params p = frictionalRate();
+  p.physics.mu_s = muS, p.physics.mu_r = muR;
+  p.integrator.method = choice::Method::Rkc;
+  p.integrator.step = choice::StepRule::Error;
+  p.integrator.disp_max = 0.05;
+  p.integrator.tolerance = 1e-5;
+  return p;
+}
+
+void expectBitForBit(const Trajectory& a, const Trajectory& b) {
+  EXPECT_EQ(a.steps, b.steps);
+  EXPECT_EQ(a.rejected, b.rejected);
+  EXPECT_EQ(a.displacement, b.displacement);
+}
+}  // namespace
+
 TEST(StepControl, TheConesErrorModelIsTheSmoothOneAtInfiniteFriction) {
   // μs = μr = ∞: no spring has a finite cone, the cones bound nothing, and every redo takes
   // the O(dt²) factor: the same trajectory as "smooth", bit for bit. At μs = 1 they part.
   for (const double mu : {kInfinity, 1.0}) {
-    Params p = frictionalRate();
-    p.physics.mu_s = p.physics.mu_r = mu;
-    p.integrator.method = choice::Method::Rkc;
-    p.integrator.step = choice::StepRule::Error;
-    p.integrator.disp_max = 0.05;
-    p.integrator.tolerance = 1e-5;
+    Params p = errorControlledRkc(mu, mu);
     p.integrator.spring_onset = choice::SpringOnset::Free;  // "bounded" leaves no redo at μ = 1
     p.integrator.error_model = choice::ErrorModel::Smooth;
     const Trajectory smooth = runTo(p, 0.01 / p.shear.rate);
@@ -162,9 +176,7 @@ TEST(StepControl, TheConesErrorModelIsTheSmoothOneAtInfiniteFriction) {
     const Trajectory cones = runTo(p, 0.01 / p.shear.rate);
     EXPECT_GT(smooth.rejected, 0) << "redos must occur for the test to say something";
     if (std::isinf(mu)) {
-      EXPECT_EQ(cones.steps, smooth.steps);
-      EXPECT_EQ(cones.rejected, smooth.rejected);
-      EXPECT_EQ(cones.displacement, smooth.displacement);
+      expectBitForBit(cones, smooth);
     } else {
       EXPECT_NE(cones.displacement, smooth.displacement) << "finite cones must change the steps";
     }
@@ -178,21 +190,14 @@ TEST(StepControl, ASpringsFirstLoadingStepIsBoundedOnlyWhereItsConeIsFinite) {
   // the same bit for bit; at μs = 1, μr = 0.5 the steps where springs first load are shorter,
   // and fewer steps are redone.
   for (const double mu : {kInfinity, 1.0}) {
-    Params p = frictionalRate();
-    p.physics.mu_s = mu, p.physics.mu_r = std::isinf(mu) ? mu : 0.5;
-    p.integrator.method = choice::Method::Rkc;
-    p.integrator.step = choice::StepRule::Error;
-    p.integrator.disp_max = 0.05;
-    p.integrator.tolerance = 1e-5;
+    Params p = errorControlledRkc(mu, std::isinf(mu) ? mu : 0.5);
     p.integrator.spring_onset = choice::SpringOnset::Free;
     const Trajectory free = runTo(p, 0.01 / p.shear.rate);
     p.integrator.spring_onset = choice::SpringOnset::Bounded;
     const Trajectory bounded = runTo(p, 0.01 / p.shear.rate);
     EXPECT_GT(free.rejected, 0) << "redos must occur for the test to say something";
     if (std::isinf(mu)) {
-      EXPECT_EQ(bounded.steps, free.steps);
-      EXPECT_EQ(bounded.rejected, free.rejected);
-      EXPECT_EQ(bounded.displacement, free.displacement);
+      expectBitForBit(bounded, free);
     } else {
       EXPECT_LT(bounded.rejected, free.rejected);
     }
