@@ -340,15 +340,17 @@ TEST(Checkpoint, RestartWithALargerStrainExtendsTheRun) {
 }
 
 TEST(Checkpoint, ARestartKeepsTheCheckpointsValueOfAKeyItsInputLeavesOut) {
-  // A run started under error_model "smooth" and spring_onset "free" (the defaults before
-  // sessions 30 and 32) continues under them when the restart's input leaves the keys out: the
-  // same series as straight under them (which today's defaults do not give here: frictional,
-  // so its steps differ). A value given that differs from the checkpoint's is still refused.
+  // A run started under error_model "smooth", spring_onset and spring_release "free" (the
+  // defaults before sessions 30, 32 and 33) continues under them when the restart's input leaves
+  // the keys out: the same series as straight under them (which today's defaults do not give here:
+  // frictional, so its steps differ). A value given that differs from the checkpoint's is still
+  // refused.
   const fs::path dir = test::scratchDir("checkpoint_defaults");
   const std::string straight = (dir / "straight").string(), parts = (dir / "parts").string(),
                     cones = (dir / "cones").string();
   const std::string smooth =
-      " --set integrator.error_model=smooth --set integrator.spring_onset=free";
+      " --set integrator.error_model=smooth --set integrator.spring_onset=free"
+      " --set integrator.spring_release=free";
   ASSERT_EQ(
       shell("run " + kInput + kSmall + smooth + " --set run.strain=0.2 --out " + straight).status,
       0);
@@ -366,7 +368,8 @@ TEST(Checkpoint, ARestartKeepsTheCheckpointsValueOfAKeyItsInputLeavesOut) {
   const test::Outcome r =
       shell("run " + kInput + kSmall + " --set run.strain=0.2 --restart " + parts);
   ASSERT_EQ(r.status, 0) << r.output;
-  for (const char* key : {"error_model = \"smooth\"", "spring_onset = \"free\""})
+  for (const char* key :
+       {"error_model = \"smooth\"", "spring_onset = \"free\"", "spring_release = \"free\""})
     EXPECT_NE(r.output.find(std::string("integrator.") + key + " as the checkpoint's run"),
               std::string::npos)
         << r.output;

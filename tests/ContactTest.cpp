@@ -11,6 +11,7 @@
 #include "TestSystems.hpp"
 #include "observables/Rattlers.hpp"
 #include "observables/Stress.hpp"
+#include "physics/ContactStepLimits.hpp"
 #include "physics/PairForces.hpp"
 
 using namespace shearjam;
@@ -236,6 +237,33 @@ TEST(Contacts, TheOnsetSlipIsThatOfSpringsNotYetLoadedWithFiniteCones) {
   EXPECT_EQ(onset(kInf, kInf, 0, 0), 0.0) << "no finite cone";
   EXPECT_EQ(onset(0.5, 0.1, 0, 1), 0.0) << "the springs have loaded";
   EXPECT_EQ(onset(0.5, 0.1, 2, 0), 0.0) << "below the critical load no friction acts";
+}
+
+TEST(Contacts, AStepRunsPastALoadedSpringsReleaseByTheAllowanceOverItsJump) {
+  // The rig above at μ = ∞ with LF_DEM's springs (scale 1.2), loaded for n advances of dt:
+  // |ξ| = n dt U_t, |ψ| = n dt U_r. j then also parts along n = e_x at v_n, so h = −δ reaches 0 at
+  // t* = δ/v_n, where the springs' forces vanish and the pair's relative velocity jumps by
+  // J = (1/a_i + 1/a_j) 1.2 (k_t |ξ| + k_r |ψ|). The step may run to t* + allowance/J. A pair
+  // that approaches, or whose springs carry nothing, bounds nothing.
+  const double kn = 100, delta = 0.01, v = 1, w = 0.5, dt = 1e-3, allowance = 3.6e-3;
+  const int n = 5;
+  const double ut = v + 1.0 * w, ur = (2 * 1.4 / 2.4) * w;
+  const double none = std::numeric_limits<double>::max();
+  auto step = [&](double vn, int advances) {
+    Rig rig = slidingSpinningPair(kn, delta, kInf, kInf, 0, v, w, true);
+    for (int k = 0; k < advances; ++k) rig.advance(dt), rig.evaluate();
+    rig.velocity(1, {vn, 0, v}, {});
+    return longestStepPastReleases(rig.list, rig.geom, rig.a, rig.W, 0, rig.history.state,
+                                   rig.model.contact, allowance);
+  };
+  const ContactLaw c = law(kn, kInf, kInf);
+  const double jump = (1 + 1 / 1.4) * 1.2 * (c.kt * n * dt * ut + c.kr * n * dt * ur);
+  for (const double vn : {0.5, 2.0}) {
+    const double want = delta / vn + allowance / jump;
+    EXPECT_NEAR(step(vn, n), want, 1e-12 * want) << "parting at " << vn;
+  }
+  EXPECT_EQ(step(-0.5, n), none) << "approaching";
+  EXPECT_EQ(step(0.5, 0), none) << "no load: nothing jumps";
 }
 
 TEST(Contacts, InfiniteSlidingFrictionNeverSlides) {

@@ -236,23 +236,26 @@ TEST(Params, ARestartTakesTheKeysItsInputLeavesOutFromTheCheckpointsRun) {
 
 TEST(Params, AResolvedInputWithoutAKeyRanAsTheCodeOfItsTime) {
   // A checkpoint written before integrator.error_model existed ran "smooth" (today's default
-  // is "cones"), one before integrator.spring_onset "free" (today's: "bounded"); a key whose
-  // default never changed takes today's default.
+  // is "cones"), one before integrator.spring_onset or spring_release "free" (today's:
+  // "bounded"); a key whose default never changed takes today's default.
   std::string text = toToml(Params{});
-  for (const char* key : {"error_model = ", "spring_onset = "}) {
+  for (const char* key : {"error_model = ", "spring_onset = ", "spring_release = "}) {
     const auto line = text.find(key);
     ASSERT_NE(line, std::string::npos) << key;
     text.erase(line, text.find('\n', line) + 1 - line);
   }
   EXPECT_EQ(Params{}.integrator.error_model, choice::ErrorModel::Cones);
   EXPECT_EQ(Params{}.integrator.spring_onset, choice::SpringOnset::Bounded);
+  EXPECT_EQ(Params{}.integrator.spring_release, choice::SpringRelease::Bounded);
   const Params old = parseResolvedInput(text, "c.h5");
   EXPECT_EQ(old.integrator.error_model, choice::ErrorModel::Smooth);
   EXPECT_EQ(old.integrator.spring_onset, choice::SpringOnset::Free);
+  EXPECT_EQ(old.integrator.spring_release, choice::SpringRelease::Free);
   EXPECT_TRUE(old.defaulted.empty());
   Params expected;
   expected.integrator.error_model = choice::ErrorModel::Smooth;
   expected.integrator.spring_onset = choice::SpringOnset::Free;
+  expected.integrator.spring_release = choice::SpringRelease::Free;
   EXPECT_EQ(toToml(old), toToml(expected));
 }
 

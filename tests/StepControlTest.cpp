@@ -77,7 +77,8 @@ double largestDifference(const Trajectory& a, const Trajectory& b) {
 /// fewer steps than the reference.
 void expectApproachesTheFineTrajectory(const std::string& method, std::int64_t stages = 6,
                                        const std::string& errorModel = "smooth",
-                                       const std::string& springOnset = "bounded") {
+                                       const std::string& springOnset = "bounded",
+                                       const std::string& springRelease = "bounded") {
   Params fine = frictionalRate();
   fine.integrator.disp_max = 2e-5;
   const double until = 0.02 / fine.shear.rate;
@@ -91,6 +92,7 @@ void expectApproachesTheFineTrajectory(const std::string& method, std::int64_t s
   loose.integrator.tolerance = 1e-5;
   loose.integrator.error_model = *choice::parse<choice::ErrorModel>(errorModel);
   loose.integrator.spring_onset = *choice::parse<choice::SpringOnset>(springOnset);
+  loose.integrator.spring_release = *choice::parse<choice::SpringRelease>(springRelease);
   Params tight = loose;
   tight.integrator.tolerance = 1e-7;
   const Trajectory a = runTo(loose, until), b = runTo(tight, until);
@@ -206,9 +208,25 @@ TEST(StepControl, ASpringsFirstLoadingStepIsBoundedOnlyWhereItsConeIsFinite) {
   }
 }
 
-TEST(StepControl, FreeSpringOnsetsConvergeToTheFineTrajectory) {
-  // spring_onset = "free" (the default before session 32; the tests above run "bounded").
-  expectApproachesTheFineTrajectory("rkc", 0, "cones", "free");
+TEST(StepControl, AStepEndsSoonAfterALoadedSpringsPredictedRelease) {
+  // spring_release "bounded" against "free" at μs = μr = ∞, where a parting pair's spring
+  // forces vanish at once, inside the step that carries it past h = 0: fewer redos.
+  Params p = errorControlledRkc(kInfinity, kInfinity);
+  p.integrator.spring_release = choice::SpringRelease::Free;
+  const Trajectory free = runTo(p, 0.01 / p.shear.rate);
+  p.integrator.spring_release = choice::SpringRelease::Bounded;
+  const Trajectory bounded = runTo(p, 0.01 / p.shear.rate);
+  EXPECT_GT(free.rejected, 0) << "redos must occur for the test to say something";
+  EXPECT_LT(bounded.rejected, free.rejected);
+  EXPECT_NE(bounded.displacement, free.displacement);
+  std::printf("free %ld steps (%ld redone), bounded %ld (%ld)\n", free.steps, free.rejected,
+              bounded.steps, bounded.rejected);
+}
+
+TEST(StepControl, FreeSpringOnsetsAndReleasesConvergeToTheFineTrajectory) {
+  // spring_onset and spring_release "free" (the defaults before sessions 32 and 33; the tests
+  // above run "bounded").
+  expectApproachesTheFineTrajectory("rkc", 0, "cones", "free", "free");
 }
 
 namespace {

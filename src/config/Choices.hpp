@@ -193,6 +193,16 @@ struct Table<SpringOnset> {
       {SpringOnset::Free, "free", "the step as the error controller proposes it"}};
 };
 
+enum class SpringRelease { Bounded, Free };
+template <>
+struct Table<SpringRelease> {
+  static constexpr Entry<SpringRelease> entries[] = {
+      {SpringRelease::Bounded, "bounded",
+       "a step runs at most 4 x 0.9 tolerance / J past the predicted release of a loaded "
+       "spring, J the velocity jump its vanishing force gives"},
+      {SpringRelease::Free, "free", "the step as the error controller proposes it"}};
+};
+
 // ---- solver -----------------------------------------------------------------------------------
 
 enum class Preconditioner { Auto, BlockJacobi, Sgs, Dilu };

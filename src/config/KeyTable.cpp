@@ -182,6 +182,8 @@ const std::vector<KeySpec>& keySpecs() {
                 "step = \"error\": how the error of contact springs is estimated"),
       choiceKey(&P::integrator, &P::Integrator::spring_onset, "integrator", "spring_onset",
                 "step = \"error\": the step in which a contact spring first loads"),
+      choiceKey(&P::integrator, &P::Integrator::spring_release, "integrator", "spring_release",
+                "step = \"error\": the step in which a loaded contact spring is released"),
 
       numberKey(&P::solver, &P::Solver::tolerance, "solver", "tolerance", {0, 1e-2, true, false},
                 "PCG relative residual (stress control: of the combined velocities, shared "

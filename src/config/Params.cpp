@@ -252,6 +252,7 @@ namespace {
 const std::pair<const char*, const char*> kBeforeTheKey[] = {
     {"integrator.error_model", "smooth"},   // default "cones" since session 30 (issue 34)
     {"integrator.spring_onset", "free"},    // default "bounded" since session 32 (issue 34)
+    {"integrator.spring_release", "free"},  // default "bounded" since session 33 (issue 34)
     {"integrator.slip_bound", "friction"},  // conventions = "lfdem" sets "sliding" (issue 31)
     {"physics.spring_turning", "rotate"},   // conventions = "lfdem" sets "project" (issue 31)
 };

@@ -135,12 +135,19 @@ struct Params {
     /// spring with a finite cone first loads, which the controller cannot foresee and which
     /// caused most redos: 5-8% redone instead of 27-28% (perf/NOTES.md, issue 34)
     choice::SpringOnset spring_onset = choice::SpringOnset::Bounded;
+    /// step = error: bounded (the default since session 33) ends a step soon after a loaded
+    /// spring's predicted release, where its force vanishes at once; at mu_s = inf such jumps
+    /// caused most redos (perf/NOTES.md, issue 34)
+    choice::SpringRelease spring_release = choice::SpringRelease::Bounded;
 
     bool errorControlled() const { return step == choice::StepRule::Error; }
     /// stiff and cones: a spring's stretch term is at most its cone's diameter.
     bool conesBoundStretches() const { return error_model != choice::ErrorModel::Smooth; }
     bool boundsSpringOnsets() const {
       return errorControlled() && spring_onset == choice::SpringOnset::Bounded;
+    }
+    bool boundsSpringReleases() const {
+      return errorControlled() && spring_release == choice::SpringRelease::Bounded;
     }
     bool autoStages() const { return stages == 0; }
   } integrator;

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <utility>
 
+#include "physics/ContactStepLimits.hpp"
 #include "sim/Simulation.hpp"
 #include "sim/StepKernels.hpp"
 
@@ -177,6 +178,10 @@ StepInfo Simulation::step() {
         dt = std::min(
             dt, control_.onsetStep(largestOnsetSlip(op_.list, geom_, radius_, W0_, rate_,
                                                     live_.contacts.state, forceModel_.contact)));
+      if (params_.integrator.boundsSpringReleases() && forceModel_.contact.frictional())
+        dt = std::min(
+            dt, longestStepPastReleases(op_.list, geom_, radius_, W0_, rate_, live_.contacts.state,
+                                        forceModel_.contact, control_.releaseAllowance()));
     }
     StepStages stages(*this);
     // U₀ as kept (error control), else the live velocities (uncontrolled midpoint).

@@ -1,0 +1,124 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#pragma once
+/// \file ContactStepLimits.hpp
+/// What the contacts tell the time step (docs/model.md §Time integration): the largest slips
+/// (the displacement rule, and the springs' terms of the error estimate), the slip of springs
+/// about to load for the first time, and the predicted releases of loaded springs, whose force
+/// vanishes at once there.
+#include "physics/Contacts.hpp"
+
+namespace shearjam {
+
+/// Largest sliding (if `sliding`) or rolling (if `rolling`) velocity over the active contacts
+/// (bounds the step, docs/model.md). Linear in (W, rate): of a velocity difference, the difference.
+/// Times dt, it is the largest change of a stretch; with `cones`, each change is taken at most
+/// as its cone's diameter 2μ(F_n − F_CL)/k: a spring held on its cone cannot be off by more.
+inline double largestContactSlip(const NeighborList& list, const PairGeometries& geom,
+                                 const View1<double>& radius, const View2<double>& W, double rate,
+                                 const ContactStates& state, bool sliding = true,
+                                 bool rolling = true, double dt = 1.0,
+                                 const ContactLaw* cones = nullptr) {
+  const int N = static_cast<int>(radius.extent(0));
+  auto offsets = list.offsets;
+  auto nbr = list.neighbors;
+  const bool bounded = cones != nullptr;
+  const ContactLaw law = bounded ? *cones : ContactLaw{};
+  double slip = 0;
+  Kokkos::parallel_reduce(
+      "Contacts::largestSlip", RangePolicy(0, N),
+      KOKKOS_LAMBDA(const int i, double& m) {
+        for (int k = offsets(i); k < offsets(i + 1); ++k) {
+          const int j = nbr(k);
+          if (j < i || !(state(k).flags & ContactState::kActive)) continue;
+          Vec3 ut, ur;
+          contactVelocities(geom(k), radius(i), radius(j), load3(W, 6 * i, 0), load3(W, 6 * j, 0),
+                            load3(W, 6 * i + 3, 0), load3(W, 6 * j + 3, 0), rate, ut, ur);
+          double s = sliding ? dt * norm(ut) : 0.0, r = rolling ? dt * norm(ur) : 0.0;
+          if (bounded) {
+            double sCone, rCone;
+            law.coneRadii(geom(k), radius(i), radius(j), sCone, rCone);
+            s = math::min(s, 2 * sCone), r = math::min(r, 2 * rCone);
+          }
+          m = math::max(m, math::max(s, r));
+        }
+      },
+      Kokkos::Max<double>(slip));
+  return slip;
+}
+
+/// Largest slip speed, sliding |U_t| or rolling |U_r|, of the springs about to load for the
+/// first time: active, both stretches still zero (a contact's springs start at zero,
+/// constrainContacts), and a finite, positive cone. Such a spring's loading halts its slip within
+/// a step the error controller, which knows only past steps, cannot foresee (issue 34).
+inline double largestOnsetSlip(const NeighborList& list, const PairGeometries& geom,
+                               const View1<double>& radius, const View2<double>& W, double rate,
+                               const ContactStates& state, const ContactLaw& law) {
+  const int N = static_cast<int>(radius.extent(0));
+  auto offsets = list.offsets;
+  auto nbr = list.neighbors;
+  double slip = 0;
+  Kokkos::parallel_reduce(
+      "Contacts::largestOnsetSlip", RangePolicy(0, N),
+      KOKKOS_LAMBDA(const int i, double& m) {
+        for (int k = offsets(i); k < offsets(i + 1); ++k) {
+          const int j = nbr(k);
+          const ContactState& s = state(k);
+          if (j < i || !(s.flags & ContactState::kFrictionActive)) continue;
+          if (norm(s.xi) > 0 || norm(s.psi) > 0) continue;
+          double sCone, rCone;
+          law.coneRadii(geom(k), radius(i), radius(j), sCone, rCone);
+          const bool sliding = sCone > 0 && math::isfinite(sCone),
+                     rolling = rCone > 0 && math::isfinite(rCone);
+          if (!sliding && !rolling) continue;
+          Vec3 ut, ur;
+          contactVelocities(geom(k), radius(i), radius(j), load3(W, 6 * i, 0), load3(W, 6 * j, 0),
+                            load3(W, 6 * i + 3, 0), load3(W, 6 * j + 3, 0), rate, ut, ur);
+          m = math::max(m, math::max(sliding ? norm(ut) : 0.0, rolling ? norm(ur) : 0.0));
+        }
+      },
+      Kokkos::Max<double>(slip));
+  return math::max(slip, 0.0);  // none: the reduction's identity is the lowest double
+}
+
+/// The longest step that runs at most `allowance`/J past the predicted release of any loaded
+/// spring: the instant t* = −h/ḣ at which a touching pair (h < 0) that parts (ḣ > 0 at the
+/// step's start) reaches h = 0. There the contact ends and its spring forces, k_t|ξ| and
+/// k_r|ψ| (with the pair's spring scale), drop to zero at once: unlike the normal force, which
+/// goes to zero with the overlap, and unlike a spring on a Coulomb cone, which shrinks with it.
+/// So the velocities jump there, by J ≈ (1/a_i + 1/a_j)(k_t|ξ| + k_r|ψ|) across the pair (the
+/// spheres' Stokes mobility, translation only: a scale, the controller's factor holds the rest),
+/// and the part of the step after the jump costs about (dt − t*)·J of local error, which no
+/// controller that extrapolates from past steps foresees. The largest double where no loaded
+/// pair parts.
+inline double longestStepPastReleases(const NeighborList& list, const PairGeometries& geom,
+                                      const View1<double>& radius, const View2<double>& W,
+                                      double rate, const ContactStates& state,
+                                      const ContactLaw& law, double allowance) {
+  const int N = static_cast<int>(radius.extent(0));
+  auto offsets = list.offsets;
+  auto nbr = list.neighbors;
+  double dt = 0;
+  Kokkos::parallel_reduce(
+      "Contacts::longestStepPastReleases", RangePolicy(0, N),
+      KOKKOS_LAMBDA(const int i, double& m) {
+        for (int k = offsets(i); k < offsets(i + 1); ++k) {
+          const int j = nbr(k);
+          const ContactState& s = state(k);
+          if (j < i || !(s.flags & ContactState::kActive)) continue;
+          const PairGeometry& g = geom(k);
+          // ḣ = d·(U_j − U_i), the same relative velocity as contactVelocities'.
+          const Vec3 du = load3(W, 6 * j, 0) - load3(W, 6 * i, 0) + Vec3{-rate * g.rij.y, 0, 0};
+          const double hdot = dot(du, g.d);
+          if (!(hdot > 0) || !(g.h < 0)) continue;
+          const double mobility = 1 / radius(i) + 1 / radius(j);
+          const double jump = mobility * law.springScale(radius(i), radius(j)) *
+                              (law.kt * norm(s.xi) + law.kr * norm(s.psi));
+          if (!(jump > 0)) continue;
+          m = math::min(m, -g.h / hdot + allowance / jump);
+        }
+      },
+      Kokkos::Min<double>(dt));
+  return dt;  // none: the reduction's identity, the largest double
+}
+
+}  // namespace shearjam
