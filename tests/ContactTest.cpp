@@ -218,11 +218,11 @@ TEST(Contacts, AStretchChangeIsBoundedByItsConesDiameterOnlyWhenAsked) {
   EXPECT_NEAR(slip(0.1, true, true, nullptr), 0.1 * ut, 1e-13) << "unbounded, still measured";
 }
 
-TEST(Contacts, TheOnsetSlipIsThatOfSpringsNotYetLoadedWithFiniteCones) {
+TEST(Contacts, TheOnsetSlipIsThatOfSpringsNotYetLoaded) {
   // The rig of the test above: U_t = (v + a_i w) e_z, |U_r| = a_ij w. At the contact's first
-  // evaluation both stretches are zero: the onset slip is the larger of the two where both cones
-  // are finite, and each alone where only its cone is. A spring that has loaded (after one
-  // advance), an infinite cone, or a load below F_CL: none.
+  // evaluation both stretches are zero: the onset slip is the larger of the two where both
+  // springs act (finite cones or infinite), and each alone where only its friction acts. A spring
+  // that has loaded (after one advance), or a load below F_CL: none.
   const double kn = 100, delta = 0.01, v = 1, w = 0.5;
   const double ut = v + 1.0 * w, ur = (2 * 1.4 / 2.4) * w;
   auto onset = [&](double muS, double muR, double fcl, int advances) {
@@ -233,8 +233,9 @@ TEST(Contacts, TheOnsetSlipIsThatOfSpringsNotYetLoadedWithFiniteCones) {
   };
   EXPECT_NEAR(onset(0.5, 0.1, 0, 0), std::max(ut, ur), 1e-12);
   EXPECT_NEAR(onset(0.5, 0, 0, 0), ut, 1e-12) << "sliding alone";
-  EXPECT_NEAR(onset(kInf, 0.1, 0, 0), ur, 1e-12) << "an infinite sliding cone: rolling alone";
-  EXPECT_EQ(onset(kInf, kInf, 0, 0), 0.0) << "no finite cone";
+  EXPECT_NEAR(onset(0, 0.1, 0, 0), ur, 1e-12) << "no sliding friction: rolling alone";
+  EXPECT_NEAR(onset(kInf, 0.1, 0, 0), std::max(ut, ur), 1e-12) << "an infinite sliding cone";
+  EXPECT_NEAR(onset(kInf, kInf, 0, 0), std::max(ut, ur), 1e-12) << "both cones infinite";
   EXPECT_EQ(onset(0.5, 0.1, 0, 1), 0.0) << "the springs have loaded";
   EXPECT_EQ(onset(0.5, 0.1, 2, 0), 0.0) << "below the critical load no friction acts";
 }

@@ -187,9 +187,9 @@ TEST(StepControl, TheConesErrorModelIsTheSmoothOneAtInfiniteFriction) {
   }
 }
 
-TEST(StepControl, ASpringsFirstLoadingStepIsBoundedOnlyWhereItsConeIsFinite) {
-  // spring_onset "bounded" against "free": at μs = μr = ∞ no cone is finite and the runs are
-  // the same bit for bit; at μs = 1, μr = 0.5 the steps where springs first load are shorter,
+TEST(StepControl, ASpringsFirstLoadingStepIsBounded) {
+  // spring_onset "bounded" against "free", at μs = 1, μr = 0.5 and at μs = μr = ∞ (whose
+  // infinite cones count since session 33): the steps where springs first load are shorter,
   // and fewer steps are redone.
   for (const double mu : {kInfinity, 1.0}) {
     Params p = errorControlledRkc(mu, std::isinf(mu) ? mu : 0.5);
@@ -198,11 +198,7 @@ TEST(StepControl, ASpringsFirstLoadingStepIsBoundedOnlyWhereItsConeIsFinite) {
     p.integrator.spring_onset = choice::SpringOnset::Bounded;
     const Trajectory bounded = runTo(p, 0.01 / p.shear.rate);
     EXPECT_GT(free.rejected, 0) << "redos must occur for the test to say something";
-    if (std::isinf(mu)) {
-      expectBitForBit(bounded, free);
-    } else {
-      EXPECT_LT(bounded.rejected, free.rejected);
-    }
+    EXPECT_LT(bounded.rejected, free.rejected) << mu;
     std::printf("mu_s %g: free %ld steps (%ld redone), bounded %ld (%ld)\n", mu, free.steps,
                 free.rejected, bounded.steps, bounded.rejected);
   }
@@ -210,8 +206,10 @@ TEST(StepControl, ASpringsFirstLoadingStepIsBoundedOnlyWhereItsConeIsFinite) {
 
 TEST(StepControl, AStepEndsSoonAfterALoadedSpringsPredictedRelease) {
   // spring_release "bounded" against "free" at μs = μr = ∞, where a parting pair's spring
-  // forces vanish at once, inside the step that carries it past h = 0: fewer redos.
+  // forces vanish at once, inside the step that carries it past h = 0: fewer redos. (Onsets
+  // "free": bounded, they leave nothing to redo in this short run.)
   Params p = errorControlledRkc(kInfinity, kInfinity);
+  p.integrator.spring_onset = choice::SpringOnset::Free;
   p.integrator.spring_release = choice::SpringRelease::Free;
   const Trajectory free = runTo(p, 0.01 / p.shear.rate);
   p.integrator.spring_release = choice::SpringRelease::Bounded;

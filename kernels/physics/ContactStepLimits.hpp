@@ -48,8 +48,9 @@ inline double largestContactSlip(const NeighborList& list, const PairGeometries&
 
 /// Largest slip speed, sliding |U_t| or rolling |U_r|, of the springs about to load for the
 /// first time: active, both stretches still zero (a contact's springs start at zero,
-/// constrainContacts), and a finite, positive cone. Such a spring's loading halts its slip within
-/// a step the error controller, which knows only past steps, cannot foresee (issue 34).
+/// constrainContacts), with a positive cone (finite or not: below F_CL no friction acts). Such a
+/// spring's loading halts its slip within a step the error controller, which knows only past
+/// steps, cannot foresee (issue 34).
 inline double largestOnsetSlip(const NeighborList& list, const PairGeometries& geom,
                                const View1<double>& radius, const View2<double>& W, double rate,
                                const ContactStates& state, const ContactLaw& law) {
@@ -67,8 +68,7 @@ inline double largestOnsetSlip(const NeighborList& list, const PairGeometries& g
           if (norm(s.xi) > 0 || norm(s.psi) > 0) continue;
           double sCone, rCone;
           law.coneRadii(geom(k), radius(i), radius(j), sCone, rCone);
-          const bool sliding = sCone > 0 && math::isfinite(sCone),
-                     rolling = rCone > 0 && math::isfinite(rCone);
+          const bool sliding = sCone > 0, rolling = rCone > 0;
           if (!sliding && !rolling) continue;
           Vec3 ut, ur;
           contactVelocities(geom(k), radius(i), radius(j), load3(W, 6 * i, 0), load3(W, 6 * j, 0),

@@ -188,8 +188,8 @@ template <>
 struct Table<SpringOnset> {
   static constexpr Entry<SpringOnset> entries[] = {
       {SpringOnset::Bounded, "bounded",
-       "a step in which a spring with a finite Coulomb cone first loads is at most "
-       "2 x 0.9 tolerance / its slip speed at the step's start"},
+       "a step in which a spring first loads is at most 2 x 0.9 tolerance / its slip speed at "
+       "the step's start"},
       {SpringOnset::Free, "free", "the step as the error controller proposes it"}};
 };
 

@@ -131,9 +131,10 @@ struct Params {
     /// cones (the default since session 30) does so only where a finite cone's spring sets the
     /// error: 1.2-1.3x less CG work at the same answers (perf/NOTES.md, issue 34)
     choice::ErrorModel error_model = choice::ErrorModel::Cones;
-    /// step = error: bounded (the default since session 32) shortens the step in which a
-    /// spring with a finite cone first loads, which the controller cannot foresee and which
-    /// caused most redos: 5-8% redone instead of 27-28% (perf/NOTES.md, issue 34)
+    /// step = error: bounded (the default since session 32; since session 33 at infinite cones
+    /// too) shortens the step in which a spring first loads, which the controller cannot
+    /// foresee and which caused most redos: 5-8% redone instead of 27-28% (perf/NOTES.md,
+    /// issue 34)
     choice::SpringOnset spring_onset = choice::SpringOnset::Bounded;
     /// step = error: bounded (the default since session 33) ends a step soon after a loaded
     /// spring's predicted release, where its force vanishes at once; at mu_s = inf such jumps
