@@ -81,6 +81,10 @@ add_test(NAME layering.catches_upward_includes COMMAND ${CMAKE_COMMAND}
 set_tests_properties(layering.catches_upward_includes PROPERTIES
   PASS_REGULAR_EXPRESSION "src/io/Upward.hpp:10: #include \"run/Run.hpp\" reaches run.*physics/Pair.hpp\" reaches physics.*layering: 6 violation")
 
+# docs/inputs.md is the key table as `shearjam --help` prints it: no key goes undocumented.
+add_test(NAME inputs_reference COMMAND ${CMAKE_COMMAND} -DSHEARJAM=$<TARGET_FILE:shearjam>
+         -DDOC=${PROJECT_SOURCE_DIR}/docs/inputs.md -P ${PROJECT_SOURCE_DIR}/cmake/InputsReference.cmake)
+
 # The installed package: cmake --install into a fresh prefix, then a project outside this tree
 # finds it, compiles against its headers and links its libraries.
 add_test(NAME install.consumer COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${CMAKE_BINARY_DIR}
