@@ -47,8 +47,10 @@ def label(inp):
     model = f", {em} error model" if em != "smooth" else ""
     # Every row before session 32 ran "free" (the key did not exist).
     onset = ", onset steps bounded" if g.get("spring_onset", "free") == "bounded" else ""
+    # ... and every row before session 33 "free" releases.
+    release = ", release steps bounded" if g.get("spring_release", "free") == "bounded" else ""
     return (f"{method}, error, tol {g['tolerance']:g}, disp_max {g['disp_max']:g}{model}{solve}"
-            f"{onset}")
+            f"{onset}{release}")
 
 
 def main():
