@@ -25,7 +25,10 @@ base = "$PWD/inputs/stress_phi045.toml"
 "run.strain" = $strain
 "run.transient_strain" = $(/usr/bin/python3 -c "print(min(1.0, $strain / 3))")
 [vary]
-"shear.stress" = [0.1, 0.2154, 0.4642, 1.0, 2.154, 4.642, 10.0, 21.54, 46.42, 100.0]
+# Largest first: the ranks take points in this order, and the highest stresses cost most
+# (longest processing time first: the last point no longer runs alone for its last ~15 min;
+# session 32 predicted 50 min instead of 59 for the rolling curve: not yet measured).
+"shear.stress" = [100.0, 46.42, 21.54, 10.0, 4.642, 2.154, 1.0, 0.4642, 0.2154, 0.1]
 EOF
 start=$(date +%s.%N)
 OMP_NUM_THREADS=1 OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 \
