@@ -106,9 +106,8 @@ inline double longestStepPastReleases(const NeighborList& list, const PairGeomet
           const ContactState& s = state(k);
           if (j < i || !(s.flags & ContactState::kActive)) continue;
           const PairGeometry& g = geom(k);
-          // ḣ = d·(U_j − U_i), the same relative velocity as contactVelocities'.
-          const Vec3 du = load3(W, 6 * j, 0) - load3(W, 6 * i, 0) + Vec3{-rate * g.rij.y, 0, 0};
-          const double hdot = dot(du, g.d);
+          const double hdot =
+              dot(relativeVelocity(g, load3(W, 6 * i, 0), load3(W, 6 * j, 0), rate), g.d);
           if (!(hdot > 0) || !(g.h < 0)) continue;
           const double mobility = 1 / radius(i) + 1 / radius(j);
           const double jump = mobility * law.springScale(radius(i), radius(j)) *

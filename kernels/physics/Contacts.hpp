@@ -132,14 +132,20 @@ struct ContactLaw {
   }
 };
 
+/// U_j − U_i of entry (i, j) from the non-affine W: W_j − W_i + γ̇ (y_j − y_i) e_x, with
+/// y_j − y_i = −r_ij,y (minimum image; rij carries the Lees–Edwards jump).
+KOKKOS_INLINE_FUNCTION Vec3 relativeVelocity(const PairGeometry& g, const Vec3& wi, const Vec3& wj,
+                                             double rate) {
+  return wj - wi + Vec3{-rate * g.rij.y, 0, 0};
+}
+
 /// Relative velocities of entry (i, j) from the velocities V = W + V∞ (docs/model.md §Contacts):
 /// slip U_t of j's surface relative to i's, and rolling U_r. rij carries the Lees–Edwards jump.
 KOKKOS_INLINE_FUNCTION void contactVelocities(const PairGeometry& g, double ai, double aj,
                                               const Vec3& wi, const Vec3& wj, const Vec3& oi,
                                               const Vec3& oj, double rate, Vec3& ut, Vec3& ur) {
   const Vec3 omegaInf{0, 0, -0.5 * rate};
-  // U_j − U_i = W_j − W_i + γ̇ (y_j − y_i) e_x, with y_j − y_i = −r_ij,y (minimum image).
-  const Vec3 du = wj - wi + Vec3{-rate * g.rij.y, 0, 0};
+  const Vec3 du = relativeVelocity(g, wi, wj, rate);
   const Vec3 spin = ai * (oi + omegaInf) + aj * (oj + omegaInf);
   ut = tangential(du - cross(spin, g.d), g.d);
   ur = (2 * ai * aj / (ai + aj)) * cross(oi - oj, g.d);
