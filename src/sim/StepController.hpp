@@ -43,7 +43,7 @@ class StepController {
   }
   /// How far past a loaded spring's release a step may run, as allowance/J with J the velocity
   /// jump there (spring_release = "bounded"): the error after the jump is about (dt − t*)·J.
-  /// 4·kSafety·tol: factors 2 to 8 × 0.9 measured at μ_s = ∞, 4 did least work (perf/NOTES.md,
+  /// 4·kSafety·tol: factors 1 to 8 × 0.9 measured at μ_s = ∞, 4 did least work (perf/NOTES.md,
   /// issue 34, session 33).
   double releaseAllowance() const { return 4 * kSafety * tolerance_; }
   double tolerance() const { return tolerance_; }
