@@ -35,7 +35,7 @@ struct Reference {
   Preconditioner byColumns[3];
   CgWorkspace work;
   View2<double> b, x;
-  PartForces forces;
+  View2<double> forces;  ///< the pair forces' right-hand side
   ContactHistory contacts;
 
   explicit Reference(int N) : params(referenceParams(N)) {
@@ -53,7 +53,7 @@ struct Reference {
     b = View2<double>("bench::b", 6 * N, 1);
     x = View2<double>("bench::x", 6 * N, 1);
     op.affineForcing(geom, 1.0, b, 0);
-    forces = PartForces("bench::forces", N);
+    forces = View2<double>("bench::forces", 6 * N, 1);
     contacts.state = ContactStates("bench::state", sim->contacts().state.extent(0));
     Kokkos::deep_copy(contacts.state, sim->contacts().state);
     contacts.mirror = sim->contacts().mirror;

@@ -59,7 +59,8 @@ void BM_PairForces(benchmark::State& state) {
   Reference& r = reference(static_cast<int>(state.range(0)));
   const PairForceModel model = forceModel(r);
   for (auto _ : state) {
-    computePairForces(model, r.op.radius, r.op.list, r.geom, r.contacts, r.forces);
+    benchmark::DoNotOptimize(
+        addPairForces(model, r.op.radius, r.op.list, r.geom, r.contacts, r.forces, 0, true));
     Kokkos::fence();
   }
   counters(state, r);
@@ -149,10 +150,10 @@ void BM_SplitSolve(benchmark::State& state) {
 
 void BM_Stress(benchmark::State& state) {
   Reference& r = reference(static_cast<int>(state.range(0)));
-  StressSum sum;
+  // The hydrodynamic part (the pair terms' virials come with their forces: BM_PairForces).
+  HydroStressSum sum;
   sum.radius = r.op.radius, sum.list = r.op.list, sum.geom = r.geom, sum.lub = r.op.pairs;
-  sum.forces = forceModel(r), sum.contacts = r.contacts, sum.W = r.x;
-  sum.column = 0, sum.rate = 1, sum.sixPiEta = 1, sum.nonHydro = true;
+  sum.W = r.x, sum.column = 0, sum.rate = 1, sum.sixPiEta = 1;
   for (auto _ : state) benchmark::DoNotOptimize(computeStress(sum));
   counters(state, r);
 }

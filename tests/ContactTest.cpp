@@ -29,7 +29,8 @@ struct Rig {
   NeighborList list;
   PairGeometries geom;
   ContactHistory history;
-  PartForces f;
+  View2<double> repulsion, contact;  ///< each term's sums, 6 rows per particle (force, torque)
+  PairVirials virials;
   View2<double> W;
   PairForceModel model;
   double rate = 0;
@@ -38,7 +39,8 @@ struct Rig {
     const int N = static_cast<int>(radii.size());
     x = Positions("rig::x", N);
     a = View1<double>("rig::a", N);
-    f = PartForces("rig::f", N);
+    repulsion = View2<double>("rig::repulsion", 6 * N, 1);
+    contact = View2<double>("rig::contact", 6 * N, 1);
     W = View2<double>("rig::W", 6 * N, 1);
     auto ha = Kokkos::create_mirror_view(a);
     for (int i = 0; i < N; ++i) ha(i) = radii[i];
@@ -66,16 +68,21 @@ struct Rig {
   void evaluate() {
     computePairGeometry(box, x, a, list, geom);
     constrainContacts(model.contact, list, geom, a, history);
-    computePairForces(model, a, list, geom, history, f);
+    virials.term[kRepulsionTerm] =
+        addPairTerm("rig::repulsion", model.repulsion, a, list, geom, repulsion, 0, true);
+    virials.term[kContactTerm] = addPairTerm("rig::contact", ContactTerm{model.contact, history}, a,
+                                             list, geom, contact, 0, true);
   }
   void advance(double dt) {
     advanceContacts(list, geom, a, W, rate, dt, history.state, history.state);
   }
-  Vec3 force(int i) const { return part(i, 3); }
-  Vec3 torque(int i) const { return part(i, 6); }
-  Vec3 part(int i, int c) const {
-    auto h = Kokkos::create_mirror_view_and_copy(HostSpace(), f);
-    return {h(i, c), h(i, c + 1), h(i, c + 2)};
+  /// The contact force and torque on i, and the repulsion on i.
+  Vec3 force(int i) const { return rows(contact, 6 * i); }
+  Vec3 torque(int i) const { return rows(contact, 6 * i + 3); }
+  Vec3 repulsionOn(int i) const { return rows(repulsion, 6 * i); }
+  static Vec3 rows(const View2<double>& b, int r) {
+    auto h = Kokkos::create_mirror_view_and_copy(HostSpace(), b);
+    return {h(r, 0), h(r + 1, 0), h(r + 2, 0)};
   }
   /// The stored state of pair (i, j), i < j.
   ContactState state(int i, int j) const {
@@ -119,8 +126,8 @@ TEST(Repulsion, AmplitudeFollowsTheChosenRadiusScaling) {
     rig.rebuild();
     rig.evaluate();
     const double want = F0 * k.c * std::exp(-h / lambda);
-    expectVec(rig.part(0, 0), {-want, 0, 0}, 1e-14, k.name);  // pushes i away from j
-    expectVec(rig.part(1, 0), {want, 0, 0}, 1e-14, k.name);
+    expectVec(rig.repulsionOn(0), {-want, 0, 0}, 1e-14, k.name);  // pushes i away from j
+    expectVec(rig.repulsionOn(1), {want, 0, 0}, 1e-14, k.name);
   }
   // LF_DEM's convention: two radius-1 spheres in contact repel with F0/2.
   Rig rig({1, 1});
@@ -128,7 +135,7 @@ TEST(Repulsion, AmplitudeFollowsTheChosenRadiusScaling) {
   rig.place({{10, 10, 10}, {12 - 1e-3, 10, 10}});
   rig.rebuild();
   rig.evaluate();
-  expectVec(rig.part(0, 0), {-F0 / 2, 0, 0}, 1e-14, "lfdem at contact");
+  expectVec(rig.repulsionOn(0), {-F0 / 2, 0, 0}, 1e-14, "lfdem at contact");
 }
 
 TEST(Contacts, SlidingForceGrowsAsKtTimesSlipThenStaysOnTheCone) {
@@ -516,6 +523,48 @@ TEST(Rattlers, PruningOnHandBuiltNetworks) {
   EXPECT_DOUBLE_EQ(net.Z, 2.0);
 }
 
+TEST(PairDriver, AddsEveryTermIntoTheRightHandSideAndGivesEachVirial) {
+  // A touching, loaded frictional pair with the repulsion on: addPairForces adds F_R + F_C
+  // (and T_C) to b, or writes them (`set`), and its virials are each term's
+  // −sym(r_ij ⊗ F_i) over the pair (½ from each end: r_ji ⊗ F_j = r_ij ⊗ F_i).
+  Rig rig({1, 1.4});
+  rig.model.contact = law(100, kInf, kInf);
+  rig.model.repulsion.F0 = 0.7, rig.model.repulsion.debyeLength = 0.05;
+  rig.place({{10, 10, 10}, {11.2, 11.8, 10.5}});
+  rig.rebuild();
+  rig.velocity(1, {0.2, -0.1, 0.4}, {0.3, 0.1, -0.2});
+  for (int n = 0; n < 20; ++n) rig.evaluate(), rig.advance(1e-3);
+  rig.evaluate();
+  const Vec3 rij{-1.2, -1.8, -0.5};  // r_i − r_j
+  const Vec3 fR = rig.repulsionOn(0), fC = rig.force(0), tC = rig.torque(0);
+  ASSERT_GT(norm(fR), 0.1);
+  ASSERT_GT(norm(tC), 0.0);
+  View2<double> b("b", 12, 2);
+  Kokkos::deep_copy(b, 1.0);
+  const PairVirials v =
+      addPairForces(rig.model, rig.a, rig.list, rig.geom, rig.history, b, 1, false);
+  auto h = Kokkos::create_mirror_view_and_copy(HostSpace(), b);
+  const Vec3 added{h(0, 1), h(1, 1), h(2, 1)}, turned{h(3, 1), h(4, 1), h(5, 1)};
+  expectVec(added, Vec3{1, 1, 1} + fR + fC, 1e-12, "added force");
+  expectVec(turned, Vec3{1, 1, 1} + tC, 1e-12, "added torque");
+  EXPECT_EQ(h(0, 0), 1.0) << "other columns untouched";
+  addPairForces(rig.model, rig.a, rig.list, rig.geom, rig.history, b, 1, true);
+  h = Kokkos::create_mirror_view_and_copy(HostSpace(), b);
+  expectVec(Vec3{h(0, 1), h(1, 1), h(2, 1)}, fR + fC, 1e-12, "written force");
+  expectVec(Vec3{h(3, 1), h(4, 1), h(5, 1)}, tC, 1e-12, "written torque");
+  const Sym3 wantR = symOuter(rij, fR) * -1.0, wantC = symOuter(rij, fC) * -1.0;
+  const Sym3 gotR = v.term[kRepulsionTerm], gotC = v.term[kContactTerm];
+  const double tolR = 1e-12 * norm(fR), tolC = 1e-12 * norm(fC);
+  const double gotTerms[2][6] = {{gotR.xx, gotR.yy, gotR.zz, gotR.xy, gotR.xz, gotR.yz},
+                                 {gotC.xx, gotC.yy, gotC.zz, gotC.xy, gotC.xz, gotC.yz}};
+  const double wantTerms[2][6] = {{wantR.xx, wantR.yy, wantR.zz, wantR.xy, wantR.xz, wantR.yz},
+                                  {wantC.xx, wantC.yy, wantC.zz, wantC.xy, wantC.xz, wantC.yz}};
+  for (int q = 0; q < 6; ++q) {
+    EXPECT_NEAR(gotTerms[0][q], wantTerms[0][q], tolR) << "repulsion " << kSym3Components[q];
+    EXPECT_NEAR(gotTerms[1][q], wantTerms[1][q], tolC) << "contact " << kSym3Components[q];
+  }
+}
+
 TEST(Contacts, ContactStressIsTheForceDipoleOfNormalAndSlidingForces) {
   // One loaded frictional pair at rest (γ̇ = 0, W = 0: no hydrodynamic stress):
   // Σ_contact = −sym(r_ij ⊗ F_i), F_i = −k_n δ n + k_t ξ.
@@ -527,14 +576,13 @@ TEST(Contacts, ContactStressIsTheForceDipoleOfNormalAndSlidingForces) {
   for (int n = 0; n < 20; ++n) rig.evaluate(), rig.advance(1e-3);
   rig.evaluate();
   rig.velocity(1, {}, {});
-  StressSum sum;
-  sum.radius = rig.a, sum.list = rig.list, sum.geom = rig.geom, sum.forces = rig.model;
-  sum.contacts = rig.history, sum.W = rig.W, sum.rate = 0;
+  HydroStressSum sum;
+  sum.radius = rig.a, sum.list = rig.list, sum.geom = rig.geom, sum.W = rig.W, sum.rate = 0;
   ResistanceOperator op;
   op.radius = rig.a, op.list = rig.list;
   op.update(rig.geom, 0.5, 1e-3);
   sum.lub = op.pairs;
-  const StressParts s = computeStress(sum);
+  const StressParts s = computeStress(sum, &rig.virials);
   const Vec3 fi = rig.force(0);
   ASSERT_GT(norm(tangential(fi, Vec3{1.2, 1.8, 0.5} * (1 / norm(Vec3{1.2, 1.8, 0.5})))), 0.1);
   const Sym3 want = symOuter(Vec3{-1.2, -1.8, -0.5}, fi) * -1.0;  // r_ij = r_i − r_j

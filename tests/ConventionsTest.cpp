@@ -158,9 +158,9 @@ TEST(Conventions, OneBodyStressletIsTheEinsteinTermOfEachSphere) {
   for (double lam : {1.4, 1 / 1.4}) {
     TwoSpheres pair(lam, 0.2, {0, 1, 0}, true, false);
     View2<double> W("two::W", 12, 1);
-    StressSum sum;
+    HydroStressSum sum;
     sum.radius = pair.a, sum.list = pair.list, sum.geom = pair.geom, sum.lub = pair.op.pairs;
-    sum.W = W, sum.rate = 2.0, sum.sixPiEta = 1, sum.nonHydro = false;
+    sum.W = W, sum.rate = 2.0, sum.sixPiEta = 1;
     const Sym3 with = computeStress(sum).part[kHydro];
     sum.oneBody = false;
     const Sym3 without = computeStress(sum).part[kHydro];

@@ -63,28 +63,25 @@ struct Rebuilt {
   double velocityResidual() const {
     View2<double> b("b", 6 * N, 1), RW("RW", 6 * N, 1);
     op.affineForcing(geom, sim.rate(), b, 0);
-    PartForces f("f", N);
-    computePairForces(model, op.radius, op.list, geom, sim.contacts(), f);
+    addPairForces(model, op.radius, op.list, geom, sim.contacts(), b, 0, false);
     op.apply(sim.velocities(), RW);
     auto hb = Kokkos::create_mirror_view_and_copy(HostSpace(), b);
-    auto hf = Kokkos::create_mirror_view_and_copy(HostSpace(), f);
     auto hr = Kokkos::create_mirror_view_and_copy(HostSpace(), RW);
     double num = 0, den = 0;
-    for (int i = 0; i < N; ++i)
-      for (int q = 0; q < 6; ++q) {
-        const double bq = hb(6 * i + q, 0) + (q < 3 ? hf(i, q) + hf(i, 3 + q) : hf(i, 3 + q));
-        num += (hr(6 * i + q, 0) - bq) * (hr(6 * i + q, 0) - bq), den += bq * bq;
-      }
+    for (int r = 0; r < 6 * N; ++r)
+      num += (hr(r, 0) - hb(r, 0)) * (hr(r, 0) - hb(r, 0)), den += hb(r, 0) * hb(r, 0);
     return std::sqrt(num / den);
   }
 
   /// The stress of W at γ̇ from one pass over the pairs (the run's units).
   StressReport stress() const {
-    StressSum sum;
+    View2<double> scratch("scratch", 6 * N, 1);
+    const PairVirials pairs =
+        addPairForces(model, op.radius, op.list, geom, sim.contacts(), scratch, 0, true);
+    HydroStressSum sum;
     sum.radius = op.radius, sum.list = op.list, sum.geom = geom, sum.lub = op.pairs;
-    sum.forces = model, sum.contacts = sim.contacts(), sum.W = sim.velocities();
-    sum.rate = sim.rate(), sum.sixPiEta = op.sixPiEta, sum.nonHydro = true;
-    return sim.report(computeStress(sum));
+    sum.W = sim.velocities(), sum.rate = sim.rate(), sum.sixPiEta = op.sixPiEta;
+    return sim.report(computeStress(sum, &pairs));
   }
 };
 }  // namespace

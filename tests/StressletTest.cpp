@@ -83,9 +83,9 @@ struct Pair {
     ResistanceOperator op;
     op.radius = a, op.list = list, op.sixPiEta = kSixPiEta;
     op.update(geom, 1.0, 0);  // ξ_max = 1, no regularization: the bare functions
-    StressSum sum;
+    HydroStressSum sum;
     sum.radius = a, sum.list = list, sum.geom = geom, sum.lub = op.pairs, sum.W = W;
-    sum.rate = rate, sum.sixPiEta = kSixPiEta, sum.nonHydro = false, sum.route = route;
+    sum.rate = rate, sum.sixPiEta = kSixPiEta, sum.route = route;
     Sym3 s = computeStress(sum).part[kHydro];
     s.xy -= kTwentyThirdsPiEta * (ai * ai * ai + aj * aj * aj) * 0.5 * rate;  // Einstein
     return s;

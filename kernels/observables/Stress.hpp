@@ -3,8 +3,8 @@
 /// \file Stress.hpp
 /// Particle stress by part, as sums over pairs (divide by the volume for σ):
 ///   hydrodynamic  Σ_pairs −sym(r_ij ⊗ F^lub_i) + Σ_i (20/3)πη a_i³ E∞ (the last: `oneBody`)
-///   repulsion     Σ_pairs −sym(r_ij ⊗ F^R_ij),   contact  Σ_pairs −sym(r_ij ⊗ F^C_ij)
-/// (F^C: normal + sliding force on i; torque couples only add an antisymmetric part, dropped)
+///   each pair term (repulsion, contact)  Σ_pairs −sym(r_ij ⊗ F_ij): its virial, which the
+///   pair driver sums with its forces (PairSum.hpp, PairForces.hpp)
 /// F^lub_i = −R_pair·(V − 0) uses absolute velocities V = W + V∞ (W: non-affine solution).
 /// The lubrication stresslet as a force dipole is exact for the singular terms: it reproduces
 /// Jeffrey's (1992) X^M, Y^M and Y^H sums (tests/LubricationTest.cpp), and, unlike a per-function
@@ -22,34 +22,32 @@ namespace shearjam {
 enum StressPart { kHydro = 0, kRepulsion = 1, kContact = 2, kStressParts = 3 };
 /// The parts' names as every output spells them (series columns, summary fields, datasets).
 inline constexpr const char* kStressPartNames[kStressParts] = {"hydro", "repulsion", "contact"};
+// After the hydrodynamic part, the pair terms' virials in their order.
+static_assert(kStressParts == 1 + kPairTerms && kRepulsion == 1 + kRepulsionTerm &&
+                  kContact == 1 + kContactTerm,
+              "one stress part per pair term");
 
 enum class StressletRoute { Dipole, Resistance };
 
-/// Array reduction: 6 components (xx, yy, zz, xy, xz, yz) per part.
-struct StressSum {
-  using value_type = double[];
-  int value_count = 6 * kStressParts;
-
+/// Row i of the hydrodynamic stress sum (Sym3's component order): its lubrication stresslets and
+/// its one-body stresslet, for the velocities W(:, column) at the rate.
+struct HydroStressSum {
   View1<double> radius;
   NeighborList list;
   PairGeometries geom;
   PairResistances lub;
-  PairForceModel forces;
-  ContactHistory contacts;
   View2<double> W;  ///< non-affine velocities
   int column = 0;
   double rate = 0;  ///< γ̇ of the affine part of V
   double sixPiEta = 1;
-  bool nonHydro = true;  ///< include repulsion and contact
-  bool oneBody = true;   ///< the Einstein stresslet of each sphere (LF_DEM has none)
+  bool oneBody = true;  ///< the Einstein stresslet of each sphere (LF_DEM has none)
   /// Resistance route, LF_DEM's: a touching pair is a dashpot, its stresslet the force dipole
   /// over r_ij (LF_DEM's contact virial), as its E∞ forcing is (ResistanceOperator::contactLever).
   bool touchingAsDipoles = false;
   StressletRoute route = StressletRoute::Dipole;
 
-  KOKKOS_INLINE_FUNCTION void add(double* s, int part, const Sym3& t) const {
-    double* o = s + 6 * part;
-    o[0] += t.xx, o[1] += t.yy, o[2] += t.zz, o[3] += t.xy, o[4] += t.xz, o[5] += t.yz;
+  KOKKOS_INLINE_FUNCTION static void add(double* s, const Sym3& t) {
+    s[0] += t.xx, s[1] += t.yy, s[2] += t.zz, s[3] += t.xy, s[4] += t.xz, s[5] += t.yz;
   }
 
   KOKKOS_INLINE_FUNCTION void operator()(const int i, double* s) const {
@@ -59,7 +57,7 @@ struct StressSum {
     // Einstein stresslet (20/3)πη a³ E∞, E∞_xy = γ̇/2.
     Sym3 einstein;
     einstein.xy = oneBody ? (20.0 / 3) / 6 * sixPiEta * ai * ai * ai * 0.5 * rate : 0.0;
-    add(s, kHydro, einstein);
+    add(s, einstein);
     for (int k = list.offsets(i); k < list.offsets(i + 1); ++k) {
       const int j = list.neighbors(k);
       const PairGeometry& g = geom(k);
@@ -69,7 +67,7 @@ struct StressSum {
       Vec3 f, t;
       if (route == StressletRoute::Dipole || (touchingAsDipoles && g.h <= 0)) {
         lub(k).apply(ui - load3(W, 6 * j, column) + dUaffine, wi, wj, f, t);
-        add(s, kHydro, symOuter(g.rij, f) * 0.5);  // −sym(r ⊗ F^lub), F^lub = −f
+        add(s, symOuter(g.rij, f) * 0.5);  // −sym(r ⊗ F^lub), F^lub = −f
       } else {
         // S = G̃·(U − U∞) + H̃·(Ω − Ω∞) + M:E∞: the non-affine motion, and the strain E∞·r_ij
         // alone (the truncated Y^A, Y^B cancel the rigid rotation Ω∞ only at contact).
@@ -77,46 +75,26 @@ struct StressSum {
         lub(k).apply(ui - load3(W, 6 * j, column), oi, oj, f, t);
         Vec3 fE;
         lub(k).apply(Vec3{0.5 * rate * g.rij.y, 0.5 * rate * g.rij.x, 0}, Vec3{}, Vec3{}, fE, t);
-        add(s, kHydro, symOuter(g.rij, f * lever + fE * (lever * lever)) * 0.5);
-      }
-      if (nonHydro) {
-        const Vec3 away = -g.d;
-        add(s, kRepulsion,
-            symOuter(g.rij, away) * (-0.5 * forces.repulsion.magnitude(ai, radius(j), g.h)));
-        if (g.h < 0) {  // normal and sliding force on i; the rolling couple has no force
-          double side;
-          const ContactState& c = contacts.of(i, j, k, side);
-          Vec3 fc, tc;
-          forces.contact.onFirst(g, ai, radius(j), c, side, fc, tc);
-          add(s, kContact, symOuter(g.rij, fc) * -0.5);
-        }
+        add(s, symOuter(g.rij, f * lever + fE * (lever * lever)) * 0.5);
       }
     }
   }
-  KOKKOS_INLINE_FUNCTION void init(double* s) const {
-    for (int q = 0; q < 6 * kStressParts; ++q) s[q] = 0;
-  }
-  KOKKOS_INLINE_FUNCTION void join(double* dst, const double* src) const {
-    for (int q = 0; q < 6 * kStressParts; ++q) dst[q] += src[q];
-  }
-  KOKKOS_INLINE_FUNCTION void join(volatile double* dst, const volatile double* src) const {
-    for (int q = 0; q < 6 * kStressParts; ++q) dst[q] += src[q];
-  }
 };
 
-/// Sums of the three parts (not yet divided by the volume).
+/// Sums of the parts (not yet divided by the volume).
 struct StressParts {
   Sym3 part[kStressParts];
 };
 
-inline StressParts computeStress(const StressSum& functor) {
-  double s[6 * kStressParts] = {};
-  Kokkos::parallel_reduce("Stress::sum", RangePolicy(0, static_cast<int>(functor.radius.extent(0))),
-                          functor, s);
+/// The hydrodynamic part from its sum, and the pair terms' virials where given (they depend on
+/// the configuration alone: addPairForces gave them with the forces of the same evaluation).
+inline StressParts computeStress(const HydroStressSum& hydro, const PairVirials* pairs = nullptr) {
+  double s[6] = {};
+  reduceColumns("Stress::hydro", static_cast<int>(hydro.radius.extent(0)), hydro, HostSums(s, 6));
   StressParts out;
-  for (int p = 0; p < kStressParts; ++p)
-    out.part[p] =
-        Sym3{s[6 * p], s[6 * p + 1], s[6 * p + 2], s[6 * p + 3], s[6 * p + 4], s[6 * p + 5]};
+  out.part[kHydro] = Sym3{s[0], s[1], s[2], s[3], s[4], s[5]};
+  if (pairs)
+    for (int t = 0; t < kPairTerms; ++t) out.part[1 + t] = pairs->term[t];
   return out;
 }
 

@@ -2,7 +2,9 @@
 #pragma once
 /// \file PairForces.hpp
 /// Rate-independent pair forces on each particle: the screened repulsion (Repulsion.hpp) and the
-/// frictional contact (Contacts.hpp), each a pair term summed by the generic driver (PairSum.hpp).
+/// frictional contact (Contacts.hpp), each a pair term of the generic driver (PairSum.hpp),
+/// which gives its virial in the same pass. A new pair force is a term struct, a line here, and
+/// its name in kStressPartNames (observables/Stress.hpp): every output then carries its stress.
 #include "physics/Contacts.hpp"
 #include "physics/PairSum.hpp"
 #include "physics/Repulsion.hpp"
@@ -14,27 +16,26 @@ struct PairForceModel {
   ContactLaw contact;   ///< springs and friction
 };
 
-/// Per particle: repulsion force (columns 0..2), contact force (3..5), contact torque (6..8).
-using PartForces = Kokkos::View<double* [9], MemSpace>;
+/// The terms, in the order of their virials.
+enum PairTerm { kRepulsionTerm = 0, kContactTerm = 1, kPairTerms = 2 };
 
-inline void computePairForces(const PairForceModel& model, const View1<double>& radius,
-                              const NeighborList& list, const PairGeometries& geom,
-                              const ContactHistory& history, const PartForces& forces) {
-  sumOverPairs("PairForces::repulsion", model.repulsion, radius, list, geom, forces, 0);
-  sumOverPairs("PairForces::contact", ContactTerm{model.contact, history}, radius, list, geom,
-               forces, 3, 6);
-}
+/// Σ_pairs −sym(r_ij ⊗ F_ij) of each term (not yet divided by the volume).
+struct PairVirials {
+  Sym3 term[kPairTerms];
+};
 
-/// b(:,col) = (F_R + F_C, T_C), plus b(:,col) itself if `add`.
-inline void setPairForces(const PartForces& f, const View2<double>& b, int col, bool add) {
-  Kokkos::parallel_for(
-      "Simulation::pairForcesRhs", RangePolicy(0, static_cast<int>(f.extent(0))),
-      KOKKOS_LAMBDA(const int i) {
-        for (int q = 0; q < 3; ++q) {
-          b(6 * i + q, col) = (add ? b(6 * i + q, col) : 0.0) + f(i, q) + f(i, 3 + q);
-          b(6 * i + 3 + q, col) = (add ? b(6 * i + 3 + q, col) : 0.0) + f(i, 6 + q);
-        }
-      });
+/// Adds every term's forces and torques to column `col` of the right-hand side b (6 rows per
+/// particle: force, torque), or, where `set`, writes their sum there; returns their virials.
+inline PairVirials addPairForces(const PairForceModel& model, const View1<double>& radius,
+                                 const NeighborList& list, const PairGeometries& geom,
+                                 const ContactHistory& history, const View2<double>& b, int col,
+                                 bool set) {
+  PairVirials v;
+  v.term[kRepulsionTerm] =
+      addPairTerm("PairForces::repulsion", model.repulsion, radius, list, geom, b, col, set);
+  v.term[kContactTerm] = addPairTerm("PairForces::contact", ContactTerm{model.contact, history},
+                                     radius, list, geom, b, col, false);
+  return v;
 }
 
 }  // namespace shearjam

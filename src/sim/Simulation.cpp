@@ -116,7 +116,6 @@ Simulation::Simulation(const Params& p, Configuration c)
   const int columns = stressControl ? 2 : 1;
   if (params_.solver.pcg != choice::Pcg::Auto)
     precond_.setSplit(params_.solver.pcg == choice::Pcg::Eisenstat);
-  forces_ = PartForces("Simulation::forces", N);
   W_ = View2<double>("Simulation::W", 6 * N, 1);
   rhs_ = View2<double>("Simulation::rhs", 6 * N, columns);
   trial_.x = Positions("Simulation::trialX", N);
@@ -186,7 +185,6 @@ StepInfo Simulation::solve(const State& state, double at, bool refactor) {
   {
     PhaseScope timed(timing_, Phase::Forces);
     constrainContacts(forceModel_.contact, op_.list, geom_, radius_, state.contacts);
-    computePairForces(forceModel_, radius_, op_.list, geom_, state.contacts, forces_);
   }
   int bad = 0;
   {
@@ -203,15 +201,15 @@ StepInfo Simulation::solve(const State& state, double at, bool refactor) {
   if (!imposedStress_.active()) {
     // b = R_FE:E∞ + F_R + F_C
     op_.affineForcing(geom_, rate_, rhs_, 0);
-    setPairForces(forces_, rhs_, 0, true);
+    const PairVirials pairs = pairForces(state, 0, false);
     warmStart_.guess(W_, at);
     info.cgIterations = solveVelocities(W_, at, info.cgResidual);
     PhaseScope timed(timing_, Phase::Stress);
-    stress = computeStress(stressSum(W_, 0, rate_, true, state.contacts));
+    stress = computeStress(hydroStress(W_, 0, rate_), &pairs);
   } else {
     // Column A: unit-rate forcing; column B: F_R + F_C at rest (ImposedStress).
     op_.affineForcing(geom_, 1.0, rhs_, 0);
-    setPairForces(forces_, rhs_, 1, false);
+    const PairVirials pairs = pairForces(state, 1, true);
     const View2<double>& columns = imposedStress_.columns();
     warmStart_.guess(columns, at);
     const ImposedStress::Solved s = imposedStress_.solve(
@@ -221,7 +219,7 @@ StepInfo Simulation::solve(const State& state, double at, bool refactor) {
         },
         [&](int column, double rate, bool nonHydro) {
           PhaseScope timed(timing_, Phase::Stress);
-          return computeStress(stressSum(columns, column, rate, nonHydro, state.contacts));
+          return computeStress(hydroStress(columns, column, rate), nonHydro ? &pairs : nullptr);
         },
         W_);
     info.cgIterations = s.cgIterations, info.cgResidual = s.cgResidual;
@@ -266,20 +264,21 @@ int Simulation::solveVelocities(const View2<double>& x, double at, double& resid
   return cg.iterations;
 }
 
-StressSum Simulation::stressSum(const View2<double>& W, int column, double rate, bool nonHydro,
-                                const ContactHistory& contacts) const {
-  StressSum sum;
+PairVirials Simulation::pairForces(const State& state, int column, bool set) {
+  PhaseScope timed(timing_, Phase::Forces);
+  return addPairForces(forceModel_, radius_, op_.list, geom_, state.contacts, rhs_, column, set);
+}
+
+HydroStressSum Simulation::hydroStress(const View2<double>& W, int column, double rate) const {
+  HydroStressSum sum;
   sum.radius = radius_;
   sum.list = op_.list;
   sum.geom = geom_;
   sum.lub = op_.pairs;
-  sum.forces = forceModel_;
-  sum.contacts = contacts;
   sum.W = W;
   sum.column = column;
   sum.rate = rate;
   sum.sixPiEta = op_.sixPiEta;
-  sum.nonHydro = nonHydro;
   sum.oneBody = params_.physics.one_body_stresslet == choice::OneBodyStresslet::Einstein;
   sum.touchingAsDipoles = op_.contactLever;
   sum.route = params_.physics.stresslet == choice::Stresslet::Resistance

@@ -133,8 +133,10 @@ class Simulation {
   /// solve's scale); `again`: the same solve continued (counted as a re-solve, not a solve).
   int solveVelocities(const View2<double>& x, double at, double& residual,
                       const ColumnScalars& unit = {}, bool again = false);
-  StressSum stressSum(const View2<double>& W, int column, double rate, bool nonHydro,
-                      const ContactHistory& contacts) const;
+  /// The pair forces of `state` (its geometry in geom_) into rhs_(:, column), added or `set`;
+  /// their virials, for the stress of the same evaluation.
+  PairVirials pairForces(const State& state, int column, bool set);
+  HydroStressSum hydroStress(const View2<double>& W, int column, double rate) const;
   double stepSize(const View2<double>& W, double& wMax) const;
   /// step = "error": dt·|U½ − U₀| (Euler's local error) of the midpoint step just solved,
   /// the largest over positions and the springs acting in the trial [a]; U₀ from keepStepStart.
@@ -183,7 +185,6 @@ class Simulation {
   Preconditioner precond_;
   CgWorkspace cgWork_;
   PairGeometries geom_;
-  PartForces forces_;
   State trial_;  ///< a stage's state, or the step's end before it is taken
   View2<double> W_, rhs_;
   View2<double> W0_, dW_;       ///< step = "error": the step's first velocities, U½ − U₀
