@@ -46,7 +46,9 @@ def label(inp):
     em = g.get("error_model", "smooth")
     model = f", {em} error model" if em != "smooth" else ""
     # Every row before session 32 ran "free" (the key did not exist).
-    onset = ", onset steps bounded" if g.get("spring_onset", "free") == "bounded" else ""
+    # "touches" (session 34) also bounds the steps past approaching pairs' predicted touches.
+    onset = {"bounded": ", onset steps bounded",
+             "touches": ", onset and touch steps bounded"}.get(g.get("spring_onset", "free"), "")
     # ... and every row before session 33 "free" releases.
     release = ", release steps bounded" if g.get("spring_release", "free") == "bounded" else ""
     return (f"{method}, error, tol {g['tolerance']:g}, disp_max {g['disp_max']:g}{model}{solve}"

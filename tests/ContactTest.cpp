@@ -274,6 +274,31 @@ TEST(Contacts, AStepRunsPastALoadedSpringsReleaseByTheAllowanceOverItsJump) {
   EXPECT_EQ(step(0.5, 0), none) << "no load: nothing jumps";
 }
 
+TEST(Contacts, AStepRunsPastAnApproachingPairsPredictedTouchByTheAllowanceOverItsSlip) {
+  // The rig above apart, at gap h, with j closing along n = e_x at v_n < 0: it touches at
+  // t* = h/(−v_n), where its springs start to load and halt its slip, U_t = (v + a_i w) e_z or
+  // |U_r| = a_ij w (each where its friction acts). The step may run to t* + allowance/slip. A
+  // pair that parts, or one already touching, bounds nothing; nor does a frictionless law.
+  const double kn = 100, h = 0.05, v = 1, w = 0.5, allowance = 1.8e-3;
+  const double ut = v + 1.0 * w, ur = (2 * 1.4 / 2.4) * w;
+  const double none = std::numeric_limits<double>::max();
+  auto step = [&](double muS, double muR, double vn, double gap) {
+    Rig rig = slidingSpinningPair(kn, -gap, muS, muR, 0, v, w, false);
+    rig.velocity(1, {vn, 0, v}, {});
+    return longestStepPastTouches(rig.list, rig.geom, rig.a, rig.W, 0, rig.history.state,
+                                  rig.model.contact, allowance);
+  };
+  for (const double vn : {-0.5, -2.0}) {
+    const double want = h / -vn + allowance / std::max(ut, ur);
+    EXPECT_NEAR(step(0.5, 0.1, vn, h), want, 1e-12 * want) << "closing at " << vn;
+  }
+  const double rolling = h / 0.5 + allowance / ur;
+  EXPECT_NEAR(step(0, 0.1, -0.5, h), rolling, 1e-12 * rolling) << "rolling friction alone";
+  EXPECT_EQ(step(kInf, kInf, 0.5, h), none) << "parting";
+  EXPECT_EQ(step(kInf, kInf, -0.5, -0.01), none) << "touching already: its onset is counted";
+  EXPECT_EQ(step(0, 0, -0.5, h), none) << "frictionless";
+}
+
 TEST(Contacts, InfiniteSlidingFrictionNeverSlides) {
   Rig rig({1, 1.4});
   rig.model.contact = law(100, kInf, kInf);

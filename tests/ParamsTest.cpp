@@ -245,7 +245,7 @@ TEST(Params, AResolvedInputWithoutAKeyRanAsTheCodeOfItsTime) {
     text.erase(line, text.find('\n', line) + 1 - line);
   }
   EXPECT_EQ(Params{}.integrator.error_model, choice::ErrorModel::Cones);
-  EXPECT_EQ(Params{}.integrator.spring_onset, choice::SpringOnset::Bounded);
+  EXPECT_EQ(Params{}.integrator.spring_onset, choice::SpringOnset::Touches);
   EXPECT_EQ(Params{}.integrator.spring_release, choice::SpringRelease::Bounded);
   const Params old = parseResolvedInput(text, "c.h5");
   EXPECT_EQ(old.integrator.error_model, choice::ErrorModel::Smooth);

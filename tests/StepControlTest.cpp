@@ -204,6 +204,20 @@ TEST(StepControl, ASpringsFirstLoadingStepIsBounded) {
   }
 }
 
+TEST(StepControl, AStepEndsSoonAfterAnApproachingPairsPredictedTouch) {
+  // spring_onset "touches" against "bounded" at μs = μr = ∞ (case 4's friction, where touches
+  // caused a fifth of the redos): fewer steps redone.
+  Params p = errorControlledRkc(kInfinity, kInfinity);
+  p.integrator.spring_onset = choice::SpringOnset::Bounded;
+  const Trajectory bounded = runTo(p, 0.2 / p.shear.rate);  // long enough for ~20 redos
+  p.integrator.spring_onset = choice::SpringOnset::Touches;
+  const Trajectory touches = runTo(p, 0.2 / p.shear.rate);
+  EXPECT_GT(bounded.rejected, 0) << "redos must occur for the test to say something";
+  EXPECT_LT(touches.rejected, bounded.rejected);
+  std::printf("bounded %ld steps (%ld redone), touches %ld (%ld)\n", bounded.steps,
+              bounded.rejected, touches.steps, touches.rejected);
+}
+
 TEST(StepControl, AStepEndsSoonAfterALoadedSpringsPredictedRelease) {
   // spring_release "bounded" against "free" at μs = μr = ∞, where a parting pair's spring
   // forces vanish at once, inside the step that carries it past h = 0: fewer redos. (Onsets

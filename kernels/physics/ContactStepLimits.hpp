@@ -120,4 +120,42 @@ inline double longestStepPastReleases(const NeighborList& list, const PairGeomet
   return dt;  // none: the reduction's identity, the largest double
 }
 
+/// The longest step that runs at most `allowance`/slip past the predicted first touch of any
+/// approaching pair: t* = h/(−ḣ) for a pair apart (h > 0) that closes (ḣ < 0 at the step's
+/// start), slip its sliding or rolling slip speed there. Once it touches, friction acts (law
+/// without a critical load) and its springs load from zero, halting the slip inside the step:
+/// the error after t* is about (dt − t*)·slip, as for a spring that starts to load at the step's
+/// start (largestOnsetSlip). Lubrication slows the approach, so t* comes early: the bound errs
+/// short. The largest double where no pair closes.
+inline double longestStepPastTouches(const NeighborList& list, const PairGeometries& geom,
+                                     const View1<double>& radius, const View2<double>& W,
+                                     double rate, const ContactStates& state, const ContactLaw& law,
+                                     double allowance) {
+  const int N = static_cast<int>(radius.extent(0));
+  auto offsets = list.offsets;
+  auto nbr = list.neighbors;
+  const bool sliding = law.muS > 0, rolling = law.muR > 0;
+  double dt = 0;
+  Kokkos::parallel_reduce(
+      "Contacts::longestStepPastTouches", RangePolicy(0, N),
+      KOKKOS_LAMBDA(const int i, double& m) {
+        for (int k = offsets(i); k < offsets(i + 1); ++k) {
+          const int j = nbr(k);
+          const PairGeometry& g = geom(k);
+          if (j < i || (state(k).flags & ContactState::kActive) || !(g.h > 0)) continue;
+          const Vec3 wi = load3(W, 6 * i, 0), wj = load3(W, 6 * j, 0);
+          const double hdot = dot(relativeVelocity(g, wi, wj, rate), g.d);
+          if (!(hdot < 0)) continue;
+          Vec3 ut, ur;
+          contactVelocities(g, radius(i), radius(j), wi, wj, load3(W, 6 * i + 3, 0),
+                            load3(W, 6 * j + 3, 0), rate, ut, ur);
+          const double slip = math::max(sliding ? norm(ut) : 0.0, rolling ? norm(ur) : 0.0);
+          if (!(slip > 0)) continue;
+          m = math::min(m, g.h / -hdot + allowance / slip);
+        }
+      },
+      Kokkos::Min<double>(dt));
+  return dt;  // none: the reduction's identity, the largest double
+}
+
 }  // namespace shearjam

@@ -183,10 +183,14 @@ struct Table<ErrorModel> {
        "finite cone sets the error (so smooth, bit for bit, at mu = inf)"}};
 };
 
-enum class SpringOnset { Bounded, Free };
+enum class SpringOnset { Touches, Bounded, Free };
 template <>
 struct Table<SpringOnset> {
   static constexpr Entry<SpringOnset> entries[] = {
+      {SpringOnset::Touches, "touches",
+       "as bounded, and a step runs at most 2 x 0.9 tolerance / slip past the predicted touch "
+       "of an approaching pair (h / -dh/dt; without a critical load, where its springs start "
+       "at the touch)"},
       {SpringOnset::Bounded, "bounded",
        "a step in which a spring first loads is at most 2 x 0.9 tolerance / its slip speed at "
        "the step's start"},

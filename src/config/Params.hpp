@@ -131,11 +131,12 @@ struct Params {
     /// cones (the default since session 30) does so only where a finite cone's spring sets the
     /// error: 1.2-1.3x less CG work at the same answers (perf/NOTES.md, issue 34)
     choice::ErrorModel error_model = choice::ErrorModel::Cones;
-    /// step = error: bounded (the default since session 32; since session 33 at infinite cones
-    /// too) shortens the step in which a spring first loads, which the controller cannot
-    /// foresee and which caused most redos: 5-8% redone instead of 27-28% (perf/NOTES.md,
-    /// issue 34)
-    choice::SpringOnset spring_onset = choice::SpringOnset::Bounded;
+    /// step = error: bounded (the default of sessions 32-33; since session 33 at infinite
+    /// cones too) shortens the step in which a spring first loads, which the controller cannot
+    /// foresee and which caused most redos: 5-8% redone instead of 27-28%; touches (the
+    /// default since session 34) also ends a step soon after an approaching pair's predicted
+    /// touch (perf/NOTES.md, issue 34)
+    choice::SpringOnset spring_onset = choice::SpringOnset::Touches;
     /// step = error: bounded (the default since session 33) ends a step soon after a loaded
     /// spring's predicted release, where its force vanishes at once; at mu_s = inf such jumps
     /// caused most redos (perf/NOTES.md, issue 34)
@@ -145,7 +146,10 @@ struct Params {
     /// stiff and cones: a spring's stretch term is at most its cone's diameter.
     bool conesBoundStretches() const { return error_model != choice::ErrorModel::Smooth; }
     bool boundsSpringOnsets() const {
-      return errorControlled() && spring_onset == choice::SpringOnset::Bounded;
+      return errorControlled() && spring_onset != choice::SpringOnset::Free;
+    }
+    bool boundsTouches() const {
+      return errorControlled() && spring_onset == choice::SpringOnset::Touches;
     }
     bool boundsSpringReleases() const {
       return errorControlled() && spring_release == choice::SpringRelease::Bounded;

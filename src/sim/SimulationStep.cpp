@@ -182,6 +182,12 @@ StepInfo Simulation::step() {
         dt = std::min(
             dt, longestStepPastReleases(op_.list, geom_, radius_, W0_, rate_, live_.contacts.state,
                                         forceModel_.contact, control_.releaseAllowance()));
+      // With a critical load friction starts later, at F_n = F_CL: the onsets above count it.
+      if (params_.integrator.boundsTouches() && forceModel_.contact.frictional() &&
+          forceModel_.contact.criticalLoad == 0)
+        dt = std::min(
+            dt, longestStepPastTouches(op_.list, geom_, radius_, W0_, rate_, live_.contacts.state,
+                                       forceModel_.contact, control_.onsetAllowance()));
     }
     StepStages stages(*this);
     // U₀ as kept (error control), else the live velocities (uncontrolled midpoint).

@@ -39,8 +39,11 @@ class StepController {
   /// when the slip halts within the step, so dt ≤ 2·kSafety·tol/slip (perf/NOTES.md, issue 34:
   /// factors 0.9 to 4 measured, 1.8 did least work).
   double onsetStep(double slip) const {
-    return slip > 0 ? 2 * kSafety * tolerance_ / slip : std::numeric_limits<double>::infinity();
+    return slip > 0 ? onsetAllowance() / slip : std::numeric_limits<double>::infinity();
   }
+  /// The same allowance past an approaching pair's predicted touch (spring_onset = "touches"):
+  /// from there its springs load as a contact's at a step's start does.
+  double onsetAllowance() const { return 2 * kSafety * tolerance_; }
   /// How far past a loaded spring's release a step may run, as allowance/J with J the velocity
   /// jump there (spring_release = "bounded"): the error after the jump is about (dt − t*)·J.
   /// 4·kSafety·tol: factors 1 to 8 × 0.9 measured at μ_s = ∞, 4 did least work (perf/NOTES.md,
