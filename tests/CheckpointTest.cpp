@@ -648,6 +648,47 @@ TEST(Checkpoint, ChecksumlessCheckpointsAreReadOnlyAsFormat1) {
   EXPECT_NE(refusal(path).find("format version 4"), std::string::npos) << refusal(path);
 }
 
+TEST(Checkpoint, RunningSumsFromBeforeANewStressPartReadWithThatPartAtZero) {
+  // A pair term added later gets the last stress part: a checkpoint of a binary without it
+  // holds one part fewer in each running-sum array, and its run had none of that stress. More
+  // parts than this build knows are refused. (Format 1, without checksums, so that the test
+  // may rewrite an array.)
+  const fs::path dir = test::scratchDir("checkpoint_fewer_parts");
+  const fs::path path = dir / "checkpoint.h5";
+  Checkpoint c = shortRunCheckpoint();
+  c.run.total.time = 2, c.run.total.strain = 3, c.run.total.maxOverlap = 0.01;
+  for (int p = 0; p < kStressParts; ++p) c.run.total.part[p] = Sym3{1.0 + p, 2, 3, 4, 5, 6};
+  auto rewriteSums = [&](int parts) {
+    writeCheckpoint(path.string(), c);
+    h5::Handle f = h5::openFile(path.string(), h5::Mode::ReadWrite);
+    std::vector<std::string> sets;
+    listDatasets(f, "/", sets);
+    for (const std::string& set : sets) H5Adelete(h5::openDataset(f, set), "fnv1a64");
+    H5Adelete(f, "attributes_fnv1a64");
+    h5::setAttribute(f, "format_version", std::vector<int>{1});
+    std::vector<double> d{2, 3, 0.01};
+    for (int p = 0; p < parts; ++p) d.insert(d.end(), {1.0 + p, 2, 3, 4, 5, 6});
+    h5::Handle run = h5::openGroup(f, "run");
+    EXPECT_GE(H5Ldelete(run, "total_sums", H5P_DEFAULT), 0);
+    h5::writeArray(run, "total_sums", d, {d.size()});
+  };
+  rewriteSums(kStressParts - 1);
+  sealCheckpoint(path.string());
+  testing::internal::CaptureStderr();
+  const Checkpoint back = readCheckpoint(path.string());
+  testing::internal::GetCapturedStderr();
+  EXPECT_EQ(back.run.total.time, 2.0);
+  for (int p = 0; p < kStressParts - 1; ++p) EXPECT_EQ(back.run.total.part[p].xx, 1.0 + p) << p;
+  const Sym3 last = back.run.total.part[kStressParts - 1];
+  EXPECT_EQ(last.xx, 0.0);
+  EXPECT_EQ(last.yz, 0.0);
+  rewriteSums(kStressParts + 1);
+  sealCheckpoint(path.string());
+  testing::internal::CaptureStderr();
+  EXPECT_NE(refusal(path).find("malformed running sums"), std::string::npos) << refusal(path);
+  testing::internal::GetCapturedStderr();
+}
+
 namespace {
 /// `shearjam ARGS` (output to LOG) as a child process.
 class Child {

@@ -95,11 +95,14 @@ void writeInterval(CheckedGroup& loc, const std::string& name, const Interval& v
 Interval readInterval(const CheckedGroup& loc, const std::string& name) {
   const std::vector<double> d = loc.read<double>(name + "_sums");
   const std::vector<long> c = loc.read<long>(name + "_counts");
-  if (d.size() != 3 + 6 * kStressParts || c.size() != 2)
+  // A checkpoint written before a stress part was added (new pair terms come last) holds fewer
+  // parts: its run had none of the later ones, whose sums start at zero.
+  const std::size_t parts = d.size() >= 9 ? (d.size() - 3) / 6 : 0;
+  if (parts < 1 || d.size() != 3 + 6 * parts || parts > kStressParts || c.size() != 2)
     throw std::runtime_error(fmt::format("{}: malformed running sums", name));
   Interval v;
   v.time = d[0], v.strain = d[1], v.maxOverlap = d[2];
-  for (int p = 0; p < kStressParts; ++p) {
+  for (int p = 0; p < static_cast<int>(parts); ++p) {
     const double* s = d.data() + 3 + 6 * p;
     v.part[p] = Sym3{s[0], s[1], s[2], s[3], s[4], s[5]};
   }
