@@ -58,6 +58,11 @@ struct Sym3 {
   }
 };
 
+/// s[0..5] += t in Sym3's component order (the reductions' arrays).
+KOKKOS_INLINE_FUNCTION void addTo(double* s, const Sym3& t) {
+  s[0] += t.xx, s[1] += t.yy, s[2] += t.zz, s[3] += t.xy, s[4] += t.xz, s[5] += t.yz;
+}
+
 /// Sym3's components in the order every output lists them.
 inline constexpr const char* kSym3Components[6] = {"xx", "yy", "zz", "xy", "xz", "yz"};
 

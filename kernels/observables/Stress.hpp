@@ -46,10 +46,6 @@ struct HydroStressSum {
   bool touchingAsDipoles = false;
   StressletRoute route = StressletRoute::Dipole;
 
-  KOKKOS_INLINE_FUNCTION static void add(double* s, const Sym3& t) {
-    s[0] += t.xx, s[1] += t.yy, s[2] += t.zz, s[3] += t.xy, s[4] += t.xz, s[5] += t.yz;
-  }
-
   KOKKOS_INLINE_FUNCTION void operator()(const int i, double* s) const {
     const Vec3 wInf{0, 0, -0.5 * rate};  // Ω∞ = −(γ̇/2) e_z
     const Vec3 ui = load3(W, 6 * i, column), oi = load3(W, 6 * i + 3, column), wi = oi + wInf;
@@ -57,7 +53,7 @@ struct HydroStressSum {
     // Einstein stresslet (20/3)πη a³ E∞, E∞_xy = γ̇/2.
     Sym3 einstein;
     einstein.xy = oneBody ? (20.0 / 3) / 6 * sixPiEta * ai * ai * ai * 0.5 * rate : 0.0;
-    add(s, einstein);
+    addTo(s, einstein);
     for (int k = list.offsets(i); k < list.offsets(i + 1); ++k) {
       const int j = list.neighbors(k);
       const PairGeometry& g = geom(k);
@@ -67,7 +63,7 @@ struct HydroStressSum {
       Vec3 f, t;
       if (route == StressletRoute::Dipole || (touchingAsDipoles && g.h <= 0)) {
         lub(k).apply(ui - load3(W, 6 * j, column) + dUaffine, wi, wj, f, t);
-        add(s, symOuter(g.rij, f) * 0.5);  // −sym(r ⊗ F^lub), F^lub = −f
+        addTo(s, symOuter(g.rij, f) * 0.5);  // −sym(r ⊗ F^lub), F^lub = −f
       } else {
         // S = G̃·(U − U∞) + H̃·(Ω − Ω∞) + M:E∞: the non-affine motion, and the strain E∞·r_ij
         // alone (the truncated Y^A, Y^B cancel the rigid rotation Ω∞ only at contact).
@@ -75,7 +71,7 @@ struct HydroStressSum {
         lub(k).apply(ui - load3(W, 6 * j, column), oi, oj, f, t);
         Vec3 fE;
         lub(k).apply(Vec3{0.5 * rate * g.rij.y, 0.5 * rate * g.rij.x, 0}, Vec3{}, Vec3{}, fE, t);
-        add(s, symOuter(g.rij, f * lever + fE * (lever * lever)) * 0.5);
+        addTo(s, symOuter(g.rij, f * lever + fE * (lever * lever)) * 0.5);
       }
     }
   }

@@ -38,9 +38,7 @@ struct PairTermRow {
       force += f;
       if (Term::kTorque) torque += t;
       // −sym(r_ij ⊗ F_ij) at ½: the row of j meets the pair again.
-      const Sym3 w = symOuter(g.rij, f) * -0.5;
-      virial[0] += w.xx, virial[1] += w.yy, virial[2] += w.zz;
-      virial[3] += w.xy, virial[4] += w.xz, virial[5] += w.yz;
+      addTo(virial, symOuter(g.rij, f) * -0.5);
     }
     const double f3[3] = {force.x, force.y, force.z}, t3[3] = {torque.x, torque.y, torque.z};
     for (int q = 0; q < 3; ++q) {
