@@ -138,6 +138,10 @@ class Simulation {
   PairVirials pairForces(const State& state, int column, bool set);
   HydroStressSum hydroStress(const View2<double>& W, int column, double rate) const;
   double stepSize(const View2<double>& W, double& wMax) const;
+  /// step = "error", friction acting: the longest step the springs' onsets, releases and the
+  /// approaching pairs' touches allow (integrator.spring_onset, spring_release), from the
+  /// step's start (W0_, the live springs and geometry); +∞ when none binds.
+  double springStepBound() const;
   /// step = "error": dt·|U½ − U₀| (Euler's local error) of the midpoint step just solved,
   /// the largest over positions and the springs acting in the trial [a]; U₀ from keepStepStart.
   LocalError localError(const View2<double>& U, double rate, double dt, double rateAtStart);

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <utility>
 
 #include "physics/ContactStepLimits.hpp"
@@ -77,6 +78,25 @@ double Simulation::stepSize(const View2<double>& W, double& wMax) const {
                                                live_.contacts.state, both || c.muS > 0, rolling));
   }
   return dMax / (speed > 0 ? speed : rateUnit_);
+}
+
+double Simulation::springStepBound() const {
+  const ContactLaw& c = forceModel_.contact;
+  const Params::Integrator& in = params_.integrator;
+  double dt = std::numeric_limits<double>::infinity();
+  if (!c.frictional()) return dt;
+  if (in.boundsSpringOnsets())
+    dt = std::min(dt, control_.onsetStep(largestOnsetSlip(op_.list, geom_, radius_, W0_, rate_,
+                                                          live_.contacts.state, c)));
+  if (in.boundsSpringReleases())
+    dt =
+        std::min(dt, longestStepPastReleases(op_.list, geom_, radius_, W0_, rate_,
+                                             live_.contacts.state, c, control_.releaseAllowance()));
+  // With a critical load friction starts later, at F_n = F_CL: the onsets above count it.
+  if (in.boundsTouches() && c.criticalLoad == 0)
+    dt = std::min(dt, longestStepPastTouches(op_.list, geom_, radius_, W0_, rate_,
+                                             live_.contacts.state, c, control_.onsetAllowance()));
+  return dt;
 }
 
 LocalError Simulation::localError(const View2<double>& U, double rate, double dt,
@@ -172,22 +192,8 @@ StepInfo Simulation::step() {
     const double rateAtStart = rate_, rateChangeAtStart = imposedStress_.rateChange();
     if (controlled) {
       keepStepStart();
-      dt = control_.limit(dt);
       // Before prepare(): geom_ and the springs are still the live state's.
-      if (params_.integrator.boundsSpringOnsets() && forceModel_.contact.frictional())
-        dt = std::min(
-            dt, control_.onsetStep(largestOnsetSlip(op_.list, geom_, radius_, W0_, rate_,
-                                                    live_.contacts.state, forceModel_.contact)));
-      if (params_.integrator.boundsSpringReleases() && forceModel_.contact.frictional())
-        dt = std::min(
-            dt, longestStepPastReleases(op_.list, geom_, radius_, W0_, rate_, live_.contacts.state,
-                                        forceModel_.contact, control_.releaseAllowance()));
-      // With a critical load friction starts later, at F_n = F_CL: the onsets above count it.
-      if (params_.integrator.boundsTouches() && forceModel_.contact.frictional() &&
-          forceModel_.contact.criticalLoad == 0)
-        dt = std::min(
-            dt, longestStepPastTouches(op_.list, geom_, radius_, W0_, rate_, live_.contacts.state,
-                                       forceModel_.contact, control_.onsetAllowance()));
+      dt = std::min(control_.limit(dt), springStepBound());
     }
     StepStages stages(*this);
     // U₀ as kept (error control), else the live velocities (uncontrolled midpoint).
