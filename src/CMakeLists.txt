@@ -40,6 +40,7 @@ add_library(shearjam_core STATIC
   app/Scheduler.cpp
   io/Hdf5.cpp
   io/Checkpoint.cpp
+  io/CheckpointLegacy.cpp
   io/Trajectory.cpp
   io/TextFile.cpp
   io/CorrelationTable.cpp

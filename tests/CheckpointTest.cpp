@@ -583,9 +583,9 @@ TEST(Checkpoint, FlippedDataBytesInAnyDatasetAreRefusedByName) {
   EXPECT_EQ(refusal(good), "") << "the intact file is read";
 }
 
-// The seal (format 3) refuses a cut or changed file before HDF5 parses it (a corrupt attribute
-// header overflowed a heap buffer inside libhdf5 1.10.8's H5O attribute decoding under
-// fuzz_checkpoint); a format-3 file without its seal is refused; an unsealed format-2 file (the
+// The seal (formats 3 and 4) refuses a cut or changed file before HDF5 parses it (a corrupt
+// attribute header overflowed a heap buffer inside libhdf5 1.10.8's H5O attribute decoding under
+// fuzz_checkpoint); a format-4 file without its seal is refused; an unsealed format-2 file (the
 // fuzz seed written before the seal) is read as before.
 TEST(Checkpoint, SealRefusesACutOrChangedFileBeforeHdf5ReadsIt) {
   const fs::path dir = test::scratchDir("checkpoint_seal");
@@ -603,7 +603,7 @@ TEST(Checkpoint, SealRefusesACutOrChangedFileBeforeHdf5ReadsIt) {
   std::string unsealed = bytes;
   std::fill(unsealed.begin(), unsealed.begin() + 512, '\0');
   writeBytes(bad, unsealed);
-  EXPECT_NE(refusal(bad).find("format 3 without its seal"), std::string::npos) << refusal(bad);
+  EXPECT_NE(refusal(bad).find("format 4 without its seal"), std::string::npos) << refusal(bad);
   const std::string legacy =
       std::string(SHEARJAM_SOURCE_DIR) + "/fuzz/corpus/checkpoint/n30-stress-format2.h5";
   EXPECT_EQ(slurp(legacy).substr(0, 4), "\x89HDF") << "no seal";
@@ -611,61 +611,141 @@ TEST(Checkpoint, SealRefusesACutOrChangedFileBeforeHdf5ReadsIt) {
   EXPECT_EQ(refusal(good), "");
 }
 
-// Format 1 (before checksums) is read with a warning; format 2 with a checksum removed is not.
-TEST(Checkpoint, ChecksumlessCheckpointsAreReadOnlyAsFormat1) {
-  const fs::path dir = test::scratchDir("checkpoint_format1");
-  const fs::path path = dir / "checkpoint.h5";
-  const Checkpoint c = shortRunCheckpoint();
-  writeCheckpoint(path.string(), c);
-  {  // strip one dataset's checksum
-    h5::Handle f = h5::openFile(path.string(), h5::Mode::ReadWrite);
-    ASSERT_GE(H5Adelete(h5::openDataset(f, "simulation/radius"), "fnv1a64"), 0);
-  }
-  sealCheckpoint(path.string());  // the edit is deliberate: only the missing checksum is wrong
-  EXPECT_NE(refusal(path).find("dataset /simulation/radius has no checksum"), std::string::npos)
-      << refusal(path);
-  {  // a format-1 file: no checksums at all
-    h5::Handle f = h5::openFile(path.string(), h5::Mode::ReadWrite);
-    std::vector<std::string> sets;
-    listDatasets(f, "/", sets);
-    for (const std::string& set : sets) H5Adelete(h5::openDataset(f, set), "fnv1a64");
-    ASSERT_GE(H5Adelete(f, "attributes_fnv1a64"), 0);
-    h5::setAttribute(f, "format_version", std::vector<int>{1});
-  }
-  sealCheckpoint(path.string());
-  testing::internal::CaptureStderr();
-  const Checkpoint back = readCheckpoint(path.string());
-  const std::string warning = testing::internal::GetCapturedStderr();
-  EXPECT_NE(warning.find("cannot be checked for damage"), std::string::npos) << warning;
-  EXPECT_NE(warning.find(path.string()), std::string::npos) << warning;
-  expectSameState(c.sim, back.sim);
-  EXPECT_EQ(back.input, c.input);
-  {  // a newer format is refused
-    h5::Handle f = h5::openFile(path.string(), h5::Mode::ReadWrite);
-    h5::setAttribute(f, "format_version", std::vector<int>{4});
-  }
-  sealCheckpoint(path.string());
-  EXPECT_NE(refusal(path).find("format version 4"), std::string::npos) << refusal(path);
-}
-
-TEST(Checkpoint, RunningSumsFromBeforeANewStressPartReadWithThatPartAtZero) {
-  // A pair term added later gets the last stress part: a checkpoint of a binary without it
-  // holds one part fewer in each running-sum array, and its run had none of that stress. More
-  // parts than this build knows are refused. (Format 1, without checksums, so that the test
-  // may rewrite an array.)
-  const fs::path dir = test::scratchDir("checkpoint_fewer_parts");
-  const fs::path path = dir / "checkpoint.h5";
-  Checkpoint c = shortRunCheckpoint();
-  c.run.total.time = 2, c.run.total.strain = 3, c.run.total.maxOverlap = 0.01;
-  for (int p = 0; p < kStressParts; ++p) c.run.total.part[p] = Sym3{1.0 + p, 2, 3, 4, 5, 6};
-  auto rewriteSums = [&](int parts) {
-    writeCheckpoint(path.string(), c);
+namespace {
+/// A copy, in `dir`, of the fuzz corpus's format-2 checkpoint (the packed layout of formats 1–3),
+/// made format 1 (no checksums) when `format1`, so that a test may rewrite its arrays.
+fs::path legacyCheckpoint(const fs::path& dir, bool format1) {
+  const fs::path path = dir / "legacy.h5";
+  fs::copy_file(std::string(SHEARJAM_SOURCE_DIR) + "/fuzz/corpus/checkpoint/n30-stress-format2.h5",
+                path, fs::copy_options::overwrite_existing);
+  if (format1) {
     h5::Handle f = h5::openFile(path.string(), h5::Mode::ReadWrite);
     std::vector<std::string> sets;
     listDatasets(f, "/", sets);
     for (const std::string& set : sets) H5Adelete(h5::openDataset(f, set), "fnv1a64");
     H5Adelete(f, "attributes_fnv1a64");
     h5::setAttribute(f, "format_version", std::vector<int>{1});
+  }
+  return path;
+}
+
+/// readCheckpoint of a format-1 file, its warning swallowed.
+Checkpoint readQuietly(const fs::path& path) {
+  testing::internal::CaptureStderr();
+  try {
+    Checkpoint c = readCheckpoint(path.string());
+    testing::internal::GetCapturedStderr();
+    return c;
+  } catch (...) {
+    testing::internal::GetCapturedStderr();
+    throw;
+  }
+}
+}  // namespace
+
+// Format 1 (before checksums) is read with a warning; a later format with a checksum removed is
+// not; a format newer than this build's is refused.
+TEST(Checkpoint, ChecksumlessCheckpointsAreReadOnlyAsFormat1) {
+  const fs::path dir = test::scratchDir("checkpoint_format1");
+  const fs::path path = dir / "checkpoint.h5";
+  writeCheckpoint(path.string(), shortRunCheckpoint());
+  {  // strip one dataset's checksum
+    h5::Handle f = h5::openFile(path.string(), h5::Mode::ReadWrite);
+    ASSERT_GE(H5Adelete(h5::openDataset(f, "simulation/particles/radius"), "fnv1a64"), 0);
+  }
+  sealCheckpoint(path.string());  // the edit is deliberate: only the missing checksum is wrong
+  EXPECT_NE(refusal(path).find("dataset /simulation/particles/radius has no checksum"),
+            std::string::npos)
+      << refusal(path);
+  const Checkpoint checked = readCheckpoint(legacyCheckpoint(dir, false).string());
+  const fs::path format1 = legacyCheckpoint(dir, true);
+  testing::internal::CaptureStderr();
+  const Checkpoint back = readCheckpoint(format1.string());
+  const std::string warning = testing::internal::GetCapturedStderr();
+  EXPECT_NE(warning.find("cannot be checked for damage"), std::string::npos) << warning;
+  EXPECT_NE(warning.find(format1.string()), std::string::npos) << warning;
+  expectSameState(checked.sim, back.sim);
+  EXPECT_EQ(back.input, checked.input);
+  writeCheckpoint(path.string(), shortRunCheckpoint());
+  {  // a newer format is refused
+    h5::Handle f = h5::openFile(path.string(), h5::Mode::ReadWrite);
+    h5::setAttribute(f, "format_version", std::vector<int>{5});
+  }
+  sealCheckpoint(path.string());
+  EXPECT_NE(refusal(path).find("format version 5"), std::string::npos) << refusal(path);
+}
+
+// The checkpoints of formats 1–3 (each component packed into unnamed arrays) still resume: the
+// fuzz corpus's format-2 and format-3 files read, their states write as format 4 and read back
+// the same, and a simulation continues from each.
+TEST(Checkpoint, OlderFormatsResumeAndRewriteAsNamedDatasets) {
+  const fs::path dir = test::scratchDir("checkpoint_older_formats");
+  for (const char* name : {"n30-stress-format2.h5", "n30-stress-format3.h5"}) {
+    SCOPED_TRACE(name);
+    const Checkpoint old =
+        readCheckpoint(std::string(SHEARJAM_SOURCE_DIR) + "/fuzz/corpus/checkpoint/" + name);
+    ASSERT_GT(old.sim.particles(), 0);
+    const fs::path path = dir / "checkpoint.h5";
+    writeCheckpoint(path.string(), old);
+    const Checkpoint back = readCheckpoint(path.string());
+    expectSameState(old.sim, back.sim);
+    EXPECT_EQ(back.sim.radius, old.sim.radius);
+    EXPECT_EQ(back.sim.offsets, old.sim.offsets);
+    EXPECT_EQ(back.sim.displacement, old.sim.displacement);
+    EXPECT_EQ(back.run.total.steps, old.run.total.steps);
+    EXPECT_EQ(back.run.steady.time, old.run.steady.time);
+    for (int p = 0; p < kStressParts; ++p)
+      EXPECT_EQ(back.run.interval.part[p].xy, old.run.interval.part[p].xy) << p;
+    EXPECT_EQ(back.run.samples.eta, old.run.samples.eta);
+    EXPECT_EQ(back.run.nextCheckpoint, old.run.nextCheckpoint);
+    EXPECT_EQ(back.run.seriesBytes, old.run.seriesBytes);
+    const Params p = parseResolvedInput(old.input, name);
+    Simulation sim(p, configurationOf(old.sim));
+    sim.restore(old.sim);
+    const long steps = sim.steps();
+    for (int k = 0; k < 3; ++k) sim.step();
+    EXPECT_EQ(sim.steps(), steps + 3);
+    EXPECT_GT(sim.strain(), old.sim.strain);
+  }
+}
+
+// A pair term added later gets a stress part of its own. Format 4 names each part's running
+// sums (/run/total/stress_contact, ...): a checkpoint written before the part existed lacks its
+// datasets, and its run had none of that stress, so it reads as zero; a dataset this build does
+// not know (a newer build's part) is refused rather than dropped. Formats 1–3 packed the parts
+// in one array, the new last: fewer read the same way, more are refused.
+TEST(Checkpoint, RunningSumsFromBeforeANewStressPartReadWithThatPartAtZero) {
+  const fs::path dir = test::scratchDir("checkpoint_fewer_parts");
+  const fs::path path = dir / "checkpoint.h5";
+  Checkpoint c = shortRunCheckpoint();
+  c.run.total.time = 2, c.run.total.strain = 3, c.run.total.maxOverlap = 0.01;
+  for (int p = 0; p < kStressParts; ++p) c.run.total.part[p] = Sym3{1.0 + p, 2, 3, 4, 5, 6};
+  const std::string last = std::string("stress_") + kStressPartNames[kStressParts - 1];
+  writeCheckpoint(path.string(), c);
+  {
+    h5::Handle f = h5::openFile(path.string(), h5::Mode::ReadWrite);
+    ASSERT_GE(H5Ldelete(h5::openGroup(f, "run/total"), last.c_str(), H5P_DEFAULT), 0);
+  }
+  sealCheckpoint(path.string());
+  Checkpoint back = readCheckpoint(path.string());
+  EXPECT_EQ(back.run.total.time, 2.0);
+  for (int p = 0; p < kStressParts - 1; ++p) EXPECT_EQ(back.run.total.part[p].xx, 1.0 + p) << p;
+  EXPECT_EQ(back.run.total.part[kStressParts - 1].xx, 0.0);
+  EXPECT_EQ(back.run.total.part[kStressParts - 1].yz, 0.0);
+  writeCheckpoint(path.string(), c);
+  {
+    h5::Handle f = h5::openFile(path.string(), h5::Mode::ReadWrite);
+    h5::writeArray(h5::openGroup(f, "run/total"), "stress_future", std::vector<double>(6, 1.0),
+                   {6});
+  }
+  sealCheckpoint(path.string());
+  EXPECT_NE(refusal(path).find("/run/total/stress_future: not one this build knows"),
+            std::string::npos)
+      << refusal(path);
+
+  const fs::path legacy = legacyCheckpoint(dir, true);
+  auto rewriteSums = [&](int parts) {
+    h5::Handle f = h5::openFile(legacy.string(), h5::Mode::ReadWrite);
     std::vector<double> d{2, 3, 0.01};
     for (int p = 0; p < parts; ++p) d.insert(d.end(), {1.0 + p, 2, 3, 4, 5, 6});
     h5::Handle run = h5::openGroup(f, "run");
@@ -673,19 +753,13 @@ TEST(Checkpoint, RunningSumsFromBeforeANewStressPartReadWithThatPartAtZero) {
     h5::writeArray(run, "total_sums", d, {d.size()});
   };
   rewriteSums(kStressParts - 1);
-  sealCheckpoint(path.string());
-  testing::internal::CaptureStderr();
-  const Checkpoint back = readCheckpoint(path.string());
-  testing::internal::GetCapturedStderr();
+  back = readQuietly(legacy);
   EXPECT_EQ(back.run.total.time, 2.0);
   for (int p = 0; p < kStressParts - 1; ++p) EXPECT_EQ(back.run.total.part[p].xx, 1.0 + p) << p;
-  const Sym3 last = back.run.total.part[kStressParts - 1];
-  EXPECT_EQ(last.xx, 0.0);
-  EXPECT_EQ(last.yz, 0.0);
+  EXPECT_EQ(back.run.total.part[kStressParts - 1].xx, 0.0);
   rewriteSums(kStressParts + 1);
-  sealCheckpoint(path.string());
   testing::internal::CaptureStderr();
-  EXPECT_NE(refusal(path).find("malformed running sums"), std::string::npos) << refusal(path);
+  EXPECT_NE(refusal(legacy).find("malformed running sums"), std::string::npos) << refusal(legacy);
   testing::internal::GetCapturedStderr();
 }
 

@@ -119,9 +119,9 @@ TEST(FuzzFindings, CheckpointWithTooFewPositionsIsRefused) {
   writeCheckpoint(path, c);
   {
     h5::Handle file = h5::openFile(path, h5::Mode::ReadWrite);
-    h5::Handle sim = h5::openGroup(file, "simulation");
-    ASSERT_GE(H5Ldelete(sim, "position", H5P_DEFAULT), 0);
-    h5::writeArray(sim, "position", std::vector<double>{1, 2, 3}, {1, 3});
+    h5::Handle particles = h5::openGroup(file, "simulation/particles");
+    ASSERT_GE(H5Ldelete(particles, "position", H5P_DEFAULT), 0);
+    h5::writeArray(particles, "position", std::vector<double>{1, 2, 3}, {1, 3});
   }
   sealCheckpoint(path);  // the inner check, not the seal, must refuse it
   expectErrorNaming(path, [&] { configurationOf(readCheckpoint(path).sim); });
@@ -133,16 +133,16 @@ TEST(FuzzFindings, CheckpointDatasetClaimingMoreThanTheFileIsRefused) {
   const std::string path = oneParticleCheckpoint("huge.h5");
   {
     h5::Handle file = h5::openFile(path, h5::Mode::ReadWrite);
-    h5::Handle sim = h5::openGroup(file, "simulation");
-    ASSERT_GE(H5Ldelete(sim, "neighbor_offsets", H5P_DEFAULT), 0);
+    h5::Handle sim = h5::openGroup(file, "simulation/neighbors");
+    ASSERT_GE(H5Ldelete(sim, "offsets", H5P_DEFAULT), 0);
     // Chunked and never written: a valid file whose dataset claims 8 TB of fill values.
     const hsize_t dims[1] = {hsize_t(1) << 40}, chunk[1] = {1024};
     h5::Handle space(H5Screate_simple(1, dims, nullptr), H5Sclose, "dataspace");
     h5::Handle dcpl(H5Pcreate(H5P_DATASET_CREATE), H5Pclose, "properties");
     ASSERT_GE(H5Pset_chunk(dcpl, 1, chunk), 0);
     h5::Handle set(
-        H5Dcreate2(sim, "neighbor_offsets", H5T_NATIVE_INT, space, H5P_DEFAULT, dcpl, H5P_DEFAULT),
-        H5Dclose, "dataset");
+        H5Dcreate2(sim, "offsets", H5T_NATIVE_INT, space, H5P_DEFAULT, dcpl, H5P_DEFAULT), H5Dclose,
+        "dataset");
   }
   sealCheckpoint(path);
   try {
@@ -153,19 +153,20 @@ TEST(FuzzFindings, CheckpointDatasetClaimingMoreThanTheFileIsRefused) {
   }
 }
 
-// fuzz_checkpoint (4 min run): a flipped byte in neighbor_drift's datatype made it a float of
-// 2 GB per value, and HDF5's type conversion allocated 4 GB for its two values. A dataset whose
+// fuzz_checkpoint (4 min run): a flipped byte in neighbor_drift's datatype (format 3; format 4's
+// /simulation/neighbors/drift_since_build) made it a float of 2 GB per value, and HDF5's type
+// conversion allocated 4 GB for its two values. A dataset whose
 // stored type is no integer or float of at most 8 bytes is refused, naming it.
 TEST(FuzzFindings, CheckpointDatasetOfAnOddTypeIsRefused) {
   const auto replaced = [](const std::string& path, hid_t type) {
     {
       h5::Handle file = h5::openFile(path, h5::Mode::ReadWrite);
-      h5::Handle sim = h5::openGroup(file, "simulation");
-      ASSERT_GE(H5Ldelete(sim, "neighbor_drift", H5P_DEFAULT), 0);
+      h5::Handle sim = h5::openGroup(file, "simulation/neighbors");
+      ASSERT_GE(H5Ldelete(sim, "drift_since_build", H5P_DEFAULT), 0);
       const hsize_t dims[1] = {2};
       h5::Handle space(H5Screate_simple(1, dims, nullptr), H5Sclose, "dataspace");
       h5::Handle set(
-          H5Dcreate2(sim, "neighbor_drift", type, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
+          H5Dcreate2(sim, "drift_since_build", type, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
           H5Dclose, "dataset");
     }
     sealCheckpoint(path);  // the type check, not the seal, must refuse it
@@ -184,7 +185,7 @@ TEST(FuzzFindings, CheckpointDatasetOfAnOddTypeIsRefused) {
       ADD_FAILURE() << path << " was accepted";
     } catch (const std::runtime_error& e) {
       EXPECT_NE(std::string(e.what()).find(path), std::string::npos) << e.what();
-      EXPECT_NE(std::string(e.what()).find("neighbor_drift"), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find("drift_since_build"), std::string::npos) << e.what();
     }
   }
 }

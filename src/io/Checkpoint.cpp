@@ -9,7 +9,13 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <map>
+#include <optional>
+#include <set>
+#include <type_traits>
 
+#include "io/CheckedGroup.hpp"
+#include "io/CheckpointLegacy.hpp"
 #include "io/Digest.hpp"
 #include "io/Hdf5.hpp"
 #include "sim/RedoDiagnosis.hpp"
@@ -18,96 +24,19 @@ namespace shearjam {
 namespace fs = std::filesystem;
 namespace {
 
-// 3: sealed (the file's bytes after its 512-byte user block have their count and digest in it,
+// 4: every variable its own dataset, in its component's group (forEachDataset of
+// SimulationState and RunState: /simulation/clock/strain, /run/total/stress_contact, ...). 3:
+// sealed (the file's bytes after its 512-byte user block have their count and digest in it,
 // checked before HDF5 opens the file). 2: every dataset carries the digest of its values
 // (attribute kChecksum), the file one of its attributes (still in 3). 1: no checksums (still
-// read, with a warning).
-constexpr int kFormatVersion = 3;
+// read, with a warning). 1–3 pack each component into unnamed arrays (CheckpointLegacy.cpp).
+constexpr int kFormatVersion = 4;
 constexpr std::size_t kSealBytes = 512;
 constexpr const char* kSealMagic = "shearjam checkpoint seal\n";
-constexpr const char* kChecksum = "fnv1a64";
 constexpr const char* kAttributesChecksum = "attributes_fnv1a64";
-
-std::vector<hsize_t> dims1(size_t n) {
-  return {static_cast<hsize_t>(n)};
-}
-
-/// A group whose datasets carry checksums: written beside each dataset, checked on each read, so
-/// damaged data bytes are refused by name instead of restarting from wrong positions.
-class CheckedGroup {
- public:
-  CheckedGroup(h5::Handle group, std::string path, bool verify)
-      : group_(std::move(group)), path_(std::move(path)), verify_(verify) {}
-  CheckedGroup create(const std::string& name) const {
-    return CheckedGroup(h5::createGroup(group_, name), path_ + name + "/", verify_);
-  }
-  CheckedGroup open(const std::string& name) const {
-    return CheckedGroup(h5::openGroup(group_, name), path_ + name + "/", verify_);
-  }
-  bool has(const std::string& name) const { return h5::exists(group_, name); }
-
-  template <class T>
-  void write(const std::string& name, const std::vector<T>& v, const std::vector<hsize_t>& dims) {
-    h5::writeArray(group_, name, v, dims);
-    h5::setAttribute(h5::openDataset(group_, name), kChecksum, Digest().add(v).value());
-  }
-  template <class T>
-  void writeScalar(const std::string& name, T value) {
-    write(name, std::vector<T>{value}, {});
-  }
-
-  template <class T>
-  std::vector<T> read(const std::string& name) const {
-    std::vector<T> v = h5::readArray<T>(group_, name);
-    if (!verify_) return v;
-    const auto stored = h5::uint64Attribute(h5::openDataset(group_, name), kChecksum);
-    if (!stored) throw std::runtime_error(fmt::format("dataset {}{} has no checksum", path_, name));
-    if (*stored != Digest().add(v).value())
-      throw std::runtime_error(fmt::format(
-          "dataset {}{} fails its checksum: the file is damaged (restart from an intact copy)",
-          path_, name));
-    return v;
-  }
-  template <class T>
-  T readScalar(const std::string& name) const {
-    const std::vector<T> v = read<T>(name);
-    if (v.size() != 1) throw std::runtime_error(fmt::format("{}{}: not a scalar", path_, name));
-    return v[0];
-  }
-
- private:
-  h5::Handle group_;
-  std::string path_;  ///< "/simulation/" etc., for the messages
-  bool verify_;
-};
 
 std::uint64_t attributesDigest(const Checkpoint& c) {
   return Digest().add(c.input).add(c.backend).add(std::vector<int>{c.threads}).value();
-}
-
-void writeInterval(CheckedGroup& loc, const std::string& name, const Interval& v) {
-  std::vector<double> d{v.time, v.strain, v.maxOverlap};
-  for (const Sym3& s : v.part) d.insert(d.end(), {s.xx, s.yy, s.zz, s.xy, s.xz, s.yz});
-  loc.write(name + "_sums", d, dims1(d.size()));
-  loc.write(name + "_counts", std::vector<long>{v.steps, v.cgIterations}, {2});
-}
-
-Interval readInterval(const CheckedGroup& loc, const std::string& name) {
-  const std::vector<double> d = loc.read<double>(name + "_sums");
-  const std::vector<long> c = loc.read<long>(name + "_counts");
-  // A checkpoint written before a stress part was added (new pair terms come last) holds fewer
-  // parts: its run had none of the later ones, whose sums start at zero.
-  const std::size_t parts = d.size() >= 9 ? (d.size() - 3) / 6 : 0;
-  if (parts < 1 || d.size() != 3 + 6 * parts || parts > kStressParts || c.size() != 2)
-    throw std::runtime_error(fmt::format("{}: malformed running sums", name));
-  Interval v;
-  v.time = d[0], v.strain = d[1], v.maxOverlap = d[2];
-  for (int p = 0; p < static_cast<int>(parts); ++p) {
-    const double* s = d.data() + 3 + 6 * p;
-    v.part[p] = Sym3{s[0], s[1], s[2], s[3], s[4], s[5]};
-  }
-  v.steps = c[0], v.cgIterations = c[1];
-  return v;
 }
 
 /// Digest and count of the bytes of `path` from kSealBytes on.
@@ -154,6 +83,112 @@ void syncPath(const fs::path& p, int flags) {
   ::close(fd);
 }
 
+/// Writes each dataset forEachDataset names into its component's group (made on first use).
+class DatasetWriter {
+ public:
+  explicit DatasetWriter(CheckedGroup top) : top_(std::move(top)) {}
+  template <class T>
+  void operator()(const DatasetName& d, const T& v) {
+    auto it = groups_.find(d.group);
+    if (it == groups_.end()) it = groups_.emplace(d.group, top_.create(d.group)).first;
+    CheckedGroup& g = it->second;
+    if constexpr (std::is_arithmetic_v<T>) {
+      g.writeScalar(d.name, v);
+    } else if constexpr (std::is_same_v<T, Sym3>) {
+      g.write(d.name, std::vector<double>{v.xx, v.yy, v.zz, v.xy, v.xz, v.yz}, {6});
+    } else if constexpr (std::is_same_v<T, std::array<double, 2>>) {
+      g.write(d.name, std::vector<double>(v.begin(), v.end()), {2});
+    } else {
+      const auto columns = static_cast<hsize_t>(d.columns);
+      g.write(d.name, v,
+              columns > 1 ? std::vector<hsize_t>{v.size() / columns, columns} : dims1(v.size()));
+    }
+  }
+
+ private:
+  CheckedGroup top_;
+  std::map<std::string, CheckedGroup> groups_;
+};
+
+/// Reads each dataset forEachDataset names; a missing one is an error unless it is optional, and
+/// so is one the list does not name (a newer build's variable, say a new stress part, whose
+/// value this build would drop): finish() checks.
+class DatasetReader {
+ public:
+  explicit DatasetReader(CheckedGroup top) : top_(std::move(top)) {}
+  template <class T>
+  void operator()(const DatasetName& d, T& v) {
+    known_[d.group].insert(d.name);
+    const CheckedGroup* g = group(d.group);
+    if (!g || !g->has(d.name)) {
+      if (d.optional) return;
+      throw std::runtime_error(
+          fmt::format("dataset {}{}/{} is missing", top_.path(), d.group, d.name));
+    }
+    auto values = [&](std::size_t n) {
+      std::vector<double> x = g->template read<double>(d.name);
+      if (x.size() != n)
+        throw std::runtime_error(fmt::format("dataset {}{}/{}: {} values, not {}", top_.path(),
+                                             d.group, d.name, x.size(), n));
+      return x;
+    };
+    if constexpr (std::is_arithmetic_v<T>) {
+      v = g->template readScalar<T>(d.name);
+    } else if constexpr (std::is_same_v<T, Sym3>) {
+      const auto x = values(6);
+      v = Sym3{x[0], x[1], x[2], x[3], x[4], x[5]};
+    } else if constexpr (std::is_same_v<T, std::array<double, 2>>) {
+      const auto x = values(2);
+      v = {x[0], x[1]};
+    } else {
+      v = g->template read<typename T::value_type>(d.name);
+      if (v.size() % static_cast<std::size_t>(d.columns) != 0)
+        throw std::runtime_error(fmt::format("dataset {}{}/{}: {} values, not rows of {}",
+                                             top_.path(), d.group, d.name, v.size(), d.columns));
+    }
+  }
+
+  void finish() const {
+    for (const std::string& g : top_.members()) {
+      const auto k = known_.find(g);
+      if (k == known_.end())
+        throw std::runtime_error(
+            fmt::format("{}{}: a group this build does not know", top_.path(), g));
+      for (const std::string& name : top_.open(g).members())
+        if (!k->second.count(name))
+          throw std::runtime_error(
+              fmt::format("dataset {}{}/{}: not one this build knows (written by a newer one?)",
+                          top_.path(), g, name));
+    }
+  }
+
+ private:
+  const CheckedGroup* group(const std::string& name) {
+    auto it = groups_.find(name);
+    if (it == groups_.end())
+      it = groups_.emplace(name, top_.has(name) ? std::optional(top_.open(name)) : std::nullopt)
+               .first;
+    return it->second ? &*it->second : nullptr;
+  }
+  CheckedGroup top_;
+  std::map<std::string, std::optional<CheckedGroup>> groups_;
+  std::map<std::string, std::set<std::string>> known_;
+};
+
+/// The checks a state read from any format must pass before a Simulation takes it (the sizes
+/// of the neighbor arrays are checked there, by Simulation::restore).
+void validate(const SimulationState& s) {
+  if (s.x.size() != 3 * s.radius.size())  // configurationOf reads 3 per radius
+    throw std::runtime_error("position and radius hold different particle counts");
+  if (s.evaluations < 0) throw std::runtime_error("malformed velocity_evaluations");
+  if (!(s.nextStep >= 0) || s.rejectedSteps < 0 || !(s.spectralRadius >= 0))
+    throw std::runtime_error("malformed step_control");
+  if (!s.redoCauses.empty() && s.redoCauses.size() != kRedoCauses)
+    throw std::runtime_error("malformed redo_causes");
+  for (long v : s.redoCauses)
+    if (v < 0) throw std::runtime_error("malformed redo_causes");
+}
+
 }  // namespace
 
 void writeCheckpoint(const std::string& path, const Checkpoint& c) {
@@ -168,56 +203,9 @@ void writeCheckpoint(const std::string& path, const Checkpoint& c) {
     h5::setAttribute(file, kAttributesChecksum, attributesDigest(c));
     const CheckedGroup root(h5::openGroup(file, "/"), "/", true);
 
-    const SimulationState& s = c.sim;
-    CheckedGroup sim = root.create("simulation");
-    const size_t N = s.radius.size();
-    sim.write("position", s.x, {N, 3});
-    sim.write("radius", s.radius, dims1(N));
-    sim.write("box", std::vector<double>{s.box.Lx, s.box.Ly, s.box.Lz, s.box.offset}, {4});
-    sim.write("clock", std::vector<double>{s.strain, s.time, s.rate, s.rateChange}, {4});
-    sim.writeScalar("steps", s.steps);
-    sim.writeScalar("velocity_evaluations", s.evaluations);
-    sim.write(
-        "step_control",
-        std::vector<double>{s.nextStep, static_cast<double>(s.rejectedSteps), s.spectralRadius},
-        {3});
-    if (!s.redoCauses.empty()) sim.write("redo_causes", s.redoCauses, dims1(s.redoCauses.size()));
-    sim.write("stiffness_control",
-              std::vector<double>{s.kn, s.strainAtAdaptation, s.overlapInWindow}, {3});
-    sim.write("neighbor_drift", std::vector<double>{s.driftSinceBuild, s.strainSinceBuild}, {2});
-    sim.writeScalar("neighbor_rebuild_due", s.needBuild);
-    sim.write("neighbor_offsets", s.offsets, dims1(s.offsets.size()));
-    sim.write("neighbors", s.neighbors, dims1(s.neighbors.size()));
-    sim.write("sliding_spring", s.xi, {s.neighbors.size(), 3});
-    sim.write("rolling_spring", s.psi, {s.neighbors.size(), 3});
-    sim.write("contact_flags", s.flags, dims1(s.flags.size()));
-    sim.write("velocity_nonaffine", s.W, dims1(s.W.size()));
-    sim.write("velocity_parts", s.parts, dims1(s.parts.size()));
-    sim.write("nonaffine_displacement", s.displacement, dims1(s.displacement.size()));
-    sim.writeScalar("solve_history", s.solveHistory);
-    sim.write("solve_times", std::vector<double>(s.solveTimes.begin(), s.solveTimes.end()), {2});
-    sim.write("previous_solution", s.previousSolution, dims1(s.previousSolution.size()));
-    sim.write("preconditioner_inverse", s.pivotInverse, dims1(s.pivotInverse.size()));
-    sim.write("preconditioner_pivots", s.pivots, dims1(s.pivots.size()));
-    sim.writeScalar("preconditioner_domains", s.pivotLayout);
-
-    const RunState& r = c.run;
-    CheckedGroup run = root.create("run");
-    writeInterval(run, "total", r.total);
-    writeInterval(run, "steady", r.steady);
-    writeInterval(run, "interval", r.interval);
-    run.write("schedule",
-              std::vector<double>{r.startStrain, r.nextOutput, r.nextCheckpoint, r.wallSeconds},
-              {4});
-    run.write("output_lengths", std::vector<long>{r.seriesBytes, r.frames}, {2});
-    run.writeScalar("jammed", r.jammed);
-    run.write("correlation_sums", r.correlationSums, dims1(r.correlationSums.size()));
-    run.write("correlation_counts", r.correlationCounts, dims1(r.correlationCounts.size()));
-    CheckedGroup samples = run.create("samples");
-    Samples copy = r.samples;
-    copy.forEach([&](const char* name, const std::vector<double>& v) {
-      samples.write(name, v, dims1(v.size()));
-    });
+    DatasetWriter sim(root.create("simulation")), run(root.create("run"));
+    forEachDataset(c.sim, sim);
+    forEachDataset(c.run, run);
     if (H5Fflush(file, H5F_SCOPE_GLOBAL) < 0)
       throw std::runtime_error(fmt::format("{}: cannot flush", tmp.string()));
   }
@@ -274,87 +262,15 @@ Checkpoint readCheckpoint(const std::string& path) {
             "its attributes (input, threads, backend) fail their checksum: the file is damaged");
     }
     const CheckedGroup root(h5::openGroup(file, "/"), "/", verify);
-    SimulationState& s = c.sim;
-    const CheckedGroup sim = root.open("simulation");
-    s.x = sim.read<double>("position");
-    s.radius = sim.read<double>("radius");
-    if (s.x.size() != 3 * s.radius.size())  // configurationOf reads 3 per radius
-      throw std::runtime_error("position and radius hold different particle counts");
-    const auto box = sim.read<double>("box");
-    const auto clock = sim.read<double>("clock");
-    const auto stiff = sim.read<double>("stiffness_control");
-    const auto drift = sim.read<double>("neighbor_drift");
-    if (box.size() != 4 || (clock.size() != 3 && clock.size() != 4) || stiff.size() != 3 ||
-        drift.size() != 2)
-      throw std::runtime_error("malformed simulation scalars");
-    s.box.Lx = box[0], s.box.Ly = box[1], s.box.Lz = box[2], s.box.offset = box[3];
-    s.strain = clock[0], s.time = clock[1], s.rate = clock[2];
-    s.rateChange = clock.size() == 4 ? clock[3] : -1;  // older checkpoints: no last change
-    s.steps = sim.readScalar<long>("steps");
-    // Older checkpoints did not count them: the count then starts at the restart.
-    if (sim.has("velocity_evaluations")) {
-      s.evaluations = sim.readScalar<long>("velocity_evaluations");
-      if (s.evaluations < 0) throw std::runtime_error("malformed velocity_evaluations");
+    if (version >= 4) {
+      DatasetReader sim(root.open("simulation")), run(root.open("run"));
+      forEachDataset(c.sim, sim);
+      forEachDataset(c.run, run);
+      sim.finish(), run.finish();
+    } else {
+      readLegacyCheckpoint(root, c);
     }
-    if (sim.has("step_control")) {  // older checkpoints: no controller state (displacement steps)
-      const auto control = sim.read<double>("step_control");
-      // (dt proposed, steps redone[, spectral radius: older checkpoints lack it])
-      if (control.size() < 2 || control.size() > 3 || !(control[0] >= 0) ||
-          !(control[1] >= 0 && control[1] < 9e18) || (control.size() == 3 && !(control[2] >= 0)))
-        throw std::runtime_error("malformed step_control");
-      s.nextStep = control[0], s.rejectedSteps = static_cast<long>(control[1]);
-      if (control.size() == 3) s.spectralRadius = control[2];
-    }
-    if (sim.has("redo_causes")) {  // older checkpoints: redos without causes
-      s.redoCauses = sim.read<long>("redo_causes");
-      for (long v : s.redoCauses)
-        if (v < 0 || s.redoCauses.size() != kRedoCauses)
-          throw std::runtime_error("malformed redo_causes");
-    }
-    s.kn = stiff[0], s.strainAtAdaptation = stiff[1], s.overlapInWindow = stiff[2];
-    s.driftSinceBuild = drift[0], s.strainSinceBuild = drift[1];
-    s.needBuild = sim.readScalar<int>("neighbor_rebuild_due");
-    s.offsets = sim.read<int>("neighbor_offsets");
-    s.neighbors = sim.read<int>("neighbors");
-    s.xi = sim.read<double>("sliding_spring");
-    s.psi = sim.read<double>("rolling_spring");
-    s.flags = sim.read<int>("contact_flags");
-    s.W = sim.read<double>("velocity_nonaffine");
-    s.parts = sim.read<double>("velocity_parts");
-    s.displacement = sim.read<double>("nonaffine_displacement");
-    if (sim.has("solve_history")) {  // absent before the extrapolated warm start
-      s.solveHistory = sim.readScalar<int>("solve_history");
-      const auto times = sim.read<double>("solve_times");
-      if (times.size() != 2) throw std::runtime_error("malformed solve_times");
-      s.solveTimes = {times[0], times[1]};
-      s.previousSolution = sim.read<double>("previous_solution");
-    }
-    if (sim.has("preconditioner_inverse")) {  // absent before refactor_interval
-      s.pivotInverse = sim.read<double>("preconditioner_inverse");
-      s.pivots = sim.read<double>("preconditioner_pivots");
-      s.pivotLayout = sim.readScalar<int>("preconditioner_domains");
-    }
-
-    RunState& r = c.run;
-    const CheckedGroup run = root.open("run");
-    r.total = readInterval(run, "total");
-    r.steady = readInterval(run, "steady");
-    r.interval = readInterval(run, "interval");
-    const auto schedule = run.read<double>("schedule");
-    const auto lengths = run.read<long>("output_lengths");
-    if (schedule.size() != 4 || lengths.size() != 2)
-      throw std::runtime_error("malformed run schedule");
-    r.startStrain = schedule[0], r.nextOutput = schedule[1], r.nextCheckpoint = schedule[2];
-    r.wallSeconds = schedule[3];
-    r.seriesBytes = lengths[0], r.frames = lengths[1];
-    r.jammed = run.readScalar<int>("jammed");
-    r.correlationSums = run.read<double>("correlation_sums");
-    r.correlationCounts = run.read<double>("correlation_counts");
-    const CheckedGroup samples = run.open("samples");
-    // Checkpoints from before the rows' strain and stress parts were kept lack those columns.
-    r.samples.forEach([&](const char* name, std::vector<double>& v) {
-      if (samples.has(name)) v = samples.read<double>(name);
-    });
+    validate(c.sim);
   } catch (const std::exception& e) {
     throw std::runtime_error(fmt::format("{}: not a valid checkpoint ({})", path, e.what()));
   }

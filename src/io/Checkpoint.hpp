@@ -5,8 +5,9 @@
 /// atomically (a new file, fsync, rename over the old one), so a crash at any moment leaves the
 /// previous good checkpoint or the new one, never a torn file. Each dataset carries a checksum
 /// of its values (and the file one of its attributes), so damaged bytes are refused, naming the
-/// dataset, rather than read as a state. Checkpoints from before the checksums (format 1) are
-/// still read, with a warning that they cannot be checked.
+/// dataset, rather than read as a state. Every variable is a dataset named in its component's
+/// group (format 4; the list is forEachDataset of SimulationState and RunState). Checkpoints of
+/// formats 1–3 (packed arrays; format 1 without checksums, read with a warning) still resume.
 #include <string>
 
 #include "sim/Configuration.hpp"

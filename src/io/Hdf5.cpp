@@ -97,6 +97,23 @@ Handle openDataset(hid_t loc, const std::string& path) {
   return Handle(H5Dopen2(loc, path.c_str(), H5P_DEFAULT), H5Dclose, "dataset " + path);
 }
 
+std::vector<std::string> memberNames(hid_t group) {
+  H5G_info_t info;
+  if (H5Gget_info(group, &info) < 0) throw std::runtime_error("cannot list an HDF5 group");
+  std::vector<std::string> names;
+  for (hsize_t k = 0; k < info.nlinks; ++k) {
+    const ssize_t n =
+        H5Lget_name_by_idx(group, ".", H5_INDEX_NAME, H5_ITER_INC, k, nullptr, 0, H5P_DEFAULT);
+    if (n < 0) throw std::runtime_error("cannot read a member name of an HDF5 group");
+    std::string name(static_cast<std::size_t>(n) + 1, '\0');
+    H5Lget_name_by_idx(group, ".", H5_INDEX_NAME, H5_ITER_INC, k, name.data(), name.size(),
+                       H5P_DEFAULT);
+    name.resize(static_cast<std::size_t>(n));
+    names.push_back(name);
+  }
+  return names;
+}
+
 bool exists(hid_t loc, const std::string& path) {
   // Every prefix must exist before H5Lexists may be asked about the next.
   size_t pos = 0;

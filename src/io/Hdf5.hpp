@@ -43,6 +43,8 @@ Handle createGroup(hid_t loc, const std::string& path);
 Handle openGroup(hid_t loc, const std::string& path);
 Handle openDataset(hid_t loc, const std::string& path);
 bool exists(hid_t loc, const std::string& path);
+/// The names of a group's members (datasets and groups), in name order.
+std::vector<std::string> memberNames(hid_t group);
 
 /// The HDF5 type of T (double, float, int, long, unsigned char).
 template <class T>

@@ -7,6 +7,7 @@
 #include <array>
 #include <cstddef>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include "sim/Simulation.hpp"
@@ -64,13 +65,14 @@ struct Samples {
     return w;
   }
 
-  /// Every column with its name, in a fixed order (checkpoints store them by these names).
-  template <class F>
-  void forEach(F&& f) {
-    f("time", time), f("eta_r", eta), f("shear_rate", rate), f("N1", n1), f("N2", n2);
-    f("pressure", pressure), f("Z", z), f("frictional_fraction", frictional);
-    f("sticking_fraction", sticking), f("rolling_capped_fraction", rolling);
-    f("strain", strain);
+  /// Every column of `s` (Samples, const or not) with its name, in a fixed order (checkpoints
+  /// store them by these names).
+  template <class S, class F>
+  static void forEach(S& s, F&& f) {
+    f("time", s.time), f("eta_r", s.eta), f("shear_rate", s.rate), f("N1", s.n1), f("N2", s.n2);
+    f("pressure", s.pressure), f("Z", s.z), f("frictional_fraction", s.frictional);
+    f("sticking_fraction", s.sticking), f("rolling_capped_fraction", s.rolling);
+    f("strain", s.strain);
     static const auto names = [] {  // hydro_xx, ..., contact_yz
       std::array<std::string, 6 * kStressParts> n;
       for (int k = 0; k < kStressParts; ++k)
@@ -78,7 +80,7 @@ struct Samples {
           n[6 * k + q] = std::string(kStressPartNames[k]) + "_" + kSym3Components[q];
       return n;
     }();
-    for (int k = 0; k < 6 * kStressParts; ++k) f(names[k].c_str(), parts[k]);
+    for (int k = 0; k < 6 * kStressParts; ++k) f(names[k].c_str(), s.parts[k]);
   }
 };
 
@@ -95,5 +97,38 @@ struct RunState {
   std::vector<double> correlationSums, correlationCounts;
   int jammed = 0;
 };
+
+/// An Interval's datasets in `group`: its stress parts by name (kStressPartNames), each
+/// optional, so that a checkpoint from before a new pair term reads with that part at zero.
+template <class I, class F>
+void forEachDataset(const std::string& group, I& v, F&& f) {
+  f(DatasetName{group, "time"}, v.time), f(DatasetName{group, "strain"}, v.strain);
+  f(DatasetName{group, "max_overlap"}, v.maxOverlap), f(DatasetName{group, "steps"}, v.steps);
+  f(DatasetName{group, "cg_iterations"}, v.cgIterations);
+  for (int p = 0; p < kStressParts; ++p)
+    f(DatasetName{group, std::string("stress_") + kStressPartNames[p], 1, true}, v.part[p]);
+}
+
+/// Every variable of a RunState (const or not) as a named dataset (as forEachDataset of a
+/// SimulationState); value types as there, and Sym3 (six values: xx, yy, zz, xy, xz, yz).
+template <class R, class F>
+std::enable_if_t<std::is_same_v<std::decay_t<R>, RunState>> forEachDataset(R& r, F&& f) {
+  forEachDataset("total", r.total, f);
+  forEachDataset("steady", r.steady, f);
+  forEachDataset("interval", r.interval, f);
+  f(DatasetName{"schedule", "start_strain"}, r.startStrain);
+  f(DatasetName{"schedule", "next_output"}, r.nextOutput);
+  f(DatasetName{"schedule", "next_checkpoint"}, r.nextCheckpoint);
+  f(DatasetName{"schedule", "wall_seconds"}, r.wallSeconds);
+  f(DatasetName{"schedule", "series_bytes"}, r.seriesBytes);
+  f(DatasetName{"schedule", "frames"}, r.frames);
+  f(DatasetName{"flow", "jammed"}, r.jammed);
+  f(DatasetName{"correlation", "sums"}, r.correlationSums);
+  f(DatasetName{"correlation", "counts"}, r.correlationCounts);
+  // Older checkpoints lack the rows' strain and stress parts.
+  Samples::forEach(r.samples, [&](const char* name, auto& column) {
+    f(DatasetName{"samples", name, 1, true}, column);
+  });
+}
 
 }  // namespace shearjam

@@ -6,6 +6,8 @@
 /// The neighbor list is kept as built (not rebuilt at the restart), because its rebuild times and
 /// entry order enter the sums; the PCG warm starts (W, and the stress-control columns) too.
 #include <array>
+#include <string>
+#include <type_traits>
 #include <vector>
 
 #include "core/Box.hpp"
@@ -47,5 +49,54 @@ struct SimulationState {
 
   int particles() const { return static_cast<int>(radius.size()); }
 };
+
+/// One dataset of a checkpoint: its component's group, its name, its columns (a matrix of
+/// rows × columns, row-major; 1 for a vector or a scalar), and whether a file may lack it (the
+/// value then keeps its default, which means "absent").
+struct DatasetName {
+  std::string group, name;
+  int columns = 1;
+  bool optional = false;
+};
+
+/// Every variable of `s` (a SimulationState, const or not) as a named dataset of its
+/// component: the one list that the checkpoint's writer and reader both walk, so a new variable
+/// is one line here. f(DatasetName, value&) with value a double, long, int, std::vector of
+/// them or std::array<double, 2>.
+template <class S, class F>
+std::enable_if_t<std::is_same_v<std::decay_t<S>, SimulationState>> forEachDataset(S& s, F&& f) {
+  f(DatasetName{"particles", "position", 3}, s.x);
+  f(DatasetName{"particles", "radius"}, s.radius);
+  f(DatasetName{"box", "Lx"}, s.box.Lx), f(DatasetName{"box", "Ly"}, s.box.Ly);
+  f(DatasetName{"box", "Lz"}, s.box.Lz), f(DatasetName{"box", "offset"}, s.box.offset);
+  f(DatasetName{"clock", "strain"}, s.strain), f(DatasetName{"clock", "time"}, s.time);
+  f(DatasetName{"clock", "rate"}, s.rate), f(DatasetName{"clock", "rate_change"}, s.rateChange);
+  f(DatasetName{"clock", "steps"}, s.steps);
+  f(DatasetName{"clock", "velocity_evaluations"}, s.evaluations);
+  f(DatasetName{"step_control", "next_step"}, s.nextStep);
+  f(DatasetName{"step_control", "rejected_steps"}, s.rejectedSteps);
+  f(DatasetName{"step_control", "redo_causes"}, s.redoCauses);
+  f(DatasetName{"step_control", "spectral_radius"}, s.spectralRadius);
+  f(DatasetName{"stiffness", "kn"}, s.kn);
+  f(DatasetName{"stiffness", "strain_at_adaptation"}, s.strainAtAdaptation);
+  f(DatasetName{"stiffness", "overlap_in_window"}, s.overlapInWindow);
+  f(DatasetName{"neighbors", "rebuild_due"}, s.needBuild);
+  f(DatasetName{"neighbors", "drift_since_build"}, s.driftSinceBuild);
+  f(DatasetName{"neighbors", "strain_since_build"}, s.strainSinceBuild);
+  f(DatasetName{"neighbors", "offsets"}, s.offsets);
+  f(DatasetName{"neighbors", "entries"}, s.neighbors);
+  f(DatasetName{"contacts", "sliding_spring", 3}, s.xi);
+  f(DatasetName{"contacts", "rolling_spring", 3}, s.psi);
+  f(DatasetName{"contacts", "flags"}, s.flags);
+  f(DatasetName{"velocities", "nonaffine"}, s.W);
+  f(DatasetName{"velocities", "stress_control_columns"}, s.parts);
+  f(DatasetName{"velocities", "nonaffine_displacement"}, s.displacement);
+  f(DatasetName{"warm_start", "solutions_held"}, s.solveHistory);
+  f(DatasetName{"warm_start", "solve_times"}, s.solveTimes);
+  f(DatasetName{"warm_start", "previous_solution"}, s.previousSolution);
+  f(DatasetName{"preconditioner", "pivot_inverse"}, s.pivotInverse);
+  f(DatasetName{"preconditioner", "pivots"}, s.pivots);
+  f(DatasetName{"preconditioner", "layout"}, s.pivotLayout);
+}
 
 }  // namespace shearjam
