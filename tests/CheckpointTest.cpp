@@ -720,14 +720,25 @@ TEST(Checkpoint, RunningSumsFromBeforeANewStressPartReadWithThatPartAtZero) {
   Checkpoint c = shortRunCheckpoint();
   c.run.total.time = 2, c.run.total.strain = 3, c.run.total.maxOverlap = 0.01;
   for (int p = 0; p < kStressParts; ++p) c.run.total.part[p] = Sym3{1.0 + p, 2, 3, 4, 5, 6};
+  c.run.samples.time = {0.1, 0.2};
+  for (auto& column : c.run.samples.parts) column = {1.5, 2.5};
   const std::string last = std::string("stress_") + kStressPartNames[kStressParts - 1];
   writeCheckpoint(path.string(), c);
+  const std::string lastName = kStressPartNames[kStressParts - 1];
   {
     h5::Handle f = h5::openFile(path.string(), h5::Mode::ReadWrite);
     ASSERT_GE(H5Ldelete(h5::openGroup(f, "run/total"), last.c_str(), H5P_DEFAULT), 0);
+    for (const char* q : kSym3Components)
+      ASSERT_GE(
+          H5Ldelete(h5::openGroup(f, "run/samples"), (lastName + "_" + q).c_str(), H5P_DEFAULT), 0);
   }
   sealCheckpoint(path.string());
   Checkpoint back = readCheckpoint(path.string());
+  // Its rows had none of that stress either; the other parts' rows are kept.
+  for (int q = 0; q < 6; ++q) {
+    EXPECT_EQ(back.run.samples.parts[6 * (kStressParts - 1) + q], std::vector<double>(2, 0.0));
+    EXPECT_EQ(back.run.samples.parts[q], (std::vector<double>{1.5, 2.5}));
+  }
   EXPECT_EQ(back.run.total.time, 2.0);
   for (int p = 0; p < kStressParts - 1; ++p) EXPECT_EQ(back.run.total.part[p].xx, 1.0 + p) << p;
   EXPECT_EQ(back.run.total.part[kStressParts - 1].xx, 0.0);

@@ -14,18 +14,26 @@
 /// log(1/ξ) terms, whose pair sums are the dipole's with the lever a_i + a_j: the non-affine
 /// part scales by (a_i + a_j)/|r_ij|, the strain part (its velocity is E∞·r_ij too) by its
 /// square.
+#include <array>
+
 #include "physics/PairForces.hpp"
 #include "physics/ResistanceOperator.hpp"
 
 namespace shearjam {
 
-enum StressPart { kHydro = 0, kRepulsion = 1, kContact = 2, kStressParts = 3 };
+/// The hydrodynamic part, then one per pair term in its order (PairForces.hpp's pairTerms).
+enum StressPart {
+  kHydro = 0,
+  kRepulsion = 1 + kRepulsionTerm,
+  kContact = 1 + kContactTerm,
+  kStressParts = 1 + kPairTerms
+};
 /// The parts' names as every output spells them (series columns, summary fields, datasets).
-inline constexpr const char* kStressPartNames[kStressParts] = {"hydro", "repulsion", "contact"};
-// After the hydrodynamic part, the pair terms' virials in their order.
-static_assert(kStressParts == 1 + kPairTerms && kRepulsion == 1 + kRepulsionTerm &&
-                  kContact == 1 + kContactTerm,
-              "one stress part per pair term");
+inline constexpr std::array<const char*, kStressParts> kStressPartNames = [] {
+  std::array<const char*, kStressParts> n{"hydro"};
+  for (int t = 0; t < kPairTerms; ++t) n[1 + t] = kPairTermNames[t];
+  return n;
+}();
 
 enum class StressletRoute { Dipole, Resistance };
 

@@ -169,6 +169,7 @@ struct ContactTerm {
   ContactLaw law;
   ContactHistory history;
 
+  static constexpr const char* kName = "contact";
   static constexpr bool kTorque = true;
   KOKKOS_INLINE_FUNCTION bool onFirst(int i, int j, int k, const PairGeometry& g, double ai,
                                       double aj, Vec3& force, Vec3& torque) const {

@@ -3,8 +3,15 @@
 /// \file PairForces.hpp
 /// Rate-independent pair forces on each particle: the screened repulsion (Repulsion.hpp) and the
 /// frictional contact (Contacts.hpp), each a pair term of the generic driver (PairSum.hpp),
-/// which gives its virial in the same pass. A new pair force is a term struct, a line here, and
-/// its name in kStressPartNames (observables/Stress.hpp): every output then carries its stress.
+/// which gives its virial in the same pass. The terms are one list (pairTerms): a new pair
+/// force is its struct, its parameters in PairForceModel and one entry there; its stress part,
+/// named by its kName, then comes in every output (observables/Stress.hpp).
+#include <array>
+#include <string>
+#include <tuple>
+#include <type_traits>
+#include <utility>
+
 #include "physics/Contacts.hpp"
 #include "physics/PairSum.hpp"
 #include "physics/Repulsion.hpp"
@@ -16,8 +23,40 @@ struct PairForceModel {
   ContactLaw contact;   ///< springs and friction
 };
 
-/// The terms, in the order of their virials.
-enum PairTerm { kRepulsionTerm = 0, kContactTerm = 1, kPairTerms = 2 };
+/// The pair terms of an evaluation, made from the model and the springs' history, in the order
+/// of their virials and stress parts. Each is a plain struct with kName (its stress part's name in
+/// every output), kTorque and onFirst (PairSum.hpp).
+inline auto pairTerms(const PairForceModel& model, const ContactHistory& history) {
+  return std::make_tuple(model.repulsion, ContactTerm{model.contact, history});
+}
+
+using PairTerms = decltype(pairTerms(std::declval<const PairForceModel&>(),
+                                     std::declval<const ContactHistory&>()));
+inline constexpr int kPairTerms = static_cast<int>(std::tuple_size_v<PairTerms>);
+
+namespace detail {
+template <std::size_t... I>
+constexpr std::array<const char*, kPairTerms> pairTermNames(std::index_sequence<I...>) {
+  return {std::tuple_element_t<I, PairTerms>::kName...};
+}
+template <class Term, std::size_t... I>
+constexpr int pairTermIndex(std::index_sequence<I...>) {
+  int index = -1;
+  ((index = index < 0 && std::is_same_v<Term, std::tuple_element_t<I, PairTerms>> ? int(I) : index),
+   ...);
+  return index;
+}
+}  // namespace detail
+
+/// The terms' names, in their order.
+inline constexpr std::array<const char*, kPairTerms> kPairTermNames =
+    detail::pairTermNames(std::make_index_sequence<kPairTerms>{});
+/// The place of a term in the list (for the outputs that single one out, e.g. the contact stress).
+template <class Term>
+inline constexpr int kPairTermIndex =
+    detail::pairTermIndex<Term>(std::make_index_sequence<kPairTerms>{});
+inline constexpr int kRepulsionTerm = kPairTermIndex<Repulsion>;
+inline constexpr int kContactTerm = kPairTermIndex<ContactTerm>;
 
 /// Σ_pairs −sym(r_ij ⊗ F_ij) of each term (not yet divided by the volume).
 struct PairVirials {
@@ -30,11 +69,23 @@ inline PairVirials addPairForces(const PairForceModel& model, const View1<double
                                  const NeighborList& list, const PairGeometries& geom,
                                  const ContactHistory& history, const View2<double>& b, int col,
                                  bool set) {
+  static const auto labels = [] {  // "PairForces::repulsion", ...: the kernels' profiling names
+    std::array<std::string, kPairTerms> l;
+    for (int t = 0; t < kPairTerms; ++t) l[t] = std::string("PairForces::") + kPairTermNames[t];
+    return l;
+  }();
   PairVirials v;
-  v.term[kRepulsionTerm] =
-      addPairTerm("PairForces::repulsion", model.repulsion, radius, list, geom, b, col, set);
-  v.term[kContactTerm] = addPairTerm("PairForces::contact", ContactTerm{model.contact, history},
-                                     radius, list, geom, b, col, false);
+  const PairTerms terms = pairTerms(model, history);
+  auto add = [&](auto index, const auto& term) {  // the first term sets the rows, the rest add
+    v.term[index] =
+        addPairTerm(labels[index].c_str(), term, radius, list, geom, b, col, set && index == 0);
+  };
+  std::apply(
+      [&](const auto&... term) {
+        int index = 0;
+        (add(index++, term), ...);
+      },
+      terms);
   return v;
 }
 

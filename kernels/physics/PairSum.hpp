@@ -5,6 +5,7 @@
 /// one parallel loop over the particles, each summing a pair term over its neighbor-list row
 /// into the right-hand side of the velocity solve, and the term's virial over the whole loop.
 /// A term is a plain struct with
+///   static constexpr const char* kName;  // its stress part's name in every output
 ///   static constexpr bool kTorque;   // whether it has a torque
 ///   KOKKOS_INLINE_FUNCTION bool onFirst(int i, int j, int k, const PairGeometry& g, double a_i,
 ///                                       double a_j, Vec3& force, Vec3& torque) const;

@@ -25,6 +25,7 @@ struct Repulsion {
   }
 
   /// The pair term (kernels/physics/PairSum.hpp): the force on i of entry k; no torque.
+  static constexpr const char* kName = "repulsion";
   static constexpr bool kTorque = false;
   KOKKOS_INLINE_FUNCTION bool onFirst(int, int, int, const PairGeometry& g, double ai, double aj,
                                       Vec3& force, Vec3&) const {

@@ -271,6 +271,7 @@ Checkpoint readCheckpoint(const std::string& path) {
       readLegacyCheckpoint(root, c);
     }
     validate(c.sim);
+    c.run.samples.zeroMissingParts();
   } catch (const std::exception& e) {
     throw std::runtime_error(fmt::format("{}: not a valid checkpoint ({})", path, e.what()));
   }

@@ -52,6 +52,12 @@ struct Samples {
       for (int q = 0; q < 6; ++q) parts[6 * k + q].push_back(c[q]);
     }
   }
+  /// The columns of a stress part a checkpoint lacks while it has the first part's (a pair term
+  /// added since it was written, whose run had none of that stress): zeros, row for row.
+  void zeroMissingParts() {
+    for (auto& column : parts)
+      if (column.empty() && parts[0].size() == time.size()) column.assign(time.size(), 0.0);
+  }
   /// The window from row `from` on as one Interval (strain and stress sums, time-weighted).
   Interval windowFrom(std::size_t from) const {
     Interval w;
