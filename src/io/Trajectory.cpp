@@ -25,39 +25,48 @@ constexpr const char* kPosition = "particles/all/position";
 enum class Shape { Scalar, Tensor, PerParticle, PerContact, PerContactVector, PerContactPair };
 
 struct Element {
-  const char* group;
+  std::string group;
   Shape shape;
   bool integer;
   const char* unit;
 };
 
-// Every time-dependent element of the file (H5MD "time-dependent data": step, time, value).
-const Element kElements[] = {
-    {kPosition, Shape::PerParticle, false, "a"},
-    {"particles/all/velocity", Shape::PerParticle, false, "a gammadot0"},
-    {"particles/all/angular_velocity", Shape::PerParticle, false, "gammadot0"},
-    {"particles/all/nonaffine_velocity_mean", Shape::PerParticle, false, "a gammadot0"},
-    {"particles/all/box/edges", Shape::Tensor, false, "a"},
-    {"observables/strain", Shape::Scalar, false, ""},
-    {"observables/shear_rate", Shape::Scalar, false, "gammadot0"},
-    {"observables/eta_r", Shape::Scalar, false, "eta0"},
-    {"observables/N1", Shape::Scalar, false, "sigma0"},
-    {"observables/N2", Shape::Scalar, false, "sigma0"},
-    {"observables/pressure", Shape::Scalar, false, "sigma0"},
-    {"observables/Z", Shape::Scalar, false, ""},
-    {"observables/lees_edwards_offset", Shape::Scalar, false, "a"},
-    {"observables/stress_hydro", Shape::Tensor, false, "sigma0"},
-    {"observables/stress_repulsion", Shape::Tensor, false, "sigma0"},
-    {"observables/stress_contact", Shape::Tensor, false, "sigma0"},
-    {"observables/contacts/count", Shape::Scalar, true, ""},
-    {"connectivity/contacts", Shape::PerContactPair, true, ""},
-    {"observables/contacts/branch", Shape::PerContactVector, false, "a"},
-    {"observables/contacts/normal_force", Shape::PerContact, false, "F0"},
-    {"observables/contacts/tangential_force", Shape::PerContactVector, false, "F0"},
-    {"observables/contacts/rolling_torque", Shape::PerContactVector, false, "F0 a"},
-    {"observables/contacts/state", Shape::PerContact, true, ""},
-    {"observables/contacts/endpoints", Shape::PerContactVector, false, "a"},
-};
+// Every time-dependent element of the file (H5MD "time-dependent data": step, time, value); the
+// stress parts' come from their names (one per pair term).
+const std::vector<Element>& elements() {
+  static const std::vector<Element> all = [] {
+    std::vector<Element> e = {
+        {kPosition, Shape::PerParticle, false, "a"},
+        {"particles/all/velocity", Shape::PerParticle, false, "a gammadot0"},
+        {"particles/all/angular_velocity", Shape::PerParticle, false, "gammadot0"},
+        {"particles/all/nonaffine_velocity_mean", Shape::PerParticle, false, "a gammadot0"},
+        {"particles/all/box/edges", Shape::Tensor, false, "a"},
+        {"observables/strain", Shape::Scalar, false, ""},
+        {"observables/shear_rate", Shape::Scalar, false, "gammadot0"},
+        {"observables/eta_r", Shape::Scalar, false, "eta0"},
+        {"observables/N1", Shape::Scalar, false, "sigma0"},
+        {"observables/N2", Shape::Scalar, false, "sigma0"},
+        {"observables/pressure", Shape::Scalar, false, "sigma0"},
+        {"observables/Z", Shape::Scalar, false, ""},
+        {"observables/lees_edwards_offset", Shape::Scalar, false, "a"},
+    };
+    for (const char* part : kStressPartNames)
+      e.push_back({std::string("observables/stress_") + part, Shape::Tensor, false, "sigma0"});
+    e.insert(e.end(),
+             {
+                 {"observables/contacts/count", Shape::Scalar, true, ""},
+                 {"connectivity/contacts", Shape::PerContactPair, true, ""},
+                 {"observables/contacts/branch", Shape::PerContactVector, false, "a"},
+                 {"observables/contacts/normal_force", Shape::PerContact, false, "F0"},
+                 {"observables/contacts/tangential_force", Shape::PerContactVector, false, "F0"},
+                 {"observables/contacts/rolling_torque", Shape::PerContactVector, false, "F0 a"},
+                 {"observables/contacts/state", Shape::PerContact, true, ""},
+                 {"observables/contacts/endpoints", Shape::PerContactVector, false, "a"},
+             });
+    return e;
+  }();
+  return all;
+}
 
 /// The shape of one frame (per-contact lists start empty and grow).
 std::vector<hsize_t> cellsOf(Shape shape, hsize_t particles) {
@@ -77,8 +86,8 @@ std::vector<hsize_t> cellsOf(Shape shape, hsize_t particles) {
   }
 }
 
-std::string valuePath(const char* group) {
-  return std::string(group) + "/value";
+std::string valuePath(const std::string& group) {
+  return group + "/value";
 }
 
 std::vector<double> tensor(const Sym3& s) {
@@ -182,7 +191,7 @@ Trajectory Trajectory::create(const std::string& path, const std::vector<double>
     h5::Handle parameters = h5::createGroup(file, "parameters");
     h5::setAttribute(parameters, "shearjam_input", input);
   }
-  for (const Element& e : kElements) {
+  for (const Element& e : elements()) {
     h5::Handle group = h5::createGroup(file, e.group);
     const hid_t type = e.integer ? H5T_NATIVE_INT : H5T_NATIVE_DOUBLE;
     const hsize_t n = static_cast<hsize_t>(N);
@@ -195,7 +204,7 @@ Trajectory Trajectory::create(const std::string& path, const std::vector<double>
       h5::Handle set(H5Dopen2(group, "value", H5P_DEFAULT), H5Dclose, "value");
       h5::setAttribute(set, "unit", std::string(e.unit));
     }
-    if (std::string(e.group) == kPosition) {
+    if (e.group == kPosition) {
       h5::FrameDataset step(group, "step", H5T_NATIVE_LONG, {}, false, 0);
       h5::FrameDataset time(group, "time", H5T_NATIVE_DOUBLE, {}, false, kNaN);
     } else {
@@ -229,7 +238,7 @@ Trajectory Trajectory::resume(const std::string& path, long frames) {
 
 void Trajectory::openDatasets() {
   sets_.clear();
-  for (const Element& e : kElements)
+  for (const Element& e : elements())
     sets_.emplace(valuePath(e.group), h5::FrameDataset(file_, valuePath(e.group)));
   sets_.emplace("step", h5::FrameDataset(file_, std::string(kPosition) + "/step"));
   sets_.emplace("time", h5::FrameDataset(file_, std::string(kPosition) + "/time"));
