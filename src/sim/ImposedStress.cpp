@@ -51,8 +51,9 @@ ImposedStress::Solved ImposedStress::solve(const View2<double>& rhs, double& rat
     a = stressOf(0, 1.0, false);
     b = stressOf(1, 0.0, true);
     const double sigmaA = a.part[kHydro].xy / volume + 1 / kSixPi;
-    const double sigmaB =
-        (b.part[kHydro].xy + b.part[kRepulsion].xy + b.part[kContact].xy) / volume;
+    double sumB = 0;  // every part: the hydrodynamic one, then each pair term's
+    for (const Sym3& part : b.part) sumB += part.xy;
+    const double sigmaB = sumB / volume;
     rate = (target_ - sigmaB) / sigmaA;
     s.rateIndependentStress = sigmaB;
     // |r_c| ≤ residual · unit_c (the solve's units; its own |b_c| where unit is 0)
