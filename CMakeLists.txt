@@ -30,8 +30,8 @@ set(SHEARJAM_ANALYSIS_INSTALL_DIR ${CMAKE_INSTALL_DATADIR}/shearjam/analysis)
 add_library(shearjam_kernels INTERFACE)
 target_include_directories(shearjam_kernels INTERFACE
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/kernels> $<INSTALL_INTERFACE:${SHEARJAM_KERNELS_INCLUDEDIR}>)
-# Kokkos Kernels is linked only where it is used (perf/AlternativeBenchmarks.cpp, which measures
-# its sparse matrix-vector product against our matrix-free operator).
+# Kokkos Kernels is linked only where it is used: shearjam_kernel_bench, which measures it against
+# our kernels (perf/AlternativeBenchmarks.cpp, perf/KokkosKernelsBenchmarks.cpp).
 target_link_libraries(shearjam_kernels INTERFACE Kokkos::kokkos)
 target_compile_options(shearjam_kernels INTERFACE
   $<BUILD_INTERFACE:$<$<COMPILE_LANG_AND_ID:CXX,GNU,Clang>:-Wall -Wextra -Wshadow>>)

@@ -68,15 +68,6 @@ double relativeDifference(const View2<double>& a, const View2<double>& b) {
   return diff / size;
 }
 
-/// A vector with every entry different (so that a wrong block or column shows).
-View2<double> testVector(int n) {
-  View2<double> x("bench::x", n, 1);
-  Kokkos::parallel_for(
-      "bench::testVector", RangePolicy(0, n),
-      KOKKOS_LAMBDA(const int k) { x(k, 0) = math::sin(0.37 * k + 0.1); });
-  return x;
-}
-
 void BM_AssembleCrs(benchmark::State& state) {
   Reference& r = reference(static_cast<int>(state.range(0)));
   for (auto _ : state) {

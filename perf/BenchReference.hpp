@@ -78,6 +78,16 @@ inline PairForceModel forceModel(const Reference& r) {
   return model;
 }
 
+/// A multi-vector with every entry different (so that a wrong block, row or column shows).
+inline View2<double> testVector(int n, int ncol = 1) {
+  View2<double> x("bench::x", n, ncol);
+  Kokkos::parallel_for(
+      "bench::testVector", RangePolicy(0, n), KOKKOS_LAMBDA(const int k) {
+        for (int c = 0; c < ncol; ++c) x(k, c) = math::sin(0.37 * k + 0.1 + c);
+      });
+  return x;
+}
+
 inline void counters(benchmark::State& state, const Reference& r) {
   const double N = static_cast<double>(r.op.radius.extent(0));
   state.counters["N"] = N;

@@ -41,6 +41,7 @@ namespace detail {
 
 /// Greedy colors of the particles with in(i) != 0 (in index order, each the smallest color
 /// none of its already colored neighbors in the set holds); returns the number of colors.
+// Hand-written: KokkosGraph SERIAL = these colors, as fast; VB 2x slower, not repeatable (NOTES).
 template <class Offsets, class Neighbors>
 int greedyColors(const Offsets& offsets, const Neighbors& nbr, const HostInts& in,
                  const HostInts& color) {

@@ -9,6 +9,7 @@ namespace shearjam {
 
 /// Inverts a symmetric positive definite 6×6 matrix in place (Cholesky, then L^-T L^-1).
 /// Returns false if it is not positive definite.
+// Hand-written: KokkosBatched's SerialLU+InverseLU (3.4: no Cholesky) is 1.1-1.5x slower (NOTES).
 KOKKOS_INLINE_FUNCTION bool invertSpd6(double m[6][6]) {
   double L[6][6] = {};
   for (int j = 0; j < 6; ++j) {

@@ -77,6 +77,7 @@ CgResult conjugateGradient(const Operator& A, const Preconditioner& M, const Vie
   const auto both = Kokkos::subview(work.sums, std::make_pair(0, 2 * ncol));
   const HostSums pAp(columns), rrz(both);  // rrz: r·r per column, then r·z per column
 
+  // Hand-written: KokkosBlas::dot is 1.9-5x faster, but this is 0.2% of a solve (perf/NOTES.md).
   squaredNorms("CG::bnorm", b, pAp);
   double bnorm[kMaxColumns], unit[kMaxColumns], rz[kMaxColumns];
   bool active[kMaxColumns];
@@ -87,6 +88,7 @@ CgResult conjugateGradient(const Operator& A, const Preconditioner& M, const Vie
   }
 
   A.apply(x, Ap);
+  // Hand-written: KokkosBlas::update is 1.8x slower on 2 columns (2.7x faster on 1; perf/NOTES.md).
   Kokkos::parallel_for(
       "CG::residual", RangePolicy(0, n), KOKKOS_LAMBDA(const int i) {
         for (int c = 0; c < ncol; ++c) r(i, c) = b(i, c) - Ap(i, c);
@@ -115,6 +117,7 @@ CgResult conjugateGradient(const Operator& A, const Preconditioner& M, const Vie
     A.applyDot(p, Ap, pAp);
     ColumnScalars alpha, beta;
     for (int c = 0; c < ncol; ++c) alpha.v[c] = active[c] && pAp(c) > 0 ? rz[c] / pAp(c) : 0;
+    // Hand-written: two KokkosBlas::axpby are 1.6-2x slower on 2 columns (2.2x faster on 1; NOTES).
     Kokkos::parallel_for(
         "CG::update", RangePolicy(0, n), KOKKOS_LAMBDA(const int i) {
           for (int c = 0; c < ncol; ++c) {
@@ -127,6 +130,7 @@ CgResult conjugateGradient(const Operator& A, const Preconditioner& M, const Vie
       beta.v[c] = rz[c] != 0 ? rrz(ncol + c) / rz[c] : 0;
       rz[c] = rrz(ncol + c);
     }
+    // Hand-written: KokkosBlas::axpby is 1.3-1.45x slower on 2 columns (2.5x faster on 1; NOTES).
     Kokkos::parallel_for(
         "CG::direction", RangePolicy(0, n), KOKKOS_LAMBDA(const int i) {
           for (int c = 0; c < ncol; ++c) p(i, c) = z(i, c) + beta.v[c] * p(i, c);

@@ -138,6 +138,7 @@ CgResult eisenstatIterations(const Loops& loops, const ResistanceOperator& A,
   double sums[kMaxColumns];
   double bnorm[kMaxColumns], unit[kMaxColumns], rnorm[kMaxColumns], rz[kMaxColumns];
   double ratio[kMaxColumns];  // |r|/(rᵀM⁻¹r)^½ at the last true residual
+  // Hand-written: runs in InlineLoops/TeamLoops too, in one thread or team: no KokkosBlas there.
   loops.sum("Eisenstat::bnorm", n, SquaredNorms{b, ncol}, sums, ncol);
   bool zero = false;
   for (int c = 0; c < ncol; ++c) {
