@@ -289,7 +289,7 @@ void fill(const View1<double>& v, const ColumnScalars& s, double sign) {
   Kokkos::deep_copy(v, h);
 }
 
-/// One call of loop `op`: ours as ConjugateGradient.hpp writes it, or KokkosBlas's.
+/// One call of loop `op`: ours (ConjugateGradient.hpp's own loops), or KokkosBlas's.
 void blas1(Blas1 op, bool kokkos, Blas1Vectors& v) {
   const int n = static_cast<int>(v.b.extent(0)), ncol = static_cast<int>(v.b.extent(1));
   const View2<double> b = v.b, Ap = v.Ap, x = v.x, r = v.r, p = v.p, z = v.z;
@@ -306,24 +306,9 @@ void blas1(Blas1 op, bool kokkos, Blas1Vectors& v) {
     if (op == kDirection) fill(v.betaView, beta, 1), KokkosBlas::axpby(v.ones, z, v.betaView, p);
   } else {
     if (op == kNorms) squaredNorms("CG::bnorm", b, sums);
-    if (op == kResidual)
-      Kokkos::parallel_for(
-          "CG::residual", RangePolicy(0, n), KOKKOS_LAMBDA(const int i) {
-            for (int c = 0; c < ncol; ++c) r(i, c) = b(i, c) - Ap(i, c);
-          });
-    if (op == kUpdate)
-      Kokkos::parallel_for(
-          "CG::update", RangePolicy(0, n), KOKKOS_LAMBDA(const int i) {
-            for (int c = 0; c < ncol; ++c) {
-              x(i, c) += alpha.v[c] * p(i, c);
-              r(i, c) -= alpha.v[c] * Ap(i, c);
-            }
-          });
-    if (op == kDirection)
-      Kokkos::parallel_for(
-          "CG::direction", RangePolicy(0, n), KOKKOS_LAMBDA(const int i) {
-            for (int c = 0; c < ncol; ++c) p(i, c) = z(i, c) + beta.v[c] * p(i, c);
-          });
+    if (op == kResidual) forColumns<CgResidual>("CG::residual", n, ncol, r, b, Ap);
+    if (op == kUpdate) forColumns<CgUpdate>("CG::update", n, ncol, x, r, p, Ap, alpha);
+    if (op == kDirection) forColumns<CgDirection>("CG::direction", n, ncol, p, z, beta);
   }
   Kokkos::fence();
 }

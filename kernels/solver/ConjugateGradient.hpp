@@ -62,6 +62,53 @@ struct CgWorkspace {
   CgVectors vectors() const { return {r, z, p, Ap, t, v, rh}; }
 };
 
+/// The CG's element-wise loops over NC columns. NC is a compile-time count so that the loops
+/// vectorize: over a runtime count they were 1.6–2.7× slower than KokkosBlas's on one column
+/// (perf/NOTES.md, session 35).
+template <int NC>
+struct CgResidual {  // r = b − Ap
+  View2<double> r, b, Ap;
+  KOKKOS_INLINE_FUNCTION void operator()(const int i) const {
+    for (int c = 0; c < NC; ++c) r(i, c) = b(i, c) - Ap(i, c);
+  }
+};
+template <int NC>
+struct CgUpdate {  // x += αp, r −= αAp
+  View2<double> x, r, p, Ap;
+  ColumnScalars alpha;
+  KOKKOS_INLINE_FUNCTION void operator()(const int i) const {
+    for (int c = 0; c < NC; ++c) {
+      x(i, c) += alpha.v[c] * p(i, c);
+      r(i, c) -= alpha.v[c] * Ap(i, c);
+    }
+  }
+};
+template <int NC>
+struct CgDirection {  // p = z + βp
+  View2<double> p, z;
+  ColumnScalars beta;
+  KOKKOS_INLINE_FUNCTION void operator()(const int i) const {
+    for (int c = 0; c < NC; ++c) p(i, c) = z(i, c) + beta.v[c] * p(i, c);
+  }
+};
+
+/// parallel_for over n rows of Loop<ncol>{members...} (ncol ≤ kMaxColumns).
+template <template <int> class Loop, class... Members>
+void forColumns(const char* label, int n, int ncol, const Members&... members) {
+  const RangePolicy rows(0, n);
+  switch (ncol) {
+    case 1:
+      return Kokkos::parallel_for(label, rows, Loop<1>{members...});
+    case 2:
+      return Kokkos::parallel_for(label, rows, Loop<2>{members...});
+    case 3:
+      return Kokkos::parallel_for(label, rows, Loop<3>{members...});
+    default:
+      static_assert(kMaxColumns == 4, "a case per column count");
+      return Kokkos::parallel_for(label, rows, Loop<kMaxColumns>{members...});
+  }
+}
+
 /// Solves A x = b for every column of b; x holds the initial guess on entry (warm start).
 /// Column c has converged when |r_c| ≤ tolerance · s_c, s_c = scale.v[c] where that is positive
 /// and |b_c| otherwise (the relative residual).
@@ -88,11 +135,8 @@ CgResult conjugateGradient(const Operator& A, const Preconditioner& M, const Vie
   }
 
   A.apply(x, Ap);
-  // Hand-written: KokkosBlas::update is 1.8x slower on 2 columns (2.7x faster on 1; perf/NOTES.md).
-  Kokkos::parallel_for(
-      "CG::residual", RangePolicy(0, n), KOKKOS_LAMBDA(const int i) {
-        for (int c = 0; c < ncol; ++c) r(i, c) = b(i, c) - Ap(i, c);
-      });
+  // Hand-written: KokkosBlas::update is 1.8x slower on 2 columns (perf/NOTES.md, session 35).
+  forColumns<CgResidual>("CG::residual", n, ncol, r, b, Ap);
   M.applyDot(r, z, rrz);
   Kokkos::deep_copy(p, z);
   for (int c = 0; c < ncol; ++c) rz[c] = rrz(ncol + c);
@@ -117,24 +161,15 @@ CgResult conjugateGradient(const Operator& A, const Preconditioner& M, const Vie
     A.applyDot(p, Ap, pAp);
     ColumnScalars alpha, beta;
     for (int c = 0; c < ncol; ++c) alpha.v[c] = active[c] && pAp(c) > 0 ? rz[c] / pAp(c) : 0;
-    // Hand-written: two KokkosBlas::axpby are 1.6-2x slower on 2 columns (2.2x faster on 1; NOTES).
-    Kokkos::parallel_for(
-        "CG::update", RangePolicy(0, n), KOKKOS_LAMBDA(const int i) {
-          for (int c = 0; c < ncol; ++c) {
-            x(i, c) += alpha.v[c] * p(i, c);
-            r(i, c) -= alpha.v[c] * Ap(i, c);
-          }
-        });
+    // Hand-written: two KokkosBlas::axpby are 1.6-2x slower on 2 columns (perf/NOTES.md).
+    forColumns<CgUpdate>("CG::update", n, ncol, x, r, p, Ap, alpha);
     M.applyDot(r, z, rrz);
     for (int c = 0; c < ncol; ++c) {
       beta.v[c] = rz[c] != 0 ? rrz(ncol + c) / rz[c] : 0;
       rz[c] = rrz(ncol + c);
     }
-    // Hand-written: KokkosBlas::axpby is 1.3-1.45x slower on 2 columns (2.5x faster on 1; NOTES).
-    Kokkos::parallel_for(
-        "CG::direction", RangePolicy(0, n), KOKKOS_LAMBDA(const int i) {
-          for (int c = 0; c < ncol; ++c) p(i, c) = z(i, c) + beta.v[c] * p(i, c);
-        });
+    // Hand-written: KokkosBlas::axpby is 1.3-1.45x slower on 2 columns (perf/NOTES.md).
+    forColumns<CgDirection>("CG::direction", n, ncol, p, z, beta);
   }
 }
 
