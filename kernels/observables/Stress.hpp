@@ -28,12 +28,15 @@ enum StressPart {
   kContact = 1 + kContactTerm,
   kStressParts = 1 + kPairTerms
 };
-/// The parts' names as every output spells them (series columns, summary fields, datasets).
-inline constexpr std::array<const char*, kStressParts> kStressPartNames = [] {
+namespace detail {
+constexpr std::array<const char*, kStressParts> stressPartNames() {
   std::array<const char*, kStressParts> n{"hydro"};
   for (int t = 0; t < kPairTerms; ++t) n[1 + t] = kPairTermNames[t];
   return n;
-}();
+}
+}  // namespace detail
+/// The parts' names as every output spells them (series columns, summary fields, datasets).
+inline constexpr std::array<const char*, kStressParts> kStressPartNames = detail::stressPartNames();
 
 enum class StressletRoute { Dipole, Resistance };
 

@@ -35,26 +35,27 @@ using PairTerms = decltype(pairTerms(std::declval<const PairForceModel&>(),
 inline constexpr int kPairTerms = static_cast<int>(std::tuple_size_v<PairTerms>);
 
 namespace detail {
-template <std::size_t... I>
-constexpr std::array<const char*, kPairTerms> pairTermNames(std::index_sequence<I...>) {
-  return {std::tuple_element_t<I, PairTerms>::kName...};
+// Over the tuple's types directly: nvcc 11.8 cannot expand a pack of tuple_element_t.
+template <class... T>
+constexpr std::array<const char*, sizeof...(T)> pairTermNames(const std::tuple<T...>*) {
+  return {T::kName...};
 }
-template <class Term, std::size_t... I>
-constexpr int pairTermIndex(std::index_sequence<I...>) {
-  int index = -1;
-  ((index = index < 0 && std::is_same_v<Term, std::tuple_element_t<I, PairTerms>> ? int(I) : index),
-   ...);
-  return index;
+template <class Term, class... T>
+constexpr int pairTermIndex(const std::tuple<T...>*) {
+  constexpr bool same[] = {std::is_same_v<Term, T>...};
+  for (std::size_t i = 0; i < sizeof...(T); ++i)
+    if (same[i]) return static_cast<int>(i);
+  return -1;
 }
 }  // namespace detail
 
 /// The terms' names, in their order.
 inline constexpr std::array<const char*, kPairTerms> kPairTermNames =
-    detail::pairTermNames(std::make_index_sequence<kPairTerms>{});
+    detail::pairTermNames(static_cast<const PairTerms*>(nullptr));
 /// The place of a term in the list (for the outputs that single one out, e.g. the contact stress).
 template <class Term>
 inline constexpr int kPairTermIndex =
-    detail::pairTermIndex<Term>(std::make_index_sequence<kPairTerms>{});
+    detail::pairTermIndex<Term>(static_cast<const PairTerms*>(nullptr));
 inline constexpr int kRepulsionTerm = kPairTermIndex<Repulsion>;
 inline constexpr int kContactTerm = kPairTermIndex<ContactTerm>;
 
