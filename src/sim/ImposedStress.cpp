@@ -25,9 +25,13 @@ void ImposedStress::restoreStart() {
   Kokkos::deep_copy(columns_, columnsAtStart_);
 }
 
-ImposedStress::Solved ImposedStress::solve(const View2<double>& rhs, double& rate, double volume,
-                                           double tolerance, const SolveColumns& solveColumns,
-                                           const ColumnStress& stressOf, const View2<double>& W) {
+ImposedStress::Solved ImposedStress::solve(VelocitySolve& v, double& rate, double volume,
+                                           double tolerance, const View2<double>& W) {
+  // Column A: the unit rate's forcing; column B: the pair forces at rest.
+  v.affineForcing(1.0, 0);
+  const PairVirials pairs = v.pairForces(1, true);
+  v.guess(columns_);
+  const View2<double>& rhs = v.rhs();
   const ColumnGram g = columnGram(rhs, gramSums_);
   // The columns' tolerance shares need γ̇, which the solve yields. Column B is solved as W₀
   // around the last rate, whose change per evaluation is small (a few 10⁻⁴ of it), so column
@@ -46,10 +50,10 @@ ImposedStress::Solved ImposedStress::solve(const View2<double>& rhs, double& rat
         columnUnits(g, rate, base, change, base != 0 ? kAroundRateShare : 0.5);
     double residual = 0;
     shiftColumn(rhs, base), shiftColumn(columns_, base);
-    s.cgIterations += solveColumns(unit, pass > 1, residual);
+    s.cgIterations += v.solve(columns_, unit, pass > 1, residual);
     shiftColumn(rhs, -base), shiftColumn(columns_, -base);
-    a = stressOf(0, 1.0, false);
-    b = stressOf(1, 0.0, true);
+    a = v.stress(columns_, 0, 1.0, nullptr);
+    b = v.stress(columns_, 1, 0.0, &pairs);
     const double sigmaA = a.part[kHydro].xy / volume + 1 / kSixPi;
     double sumB = 0;  // every part: the hydrodynamic one, then each pair term's
     for (const Sym3& part : b.part) sumB += part.xy;

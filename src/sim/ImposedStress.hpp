@@ -5,10 +5,9 @@
 /// velocities in one solve of two right-hand sides (docs/model.md §Velocities). Column A is the
 /// unit-rate forcing, column B the repulsive and contact forces at rest; σ_xy is linear in γ̇,
 /// σ = γ̇ (σ_A + η0) + σ_B, so γ̇ = (σ − σ_B)/(σ_A + η0) holds the imposed stress exactly.
-#include <functional>
-
 #include "core/ColumnSums.hpp"
 #include "observables/Stress.hpp"
+#include "sim/VelocitySolve.hpp"
 
 namespace shearjam {
 
@@ -32,13 +31,6 @@ class ImposedStress {
   void keepStart();
   void restoreStart();
 
-  /// PCG on the columns' right-hand sides into columns() (its units, whether it goes on from
-  /// the last pass); returns the iterations and sets the relative residual.
-  using SolveColumns = std::function<int(const ColumnScalars& unit, bool again, double& residual)>;
-  /// The stress sum of one column (0: A, 1: B) at `rate`, with or without the non-hydrodynamic
-  /// parts.
-  using ColumnStress = std::function<StressParts(int column, double rate, bool nonHydro)>;
-
   struct Solved {
     StressParts stress;  ///< of the velocities W at the rate found (sums, not divided by V)
     int cgIterations = 0;
@@ -47,10 +39,10 @@ class ImposedStress {
     bool converged = true;             ///< false: kMaxSolvePasses solves missed `tolerance`
     int passes = 0;
   };
-  /// Solves `rhs` (columns A and B set) for the rate that holds the target: `rate` in, the last
-  /// rate (the base of the solve); out, the rate found. Writes W = γ̇ U_A + U_B.
-  Solved solve(const View2<double>& rhs, double& rate, double volume, double tolerance,
-               const SolveColumns& solveColumns, const ColumnStress& stressOf,
+  /// Sets columns A and B of the engine's right-hand side and solves them for the rate that
+  /// holds the target: `rate` in, the last rate (the base of the solve); out, the rate found.
+  /// Writes W = γ̇ U_A + U_B.
+  Solved solve(VelocitySolve& v, double& rate, double volume, double tolerance,
                const View2<double>& W);
 
   /// Solves per evaluation at most (the first with the last γ̇'s tolerance shares, then on

@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "observables/Rattlers.hpp"
+#include "sim/ImposedRate.hpp"
 #include "sim/Units.hpp"
 #include "solver/ConjugateGradient.hpp"
 #include "solver/StressColumns.hpp"
@@ -173,6 +174,34 @@ Configuration Simulation::configuration() const {
   return c;
 }
 
+/// The engine's side of one velocity evaluation of `state` at time `at`, for the shear controls.
+class Simulation::Evaluation final : public VelocitySolve {
+ public:
+  Evaluation(Simulation& sim, const State& state, double at) : sim_(sim), state_(state), at_(at) {}
+  const View2<double>& rhs() const override { return sim_.rhs_; }
+  void affineForcing(double rate, int column) override {
+    sim_.op_.affineForcing(sim_.geom_, rate, sim_.rhs_, column);
+  }
+  PairVirials pairForces(int column, bool set) override {
+    return sim_.pairForces(state_, column, set);
+  }
+  void guess(const View2<double>& x) override { sim_.warmStart_.guess(x, at_); }
+  int solve(const View2<double>& x, const ColumnScalars& unit, bool again,
+            double& residual) override {
+    return sim_.solveVelocities(x, at_, residual, unit, again);
+  }
+  StressParts stress(const View2<double>& x, int column, double rate,
+                     const PairVirials* pairs) override {
+    PhaseScope timed(sim_.timing_, Phase::Stress);
+    return computeStress(sim_.hydroStress(x, column, rate), pairs);
+  }
+
+ private:
+  Simulation& sim_;
+  const State& state_;
+  const double at_;
+};
+
 StepInfo Simulation::solve(const State& state, double at, bool refactor) {
   ProfilingRegion region("Simulation::solve");
   ++evaluations_;
@@ -198,30 +227,12 @@ StepInfo Simulation::solve(const State& state, double at, bool refactor) {
                     strain_, bad));
   StepInfo info;
   StressParts stress;  // sums of the velocities solved for
+  Evaluation v(*this, state, at);
   if (!imposedStress_.active()) {
-    // b = R_FE:E∞ + F_R + F_C
-    op_.affineForcing(geom_, rate_, rhs_, 0);
-    const PairVirials pairs = pairForces(state, 0, false);
-    warmStart_.guess(W_, at);
-    info.cgIterations = solveVelocities(W_, at, info.cgResidual);
-    PhaseScope timed(timing_, Phase::Stress);
-    stress = computeStress(hydroStress(W_, 0, rate_), &pairs);
+    stress = ImposedRate::solve(v, rate_, W_, info.cgIterations, info.cgResidual);
   } else {
-    // Column A: unit-rate forcing; column B: F_R + F_C at rest (ImposedStress).
-    op_.affineForcing(geom_, 1.0, rhs_, 0);
-    const PairVirials pairs = pairForces(state, 1, true);
-    const View2<double>& columns = imposedStress_.columns();
-    warmStart_.guess(columns, at);
-    const ImposedStress::Solved s = imposedStress_.solve(
-        rhs_, rate_, state.box.volume(), params_.solver.tolerance,
-        [&](const ColumnScalars& unit, bool again, double& residual) {
-          return solveVelocities(columns, at, residual, unit, again);
-        },
-        [&](int column, double rate, bool nonHydro) {
-          PhaseScope timed(timing_, Phase::Stress);
-          return computeStress(hydroStress(columns, column, rate), nonHydro ? &pairs : nullptr);
-        },
-        W_);
+    const ImposedStress::Solved s =
+        imposedStress_.solve(v, rate_, state.box.volume(), params_.solver.tolerance, W_);
     info.cgIterations = s.cgIterations, info.cgResidual = s.cgResidual;
     info.rateIndependentStress = s.rateIndependentStress / stressUnit_;
     if (!s.converged)

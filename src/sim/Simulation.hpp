@@ -179,6 +179,7 @@ class Simulation {
   /// The step's scheme (integrator.method), and the evaluations it asks for in one step.
   std::unique_ptr<Integrator> integrator_;
   class StepStages;
+  class Evaluation;     ///< a velocity evaluation as the shear controls see it (VelocitySolve)
   int lastStages_ = 0;  ///< rkc: the stages of the last step
   double largestRadius_ = 0;
   double driftSinceBuild_ = 0, strainSinceBuild_ = 0, cutoffMax_ = 0;
