@@ -7,7 +7,6 @@
 /// force is its struct, its parameters in PairForceModel and one entry there; its stress part,
 /// named by its kName, then comes in every output (observables/Stress.hpp).
 #include <array>
-#include <string>
 #include <tuple>
 #include <type_traits>
 #include <utility>
@@ -70,16 +69,12 @@ inline PairVirials addPairForces(const PairForceModel& model, const View1<double
                                  const NeighborList& list, const PairGeometries& geom,
                                  const ContactHistory& history, const View2<double>& b, int col,
                                  bool set) {
-  static const auto labels = [] {  // "PairForces::repulsion", ...: the kernels' profiling names
-    std::array<std::string, kPairTerms> l;
-    for (int t = 0; t < kPairTerms; ++t) l[t] = std::string("PairForces::") + kPairTermNames[t];
-    return l;
-  }();
   PairVirials v;
   const PairTerms terms = pairTerms(model, history);
-  auto add = [&](auto index, const auto& term) {  // the first term sets the rows, the rest add
-    v.term[index] =
-        addPairTerm(labels[index].c_str(), term, radius, list, geom, b, col, set && index == 0);
+  // The first term sets the rows, the rest add; each kernel is labelled by its term's name.
+  auto add = [&](int index, const auto& term) {
+    v.term[index] = addPairTerm(std::decay_t<decltype(term)>::kName, term, radius, list, geom, b,
+                                col, set && index == 0);
   };
   std::apply(
       [&](const auto&... term) {
