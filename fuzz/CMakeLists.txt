@@ -11,6 +11,7 @@ endif()
 add_library(shearjam_fuzz_readers STATIC ../src/sim/Configuration.cpp ../src/io/LfdemFile.cpp
                                          ../src/io/LfdemBinaryFile.cpp
                                          ../src/io/Checkpoint.cpp
+                                         ../src/io/CheckpointLegacy.cpp
                                          ../src/io/Hdf5.cpp)
 target_link_libraries(shearjam_fuzz_readers PUBLIC shearjam_kernels shearjam_config fmt::fmt
                                                    HDF5::HDF5)
