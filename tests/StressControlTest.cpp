@@ -7,11 +7,13 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <sstream>
 
 #include "Shell.hpp"
 #include "TestSystems.hpp"
 #include "run/Run.hpp"
+#include "run/Summary.hpp"
 #include "sim/Simulation.hpp"
 
 using namespace shearjam;
@@ -213,7 +215,27 @@ TEST(StressControl, StopsAsShearJammedBeyondTheJammingViscosity) {
   EXPECT_LT(r.eta_r, 1e9);
   EXPECT_GT(r.eta_r, 1.5);
   EXPECT_LT(r.strainAveraged, 0.05);
-  EXPECT_NE(slurp(dir / "summary.json").find("\"jammed\": true"), std::string::npos);
+  const std::string summary = slurp(dir / "summary.json");
+  EXPECT_NE(summary.find("\"jammed\": true"), std::string::npos);
+  for (const char* bad : {": inf", ": -inf", ": nan", ": -nan"})
+    EXPECT_EQ(summary.find(bad), std::string::npos) << bad;
+}
+
+TEST(StressControl, ASummaryWritesNonFiniteNumbersAsNull) {
+  // A shear-jammed run's drift can be infinite (its rate has no spread): JSON has no inf or NaN,
+  // and Python's json refused the summary of the first shear-jammed validation point (session
+  // 35, docs/validation/f2a_rolling_lfdem), so they are written as null.
+  RunSummary r;
+  r.jammed = true;
+  r.drift = std::numeric_limits<double>::infinity();
+  r.eta_r_err = std::numeric_limits<double>::quiet_NaN();
+  r.eta_r = 67624.1;
+  const std::string json = summaryJson(Params{}, r, 2);
+  EXPECT_NE(json.find("\"drift_sigmas\": null,"), std::string::npos) << json;
+  EXPECT_NE(json.find("\"eta_r_err\": null,"), std::string::npos) << json;
+  EXPECT_NE(json.find("\"eta_r\": 67624.1,"), std::string::npos) << json;
+  for (const char* bad : {": inf", ": -inf", ": nan", ": -nan"})
+    EXPECT_EQ(json.find(bad), std::string::npos) << bad;
 }
 
 TEST(StressControl, RateControlledRunAlsoStopsBeyondTheJammingViscosity) {

@@ -107,8 +107,9 @@ RunSummary summarize(const Simulation& sim, const RunState& st, const Params& pa
 std::string summaryJson(const Params& params, const RunSummary& r, int rattlerThreshold) {
   const bool pa = params.physics.F0 > 0;
   std::string t = "{\n";
-  auto field = [&](const char* name, double v) {
-    t += fmt::format("  \"{}\": {:.10g},\n", name, v);
+  auto field = [&](const char* name, double v) {  // JSON has no inf or NaN: null
+    t += std::isfinite(v) ? fmt::format("  \"{}\": {:.10g},\n", name, v)
+                          : fmt::format("  \"{}\": null,\n", name);
   };
   auto flag = [&](const char* name, bool v) {
     t += fmt::format("  \"{}\": {},\n", name, v ? "true" : "false");
