@@ -50,6 +50,7 @@ void expectSameState(const SimulationState& a, const SimulationState& b) {
   EXPECT_EQ(a.rate, b.rate);
   EXPECT_EQ(a.steps, b.steps);
   EXPECT_EQ(a.nextStep, b.nextStep);
+  EXPECT_EQ(a.lastStepSlip, b.lastStepSlip);
   EXPECT_EQ(a.rejectedSteps, b.rejectedSteps);
   EXPECT_EQ(a.evaluations, b.evaluations);
   EXPECT_EQ(a.redoCauses, b.redoCauses);
@@ -130,11 +131,12 @@ TEST(Checkpoint, RestartContinuesBitIdentically) {
   // proposed next step must carry over (a tolerance that rejects steps, to carry those too);
   // "/rkc": the same with integrator.method = "rkc" (4 stages); "/rkcauto": stages "auto",
   // whose spectral radius estimate must carry over (re-estimated at step 25, after the restart);
-  // "/onset": "rkcauto" with today's spring_onset "bounded" (the others run "free").
+  // "/onset": "rkcauto" with today's spring_onset "bounded" (the others run "free");
+  // "/heunlast": heun with slip_source "last_step", whose last step's slip must carry over.
   const fs::path dir = test::scratchDir("checkpoint_restart");
   for (const std::string variant :
        {"stress", "rate", "stress/team", "rate/error", "stress/error", "rate/rkc", "stress/rkc",
-        "rate/rkcauto", "stress/rkcauto", "stress/onset"}) {
+        "rate/rkcauto", "stress/rkcauto", "stress/onset", "stress/heunlast"}) {
     const std::string control = variant.substr(0, variant.find('/'));
     const std::string how =
         variant.find('/') == std::string::npos ? "" : variant.substr(variant.find('/') + 1);
@@ -152,6 +154,9 @@ TEST(Checkpoint, RestartContinuesBitIdentically) {
       if (how != "onset") p.integrator.spring_onset = choice::SpringOnset::Free;
     }
     if (rkc) p.integrator.method = choice::Method::Rkc, p.integrator.stages = how == "rkc" ? 4 : 0;
+    if (how == "heunlast")  // LF_DEM's step: the slip bound from the last step's velocities
+      p.integrator.method = choice::Method::Heun,
+      p.integrator.slip_source = choice::SlipSource::LastStep;
     // rkc's steps are longer: fewer of them end while k_n "auto" still adapts.
     const int n = rkc ? 20 : 60;
     Simulation straight(p, generatePacking(p.system));
@@ -180,6 +185,9 @@ TEST(Checkpoint, RestartContinuesBitIdentically) {
     EXPECT_GT(springs, 10) << variant << ": the test must carry stretched springs";
     EXPECT_NE(c.sim.kn, a.kn) << variant << ": k_n adapted in the second half";
     EXPECT_EQ(c.sim.solveHistory, 2) << variant << ": the warm-start history is carried";
+    if (how == "heunlast") {
+      EXPECT_GT(c.sim.lastStepSlip, 0) << variant << ": the last step's slip is carried";
+    }
     if (how == "rkcauto" || how == "onset") {
       EXPECT_GT(c.sim.spectralRadius, 0) << variant << ": the estimate is carried";
     }

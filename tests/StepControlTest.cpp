@@ -391,6 +391,82 @@ TEST(StepControl, UnderLfdemsSlipBoundTheDisplacementRuleLeavesTheRollingSlipAlo
   }
 }
 
+TEST(StepControl, HeunWithoutErrorControlStepsWithTheMeanOfItsTwoVelocities) {
+  // Heun's step under the displacement rule is x₀ + dt (U₀ + U₁)/2, with U₁ the velocities at
+  // Euler's x₀ + dt U₀. Euler's first two steps give both independently: its first step is dt
+  // U₀ (the same dt: the same state and rule), its second dt₂ U₁. The non-affine displacements
+  // agree to the solves' tolerance (1e-8 relative residual; measured 1e-16: the warm starts
+  // happen to agree here). (Until session 36, without error control U₀ was overwritten by U₁'s
+  // solve, and the step was x₀ + dt U₁, which is stable to half Heun's step.)
+  Params p = frictionalRate();
+  test::displacementSteps(p, choice::Method::Heun);
+  Simulation heun(p, generatePacking(p.system));
+  const double dt = heun.step().dt;
+  const std::vector<double> Dh = heun.state().displacement;
+  p.integrator.method = choice::Method::Euler;
+  Simulation euler(p, generatePacking(p.system));
+  ASSERT_EQ(euler.step().dt, dt);
+  const std::vector<double> D1 = euler.state().displacement;  // dt U₀
+  const double dt2 = euler.step().dt;
+  const std::vector<double> D2 = euler.state().displacement;  // dt U₀ + dt₂ U₁
+  double largest = 0, worst = 0, fromU1 = 0;
+  for (size_t k = 0; k < Dh.size(); ++k) {
+    const double dtU1 = dt / dt2 * (D2[k] - D1[k]);
+    largest = std::max(largest, std::fabs(Dh[k]));
+    worst = std::max(worst, std::fabs(Dh[k] - 0.5 * (D1[k] + dtU1)));
+    fromU1 = std::max(fromU1, std::fabs(Dh[k] - dtU1));
+  }
+  std::printf("worst %.3g, from U1 %.3g of the largest\n", worst / largest, fromU1 / largest);
+  EXPECT_LT(worst, 1e-6 * largest);
+  EXPECT_GT(fromU1, 1e-4 * largest)  // measured 5.3e-4
+      << "U₀ and U₁ must differ for the test to tell them apart";
+}
+
+TEST(StepControl, FromTheLastStepsVelocitiesHeunsSlipBoundLetsStickingSpringsStepFarther) {
+  // slip_source "last_step" (LF_DEM's rule) bounds the slip of the velocities the last step
+  // moved with: Heun's mean (U₀ + U₁)/2, in which a stiff sticking spring's overshoot cancels,
+  // so it allows longer steps than the slip at the step's start (measured: 134 against 148 to
+  // time 0.1). Its first step has no last step and is the same. Without friction no slip
+  // bounds a step: the same trajectory, bit for bit.
+  for (const double muS : {0.0, 1.0}) {
+    // Case A of the LF_DEM comparison (docs/validation/lfdem/dynamic), at N = 100
+    Params p = test::frictionalStressParams(100, 0.5);
+    p.physics.conventions = choice::Conventions::Lfdem;
+    presetConventions(p);
+    p.physics.mu_s = muS, p.physics.mu_r = 0, p.physics.kn = 1e4;
+    test::displacementSteps(p, choice::Method::Heun);
+    p.integrator.slip_bound = choice::SlipBound::Sliding;
+    Simulation startOne(p, generatePacking(p.system));
+    const double firstStart = startOne.step().dt;
+    const Trajectory start = runTo(p, 0.1);
+    p.integrator.slip_source = choice::SlipSource::LastStep;
+    Simulation lastOne(p, generatePacking(p.system));
+    EXPECT_EQ(lastOne.step().dt, firstStart) << "mu_s " << muS;
+    const Trajectory last = runTo(p, 0.1);
+    if (muS == 0) {
+      EXPECT_EQ(last.steps, start.steps);
+      EXPECT_EQ(last.displacement, start.displacement);
+    } else {
+      EXPECT_LT(last.steps, start.steps) << "the mean's smaller slip must allow longer steps";
+    }
+    std::printf("mu_s %g: %ld steps (start), %ld (last_step)\n", muS, start.steps, last.steps);
+  }
+}
+
+TEST(StepControl, TheLastStepsSlipNeedsTheDisplacementRule) {
+  Params p = frictionalRate();
+  p.integrator.method = choice::Method::Rkc;
+  p.integrator.step = choice::StepRule::Error;
+  p.integrator.slip_source = choice::SlipSource::LastStep;
+  try {
+    validate(p, "in.toml");
+    FAIL() << "slip_source \"last_step\" with step \"error\" must be refused";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("in.toml: integrator.slip_source"), std::string::npos)
+        << e.what();
+  }
+}
+
 TEST(StepControl, TheControllerAcceptsProposesAndRedoesByEachErrorModel) {
   // Tolerance 1e-3. Accepted at error 2.5e-4: the next step may be 0.9·(1e-3/2.5e-4)^½ = 1.8
   // times longer (the O(dt²) estimate's factor), at most 2 (at error 1e-4: 0.9·√10 > 2).

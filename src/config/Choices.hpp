@@ -170,6 +170,16 @@ struct Table<SlipBound> {
        "the sliding slip alone, the rolling slip never (LF_DEM's rule)"}};
 };
 
+enum class SlipSource { Start, LastStep };
+template <>
+struct Table<SlipSource> {
+  static constexpr Entry<SlipSource> entries[] = {
+      {SlipSource::Start, "start", "the velocities at the step's start"},
+      {SlipSource::LastStep, "last_step",
+       "the velocities the last step moved with, on its last stage's contacts (heun: the "
+       "predictor-corrector mean; LF_DEM's rule, System::updateInteractions)"}};
+};
+
 enum class ErrorModel { Smooth, Stiff, Cones };
 template <>
 struct Table<ErrorModel> {

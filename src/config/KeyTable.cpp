@@ -174,6 +174,8 @@ const std::vector<KeySpec>& keySpecs() {
       choiceKey(&P::integrator, &P::Integrator::slip_bound, "integrator", "slip_bound",
                 "step = \"displacement\": the contact slips disp_max bounds (set by "
                 "physics.conventions unless given)"),
+      choiceKey(&P::integrator, &P::Integrator::slip_source, "integrator", "slip_source",
+                "step = \"displacement\": whose velocities give the contact slip it bounds"),
       numberKey(&P::integrator, &P::Integrator::tolerance, "integrator", "tolerance",
                 {0, 0.1, true, false},
                 "step = \"error\": largest local error of a step, on positions and contact "

@@ -236,6 +236,10 @@ void validate(const Params& p, const std::string& origin) {
     throw fail(
         "integrator.step = \"error\" needs integrator.method = \"midpoint\" or \"rkc\" (the "
         "error is the difference between an Euler step and the method's)");
+  if (p.integrator.slip_source == SlipSource::LastStep && p.integrator.errorControlled())
+    throw fail(
+        "integrator.slip_source = \"last_step\" needs integrator.step = \"displacement\" (the "
+        "error-controlled step takes no slip bound from past velocities)");
   if (p.physics.kn_softening == KnSoftening::Transient && p.run.transientAuto())
     throw fail(
         "physics.kn_softening = \"transient\" needs a numeric run.transient_strain (with "

@@ -44,10 +44,13 @@ class Heun final : public Integrator {
   SchemeResult trial(StageEvaluator& f, double dt, const StepInfo& first, const View2<double>& U0,
                      int& iterations) override {
     const double rate0 = f.rate();
+    // U₀ kept first: without error control it is the live velocities, which the corrector's
+    // solve overwrites (the mean was U₁ alone, a scheme stable only to half Heun's step).
+    Kokkos::deep_copy(mean_, U0);
     SchemeResult r;
     r.info = f.evaluate(U0, rate0, dt, 1.0);  // at t + dt
     iterations += r.info.cgIterations;
-    average(U0, f.velocities(), mean_);
+    average(mean_, f.velocities(), mean_);
     r.U = &mean_, r.rate = 0.5 * (rate0 + f.rate());
     StressReport& s = r.info.stress;
     const auto mean = [](Sym3& part, const Sym3& atStart) {

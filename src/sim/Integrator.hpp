@@ -53,7 +53,9 @@ class Integrator {
   virtual double longestStableStep() const { return std::numeric_limits<double>::infinity(); }
   /// The solves (Chebyshev stages) a step dt takes; 0 for the schemes that do not count them.
   virtual int stages(double /*dt*/) const { return 0; }
-  /// A trial of length dt from U₀ (`first`: its evaluation); adds the CG iterations.
+  /// A trial of length dt from U₀ (`first`: its evaluation); adds the CG iterations. Without
+  /// error control U₀ is the live velocities, which each evaluation overwrites: a scheme that
+  /// needs U₀ after its first evaluation keeps a copy.
   virtual SchemeResult trial(StageEvaluator& f, double dt, const StepInfo& first,
                              const View2<double>& U0, int& iterations) = 0;
   /// k_n was scaled by `ratio`: the stiff modes (the springs') scale with it.

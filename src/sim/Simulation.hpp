@@ -138,6 +138,9 @@ class Simulation {
   PairVirials pairForces(const State& state, int column, bool set);
   HydroStressSum hydroStress(const View2<double>& W, int column, double rate) const;
   double stepSize(const View2<double>& W, double& wMax) const;
+  /// The largest contact slip speed of (W, rate) over `states`' active contacts, of the slips
+  /// the step rule bounds (integrator.slip_bound; geometry geom_); 0 without friction.
+  double boundedContactSlip(const View2<double>& W, double rate, const ContactStates& states) const;
   /// step = "error", friction acting: the longest step the springs' onsets, releases and the
   /// approaching pairs' touches allow (integrator.spring_onset, spring_release), from the
   /// step's start (W0_, the live springs and geometry); +∞ when none binds.
@@ -169,6 +172,7 @@ class Simulation {
   /// step = "error": accepts, redoes and proposes steps; the steps it redid with a smaller dt.
   StepController control_;
   long rejectedSteps_ = 0;
+  double lastStepSlip_ = -1;  ///< slip_source "last_step": the last step's slip; −1 = none yet
   long evaluations_ = 0;
   RedoCounts redoCounts_;
   RedoDiagnosis redoDiagnosis_;

@@ -42,6 +42,7 @@ SimulationState Simulation::state() const {
   s.nextStep = control_.nextStep(), s.rejectedSteps = rejectedSteps_;
   s.redoCauses.assign(redoCounts_.n.begin(), redoCounts_.n.end());
   s.spectralRadius = integrator_->spectralRadius();
+  s.lastStepSlip = lastStepSlip_;
   s.rateChange = imposedStress_.rateChange();
   s.kn = forceModel_.contact.kn;
   s.strainAtAdaptation = stiffness_.window().start;
@@ -88,6 +89,7 @@ void Simulation::restore(const SimulationState& s) {
   strain_ = s.strain, time_ = s.time, rate_ = s.rate, steps_ = s.steps;
   evaluations_ = s.evaluations;
   control_.setNextStep(s.nextStep), rejectedSteps_ = s.rejectedSteps;
+  lastStepSlip_ = s.lastStepSlip;
   redoCounts_ = RedoCounts{};
   // An older state's redos have no cause: the causes then sum to fewer than rejectedSteps_.
   if (s.redoCauses.size() == redoCounts_.n.size())

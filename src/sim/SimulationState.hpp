@@ -26,7 +26,8 @@ struct SimulationState {
   long rejectedSteps = 0;  ///< integrator.step = "error": steps redone with a smaller dt
   std::vector<long> redoCauses;  ///< those by cause (RedoCause order); empty in older states
   double spectralRadius = 0;     ///< rkc, stages "auto": the last estimate; 0 = none yet
-  double kn = 0;                 ///< current k_n (k_t, k_r follow from the ratios)
+  double lastStepSlip = -1;  ///< slip_source "last_step": the last step's largest slip; −1 = none
+  double kn = 0;             ///< current k_n (k_t, k_r follow from the ratios)
   double strainAtAdaptation = 0, overlapInWindow = -1e300;
   double driftSinceBuild = 0, strainSinceBuild = 0;
   int needBuild = 1;
@@ -77,6 +78,7 @@ std::enable_if_t<std::is_same_v<std::decay_t<S>, SimulationState>> forEachDatase
   f(DatasetName{"step_control", "rejected_steps"}, s.rejectedSteps);
   f(DatasetName{"step_control", "redo_causes"}, s.redoCauses);
   f(DatasetName{"step_control", "spectral_radius"}, s.spectralRadius);
+  f(DatasetName{"step_control", "last_step_slip", 1, true}, s.lastStepSlip);
   f(DatasetName{"stiffness", "kn"}, s.kn);
   f(DatasetName{"stiffness", "strain_at_adaptation"}, s.strainAtAdaptation);
   f(DatasetName{"stiffness", "overlap_in_window"}, s.overlapInWindow);

@@ -66,18 +66,25 @@ double Simulation::stepSize(const View2<double>& W, double& wMax) const {
   const double dMax = params_.integrator.disp_max;
   const double strainMax = std::min(dMax, params_.run.output_strain);
   double speed = std::max({std::fabs(rate_) * dMax / strainMax, wMax, imposedStress_.jamRate()});
-  if (forceModel_.contact.frictional()) {
-    // "displacement" bounds both slips whenever friction acts (slip_bound "friction", the
-    // published runs' rule) or the sliding slip alone ("sliding", LF_DEM's rule); "error" those
-    // of the springs that act (its error estimate holds the rest).
-    const ContactLaw& c = forceModel_.contact;
-    const Params::Integrator& in = params_.integrator;
-    const bool both = !in.errorControlled() && in.slip_bound == choice::SlipBound::Friction;
-    const bool rolling = in.errorControlled() ? c.muR > 0 : both;
-    speed = std::max(speed, largestContactSlip(op_.list, geom_, radius_, W, rate_,
-                                               live_.contacts.state, both || c.muS > 0, rolling));
-  }
+  const bool lastStep = params_.integrator.slip_source == choice::SlipSource::LastStep;
+  if (lastStep && lastStepSlip_ >= 0)
+    speed = std::max(speed, lastStepSlip_);
+  else
+    speed = std::max(speed, boundedContactSlip(W, rate_, live_.contacts.state));
   return dMax / (speed > 0 ? speed : rateUnit_);
+}
+
+double Simulation::boundedContactSlip(const View2<double>& W, double rate,
+                                      const ContactStates& states) const {
+  // "displacement" bounds both slips whenever friction acts (slip_bound "friction", the
+  // published runs' rule) or the sliding slip alone ("sliding", LF_DEM's rule); "error" those
+  // of the springs that act (its error estimate holds the rest).
+  const ContactLaw& c = forceModel_.contact;
+  if (!c.frictional()) return 0;
+  const Params::Integrator& in = params_.integrator;
+  const bool both = !in.errorControlled() && in.slip_bound == choice::SlipBound::Friction;
+  const bool rolling = in.errorControlled() ? c.muR > 0 : both;
+  return largestContactSlip(op_.list, geom_, radius_, W, rate, states, both || c.muS > 0, rolling);
 }
 
 double Simulation::springStepBound() const {
@@ -247,6 +254,12 @@ StepInfo Simulation::step() {
     }
     info.cgIterations = iterations;
   }
+  // slip_source "last_step": the slip of the velocities moved with, where the last stage left
+  // the contacts (LF_DEM's corrector increments them at the predictor's normals).
+  if (params_.integrator.slip_source == choice::SlipSource::LastStep)
+    lastStepSlip_ = boundedContactSlip(
+        *U, stepRate,
+        integrator_->evaluatesStages() ? trial_.contacts.state : live_.contacts.state);
   advance(*U, stepRate, dt);
   takeTrial();
   accumulateDisplacement(*U, dt, displacement_);
