@@ -267,6 +267,16 @@ TEST(Conventions, LfdemPresetSetsEveryConventionAndGivenKeysWin) {
   expectConventions(inCode, {"none", "dropped", "contact", "resistance", "mean_radius", "radii",
                              "lfdem", "sliding", "project"});
 
+  // LF_DEM's slip source goes with its displacement rule: not under error control (rkc, the
+  // default), and never over a given key.
+  EXPECT_EQ(lf.integrator.slip_source, choice::SlipSource::Start);
+  const std::string heun = "[physics]\nconventions = \"lfdem\"\n[integrator]\nmethod = \"heun\"\n";
+  EXPECT_EQ(parseParams(heun, "t").integrator.slip_source, choice::SlipSource::LastStep);
+  EXPECT_EQ(parseParams(heun, "t", {"integrator.slip_source=start"}).integrator.slip_source,
+            choice::SlipSource::Start);
+  EXPECT_EQ(parseParams("[integrator]\nmethod = \"heun\"\n", "t").integrator.slip_source,
+            choice::SlipSource::Start);
+
   // One convention switched back, in the file or on the command line.
   const Params one =
       parseParams("[physics]\nconventions = \"lfdem\"\none_body_stresslet = \"einstein\"\n", "t");

@@ -102,7 +102,7 @@ const std::vector<KeySpec>& keySpecs() {
                 "model conventions; they set the defaults of one_body_stresslet, "
                 "squeeze_log_term, stresslet_lever, stresslet, spring_scaling, rolling_lever, "
                 "spring_turning, "
-                "repulsion_scaling and integrator.slip_bound (given keys win)"),
+                "repulsion_scaling, integrator.slip_bound and slip_source (given keys win)"),
       choiceKey(&P::physics, &P::Physics::one_body_stresslet, "physics", "one_body_stresslet",
                 "each sphere's own stresslet"),
       choiceKey(&P::physics, &P::Physics::squeeze_log_term, "physics", "squeeze_log_term",
@@ -175,7 +175,8 @@ const std::vector<KeySpec>& keySpecs() {
                 "step = \"displacement\": the contact slips disp_max bounds (set by "
                 "physics.conventions unless given)"),
       choiceKey(&P::integrator, &P::Integrator::slip_source, "integrator", "slip_source",
-                "step = \"displacement\": whose velocities give the contact slip it bounds"),
+                "step = \"displacement\": whose velocities give the contact slip it bounds (set "
+                "by physics.conventions unless given)"),
       numberKey(&P::integrator, &P::Integrator::tolerance, "integrator", "tolerance",
                 {0, 0.1, true, false},
                 "step = \"error\": largest local error of a step, on positions and contact "

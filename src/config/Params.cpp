@@ -195,6 +195,9 @@ void completeConventions(Params& p, const std::function<bool(const std::string&)
   preset("physics.repulsion_scaling", ph.repulsion_scaling, RepulsionScaling::Plain,
          RepulsionScaling::Lfdem);
   preset("integrator.slip_bound", p.integrator.slip_bound, SlipBound::Friction, SlipBound::Sliding);
+  // LF_DEM's slip source belongs to its displacement rule (error control takes none).
+  preset("integrator.slip_source", p.integrator.slip_source, SlipSource::Start,
+         p.integrator.errorControlled() ? SlipSource::Start : SlipSource::LastStep);
   if (!given("physics.stresslet") && ph.stresslet_lever == StressletLever::Contact)
     ph.stresslet = Stresslet::Resistance;
 }
@@ -258,6 +261,7 @@ const std::pair<const char*, const char*> kBeforeTheKey[] = {
     {"integrator.spring_onset", "free"},    // default "bounded" since session 32 (issue 34)
     {"integrator.spring_release", "free"},  // default "bounded" since session 33 (issue 34)
     {"integrator.slip_bound", "friction"},  // conventions = "lfdem" sets "sliding" (issue 31)
+    {"integrator.slip_source", "start"},    // ... and "last_step" (displacement rule, session 36)
     {"physics.spring_turning", "rotate"},   // conventions = "lfdem" sets "project" (issue 31)
 };
 

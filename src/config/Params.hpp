@@ -209,8 +209,8 @@ Params continuedParams(const Params& requested, const Params& checkpointRun,
                        std::vector<std::string>* kept = nullptr);
 
 /// Sets every convention key (one_body_stresslet, squeeze_log_term, stresslet_lever, stresslet,
-/// spring_scaling, rolling_lever, spring_turning, repulsion_scaling, integrator.slip_bound) to
-/// physics.conventions' choice, as an input
+/// spring_scaling, rolling_lever, spring_turning, repulsion_scaling, integrator.slip_bound, and
+/// under the displacement rule integrator.slip_source) to physics.conventions' choice, as an input
 /// that names only `conventions` gets them. Params built in code call it after setting
 /// `conventions`, which alone changes nothing.
 void presetConventions(Params& params);
