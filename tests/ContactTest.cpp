@@ -446,6 +446,47 @@ TEST(Contacts, HistorySurvivesRebuildsAndLeesEdwardsWrapsAndClearsOnSeparation) 
   EXPECT_EQ(norm(rig.state(0, 1).psi), 0.0);
 }
 
+TEST(Contacts, TheStagesContactsDropPartedSpringsAndStartNewOnes) {
+  // Three pairs, far apart: (0, 1) touches at the start and at the stage, (2, 3) touches at the
+  // start only, (4, 5) at the stage only. Loaded springs at the start; the stage moves the
+  // spheres. The final advance's contacts: (0, 1) keeps its start springs (not the stage's
+  // constrained ones), (2, 3) none, (4, 5) a zero one, active, only with adoptNew.
+  for (const bool adoptNew : {false, true}) {
+    Rig rig({1, 1, 1.4, 1, 1, 1.4});
+    rig.model.contact = law(80, 1, 1);
+    const std::vector<Vec3> start = {{3, 3, 3},     {4.95, 3, 3}, {3, 10, 3},
+                                     {5.35, 10, 3}, {3, 16, 3},   {5.5, 16, 3}};
+    rig.place(start);
+    rig.rebuild();
+    rig.velocity(0, {0, 0.4, 0.1}, {0.3, 0, 0});
+    rig.velocity(2, {0, 0.2, -0.3}, {0, 0.5, 0});
+    for (int n = 0; n < 20; ++n) rig.evaluate(), rig.advance(1e-3);
+    rig.evaluate();
+    const ContactState s01 = rig.state(0, 1), s23 = rig.state(2, 3);
+    ASSERT_GT(norm(s01.xi), 1e-3);
+    ASSERT_GT(norm(s23.xi), 1e-3);
+    ASSERT_EQ(rig.state(4, 5).flags, 0);
+    ContactStates live("live", rig.history.state.extent(0));
+    Kokkos::deep_copy(live, rig.history.state);
+    std::vector<Vec3> stage = start;
+    stage[1] = {4.96, 3.05, 3};  // still touching, turned
+    stage[3] = {5.45, 10, 3};    // parted
+    stage[5] = {5.35, 16, 3};    // touching
+    rig.place(stage);
+    rig.evaluate();
+    ASSERT_TRUE(rig.state(4, 5).flags & ContactState::kActive);
+    contactsOfTheStage(rig.list, live, rig.history.state, adoptNew);
+    expectVec(rig.state(0, 1).xi, s01.xi, 0, "the start's spring, as it was");
+    expectVec(rig.state(0, 1).psi, s01.psi, 0, "the start's rolling spring, as it was");
+    EXPECT_EQ(rig.state(0, 1).flags, s01.flags);
+    EXPECT_EQ(rig.state(2, 3).flags, 0) << "parted at the stage";
+    EXPECT_EQ(norm(rig.state(2, 3).xi), 0.0);
+    EXPECT_EQ(bool(rig.state(4, 5).flags & ContactState::kActive), adoptNew);
+    EXPECT_EQ(norm(rig.state(4, 5).xi), 0.0);
+    EXPECT_EQ(norm(rig.state(4, 5).psi), 0.0);
+  }
+}
+
 TEST(Contacts, WithoutFrictionOnlyTheNormalSpringActs) {
   // Random spheres, inflated by 8% so that many overlap, driven with random velocities:
   // μ_s = μ_r = 0 leaves exactly the normal springs, Σ −k_n δ n, computed here independently.

@@ -453,6 +453,30 @@ TEST(StepControl, FromTheLastStepsVelocitiesHeunsSlipBoundLetsStickingSpringsSte
   }
 }
 
+TEST(StepControl, TheStagesContactsChangeOnlyTheSprings) {
+  // stage_contacts "stage" and "stage_breaks" change which springs the final advance integrates:
+  // without friction there are none, and the trajectory is the same bit for bit; with friction
+  // it is another.
+  for (const double muS : {0.0, 1.0}) {
+    Params p = test::frictionalStressParams(100, 0.5);
+    p.physics.mu_s = muS, p.physics.mu_r = 0, p.physics.kn = 1e4;
+    test::displacementSteps(p, choice::Method::Heun);
+    const Trajectory start = runTo(p, 0.05);
+    for (const auto how : {choice::StageContacts::StageBreaks, choice::StageContacts::Stage}) {
+      p.integrator.stage_contacts = how;
+      const Trajectory other = runTo(p, 0.05);
+      if (muS == 0)
+        EXPECT_EQ(other.displacement, start.displacement) << choice::name(how);
+      else
+        EXPECT_GT(largestDifference(other, start), 0) << choice::name(how);
+    }
+  }
+  Params euler = frictionalRate();
+  test::displacementSteps(euler, choice::Method::Euler);
+  euler.integrator.stage_contacts = choice::StageContacts::Stage;
+  EXPECT_THROW(validate(euler, "in.toml"), InputError);
+}
+
 TEST(StepControl, TheLastStepsSlipNeedsTheDisplacementRule) {
   Params p = frictionalRate();
   p.integrator.method = choice::Method::Rkc;

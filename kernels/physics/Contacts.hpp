@@ -266,6 +266,32 @@ inline void advanceContacts(const NeighborList& list, const PairGeometries& geom
       });
 }
 
+/// The contacts a step's final advance starts from, in place of `stage` (the last stage's
+/// constrained states), beside the step's start `live`: a contact the stage found parted loses
+/// its spring, and with `adoptNew` one it found new starts with zero stretch, active; the others
+/// keep their springs of the start. (LF_DEM's corrector increments the contacts its predictor
+/// left: Interaction::updateState.)
+inline void contactsOfTheStage(const NeighborList& list, const ContactStates& live,
+                               const ContactStates& stage, bool adoptNew) {
+  const int N = static_cast<int>(list.offsets.extent(0)) - 1;
+  auto offsets = list.offsets;
+  auto nbr = list.neighbors;
+  Kokkos::parallel_for(
+      "Contacts::ofTheStage", RangePolicy(0, N), KOKKOS_LAMBDA(const int i) {
+        for (int k = offsets(i); k < offsets(i + 1); ++k) {
+          if (nbr(k) < i) continue;
+          const bool atStart = live(k).flags & ContactState::kActive;
+          const bool atStage = stage(k).flags & ContactState::kActive;
+          ContactState s = live(k);
+          if (!atStage)
+            s = ContactState{};
+          else if (!atStart && adoptNew)
+            s = ContactState{}, s.flags = stage(k).flags;
+          stage(k) = s;
+        }
+      });
+}
+
 /// Counts of contact states (pairs, not entries).
 struct ContactCensus {
   int contacts = 0;       ///< overlapping pairs

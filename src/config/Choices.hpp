@@ -180,6 +180,19 @@ struct Table<SlipSource> {
        "predictor-corrector mean; LF_DEM's rule, System::updateInteractions)"}};
 };
 
+enum class StageContacts { Start, StageBreaks, Stage };
+template <>
+struct Table<StageContacts> {
+  static constexpr Entry<StageContacts> entries[] = {
+      {StageContacts::Start, "start",
+       "the step's start contacts, their springs kept through the step"},
+      {StageContacts::StageBreaks, "stage_breaks",
+       "a contact the last stage found parted loses its spring"},
+      {StageContacts::Stage, "stage",
+       "the last stage's contacts: parted ones lose their spring, new ones start one (LF_DEM's "
+       "corrector, Interaction::updateState)"}};
+};
+
 enum class ErrorModel { Smooth, Stiff, Cones };
 template <>
 struct Table<ErrorModel> {

@@ -174,6 +174,8 @@ const std::vector<KeySpec>& keySpecs() {
       choiceKey(&P::integrator, &P::Integrator::slip_bound, "integrator", "slip_bound",
                 "step = \"displacement\": the contact slips disp_max bounds (set by "
                 "physics.conventions unless given)"),
+      choiceKey(&P::integrator, &P::Integrator::stage_contacts, "integrator", "stage_contacts",
+                "the contacts whose springs a step integrates, for schemes with stages"),
       choiceKey(&P::integrator, &P::Integrator::slip_source, "integrator", "slip_source",
                 "step = \"displacement\": whose velocities give the contact slip it bounds (set "
                 "by physics.conventions unless given)"),

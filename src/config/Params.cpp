@@ -243,6 +243,10 @@ void validate(const Params& p, const std::string& origin) {
     throw fail(
         "integrator.slip_source = \"last_step\" needs integrator.step = \"displacement\" (the "
         "error-controlled step takes no slip bound from past velocities)");
+  if (p.integrator.stage_contacts != StageContacts::Start && p.integrator.method == Method::Euler)
+    throw fail(
+        "integrator.stage_contacts = \"stage\" or \"stage_breaks\" needs a method with stages "
+        "(midpoint, heun or rkc; euler evaluates only the step's start)");
   if (p.physics.kn_softening == KnSoftening::Transient && p.run.transientAuto())
     throw fail(
         "physics.kn_softening = \"transient\" needs a numeric run.transient_strain (with "

@@ -127,6 +127,8 @@ struct Params {
     choice::SlipBound slip_bound = choice::SlipBound::Friction;
     /// step = "displacement": the velocities whose contact slips it bounds
     choice::SlipSource slip_source = choice::SlipSource::Start;
+    /// the contacts the step's final advance integrates (schemes with stages)
+    choice::StageContacts stage_contacts = choice::StageContacts::Start;
     double tolerance = 1e-3;  ///< step = "error": largest local error per step [a]
     /// step = error: stiff bounds a spring's stretch term by its Coulomb cone's diameter, which
     /// a capped force cannot exceed, and a redo assumes O(dt), as a young spring's loading gives;

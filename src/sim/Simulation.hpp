@@ -152,8 +152,9 @@ class Simulation {
   void keepStepStart();
   /// step = "error": back to the first velocities and rate after a rejected corrector.
   void restoreStepStart(double rate, double rateChange);
-  /// The trial state: the live one advanced by W over dt.
-  void advance(const View2<double>& W, double rate, double dt);
+  /// The trial state: the live one advanced by W over dt; with `fromStage`, its contacts those
+  /// the last stage left in the trial (integrator.stage_contacts).
+  void advance(const View2<double>& W, double rate, double dt, bool fromStage = false);
   /// The trial state becomes the live one (and the trial's buffers hold the old live state).
   void takeTrial();
   /// The trial's springs as a copy of the live ones, after the neighbor list changed (the

@@ -33,13 +33,16 @@ void Simulation::restoreStepStart(double rate, double rateChange) {
   warmStart_.restart(time_);
 }
 
-void Simulation::advance(const View2<double>& W, double rate, double dt) {
+void Simulation::advance(const View2<double>& W, double rate, double dt, bool fromStage) {
   PhaseScope timed(timing_, Phase::Advance);
   trial_.box = live_.box;
   trial_.box.shear(rate * dt);
   advancePositions(trial_.box, live_.x, W, rate, dt, trial_.x);
-  advanceContacts(op_.list, geom_, radius_, W, rate, dt, live_.contacts.state,
-                  trial_.contacts.state);
+  const ContactStates& from = fromStage ? trial_.contacts.state : live_.contacts.state;
+  if (fromStage)
+    contactsOfTheStage(op_.list, live_.contacts.state, trial_.contacts.state,
+                       params_.integrator.stage_contacts == choice::StageContacts::Stage);
+  advanceContacts(op_.list, geom_, radius_, W, rate, dt, from, trial_.contacts.state);
 }
 
 void Simulation::takeTrial() {
@@ -260,7 +263,9 @@ StepInfo Simulation::step() {
     lastStepSlip_ = boundedContactSlip(
         *U, stepRate,
         integrator_->evaluatesStages() ? trial_.contacts.state : live_.contacts.state);
-  advance(*U, stepRate, dt);
+  advance(*U, stepRate, dt,
+          integrator_->evaluatesStages() &&
+              params_.integrator.stage_contacts != choice::StageContacts::Start);
   takeTrial();
   accumulateDisplacement(*U, dt, displacement_);
   info.dt = dt;
