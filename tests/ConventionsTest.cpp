@@ -267,11 +267,17 @@ TEST(Conventions, LfdemPresetSetsEveryConventionAndGivenKeysWin) {
   expectConventions(inCode, {"none", "dropped", "contact", "resistance", "mean_radius", "radii",
                              "lfdem", "sliding", "project"});
 
-  // LF_DEM's slip source goes with its displacement rule: not under error control (rkc, the
-  // default), and never over a given key.
+  // LF_DEM's slip source and corrector contacts go with its displacement rule: not under error
+  // control (rkc, the default), and never over a given key.
   EXPECT_EQ(lf.integrator.slip_source, choice::SlipSource::Start);
   const std::string heun = "[physics]\nconventions = \"lfdem\"\n[integrator]\nmethod = \"heun\"\n";
   EXPECT_EQ(parseParams(heun, "t").integrator.slip_source, choice::SlipSource::LastStep);
+  EXPECT_EQ(parseParams(heun, "t").integrator.stage_contacts, choice::StageContacts::Stage);
+  EXPECT_EQ(lf.integrator.stage_contacts, choice::StageContacts::Start);
+  const std::string euler =
+      "[physics]\nconventions = \"lfdem\"\n[integrator]\nmethod = \"euler\"\n";
+  EXPECT_EQ(parseParams(euler, "t").integrator.stage_contacts, choice::StageContacts::Start)
+      << "Euler has no stage";
   EXPECT_EQ(parseParams(heun, "t", {"integrator.slip_source=start"}).integrator.slip_source,
             choice::SlipSource::Start);
   EXPECT_EQ(parseParams("[integrator]\nmethod = \"heun\"\n", "t").integrator.slip_source,

@@ -98,11 +98,13 @@ const std::vector<KeySpec>& keySpecs() {
                 "repulsion amplitude"),
       choiceKey(&P::physics, &P::Physics::stresslet, "physics", "stresslet",
                 "lubrication stresslet"),
-      choiceKey(&P::physics, &P::Physics::conventions, "physics", "conventions",
-                "model conventions; they set the defaults of one_body_stresslet, "
-                "squeeze_log_term, stresslet_lever, stresslet, spring_scaling, rolling_lever, "
-                "spring_turning, "
-                "repulsion_scaling, integrator.slip_bound and slip_source (given keys win)"),
+      choiceKey(
+          &P::physics, &P::Physics::conventions, "physics", "conventions",
+          "model conventions; they set the defaults of one_body_stresslet, "
+          "squeeze_log_term, stresslet_lever, stresslet, spring_scaling, rolling_lever, "
+          "spring_turning, "
+          "repulsion_scaling, integrator.slip_bound, slip_source and stage_contacts (given keys "
+          "win)"),
       choiceKey(&P::physics, &P::Physics::one_body_stresslet, "physics", "one_body_stresslet",
                 "each sphere's own stresslet"),
       choiceKey(&P::physics, &P::Physics::squeeze_log_term, "physics", "squeeze_log_term",
@@ -175,7 +177,8 @@ const std::vector<KeySpec>& keySpecs() {
                 "step = \"displacement\": the contact slips disp_max bounds (set by "
                 "physics.conventions unless given)"),
       choiceKey(&P::integrator, &P::Integrator::stage_contacts, "integrator", "stage_contacts",
-                "the contacts whose springs a step integrates, for schemes with stages"),
+                "the contacts whose springs a step integrates, for schemes with stages (set by "
+                "physics.conventions unless given)"),
       choiceKey(&P::integrator, &P::Integrator::slip_source, "integrator", "slip_source",
                 "step = \"displacement\": whose velocities give the contact slip it bounds (set "
                 "by physics.conventions unless given)"),

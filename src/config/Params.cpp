@@ -198,6 +198,11 @@ void completeConventions(Params& p, const std::function<bool(const std::string&)
   // LF_DEM's slip source belongs to its displacement rule (error control takes none).
   preset("integrator.slip_source", p.integrator.slip_source, SlipSource::Start,
          p.integrator.errorControlled() ? SlipSource::Start : SlipSource::LastStep);
+  // ... and its corrector's contacts to a scheme with a stage (Euler has none).
+  preset("integrator.stage_contacts", p.integrator.stage_contacts, StageContacts::Start,
+         p.integrator.errorControlled() || p.integrator.method == Method::Euler
+             ? StageContacts::Start
+             : StageContacts::Stage);
   if (!given("physics.stresslet") && ph.stresslet_lever == StressletLever::Contact)
     ph.stresslet = Stresslet::Resistance;
 }
@@ -261,12 +266,13 @@ namespace {
 /// changed, or other keys now imply another), with that value: a resolved input without the key
 /// was written by a code that ran that way.
 const std::pair<const char*, const char*> kBeforeTheKey[] = {
-    {"integrator.error_model", "smooth"},   // default "cones" since session 30 (issue 34)
-    {"integrator.spring_onset", "free"},    // default "bounded" since session 32 (issue 34)
-    {"integrator.spring_release", "free"},  // default "bounded" since session 33 (issue 34)
-    {"integrator.slip_bound", "friction"},  // conventions = "lfdem" sets "sliding" (issue 31)
-    {"integrator.slip_source", "start"},    // ... and "last_step" (displacement rule, session 36)
-    {"physics.spring_turning", "rotate"},   // conventions = "lfdem" sets "project" (issue 31)
+    {"integrator.error_model", "smooth"},    // default "cones" since session 30 (issue 34)
+    {"integrator.spring_onset", "free"},     // default "bounded" since session 32 (issue 34)
+    {"integrator.spring_release", "free"},   // default "bounded" since session 33 (issue 34)
+    {"integrator.slip_bound", "friction"},   // conventions = "lfdem" sets "sliding" (issue 31)
+    {"integrator.slip_source", "start"},     // ... and "last_step" (displacement rule, session 36)
+    {"integrator.stage_contacts", "start"},  // ... and "stage" (heun, midpoint; session 36)
+    {"physics.spring_turning", "rotate"},    // conventions = "lfdem" sets "project" (issue 31)
 };
 
 void copyKey(const KeySpec& k, const Params& from, Params& to) {

@@ -212,7 +212,8 @@ Params continuedParams(const Params& requested, const Params& checkpointRun,
 
 /// Sets every convention key (one_body_stresslet, squeeze_log_term, stresslet_lever, stresslet,
 /// spring_scaling, rolling_lever, spring_turning, repulsion_scaling, integrator.slip_bound, and
-/// under the displacement rule integrator.slip_source) to physics.conventions' choice, as an input
+/// under the displacement rule integrator.slip_source and stage_contacts) to physics.conventions'
+/// choice, as an input
 /// that names only `conventions` gets them. Params built in code call it after setting
 /// `conventions`, which alone changes nothing.
 void presetConventions(Params& params);
