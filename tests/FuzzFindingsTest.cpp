@@ -108,6 +108,21 @@ TEST(FuzzFindings, LfDemCoordinateTooFarToWrapIsRefused) {
   EXPECT_NEAR(x(0, 2), 0, 1e-9);    // LF_DEM y = 3e6 mod 30
 }
 
+// fuzz_lfdem (session 36): an LF_DEM shift of -7.8e-44 in a box of lx = 10 gave the offset
+// -7.8e-44 - 10 floor(-7.8e-45) = 10 exactly, outside [0, Lx). Box::setOffset folds it back.
+TEST(FuzzFindings, LfDemTinyNegativeShiftWrapsIntoTheBox) {
+  const std::string header = "# np1 np2 vf lx ly lz vf1 vf2 dispx\n";
+  const std::string tiny =
+      writeFile("tiny.dat", header + "1 0 0.01 10 30 10 0.01 0 -7.8e-44\n1 1 1 1\n");
+  const Configuration c = readLfDemConfiguration(tiny);
+  EXPECT_GE(c.box.offset, 0);
+  EXPECT_LT(c.box.offset, c.box.Lx);
+  Box b{10, 10, 10, 0};
+  b.shear(-7.8e-45);  // the same through the shear that every step applies
+  EXPECT_GE(b.offset, 0);
+  EXPECT_LT(b.offset, b.Lx);
+}
+
 // Review (the path fuzz_checkpoint drives): a checkpoint whose position holds fewer values than
 // 3 per radius made configurationOf read past the end of the array.
 TEST(FuzzFindings, CheckpointWithTooFewPositionsIsRefused) {

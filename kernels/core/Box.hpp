@@ -47,11 +47,16 @@ struct Box {
     return r;
   }
 
-  /// Advances the strain-dependent offset by Δγ (kept modulo Lx for strains far past 1).
-  KOKKOS_INLINE_FUNCTION void shear(double dStrain) {
-    offset += dStrain * Ly;
-    offset -= Lx * math::floor(offset / Lx);
+  /// Sets the x shift of the upper image to `shift` modulo Lx, in [0, Lx).
+  KOKKOS_INLINE_FUNCTION void setOffset(double shift) {
+    offset = shift - Lx * math::floor(shift / Lx);
+    // Round-off can leave it a hair below 0 or at Lx itself (-1e-44 mod 10 is 10): fold it back.
+    if (offset < 0) offset += Lx;
+    if (offset >= Lx) offset -= Lx;
   }
+
+  /// Advances the strain-dependent offset by Δγ (kept modulo Lx for strains far past 1).
+  KOKKOS_INLINE_FUNCTION void shear(double dStrain) { setOffset(offset + dStrain * Ly); }
 };
 
 }  // namespace shearjam

@@ -84,7 +84,7 @@ Configuration readLfDemBinaryConfiguration(const std::string& path) {
                     dispx, dispy));
   Configuration c = allocateConfiguration(np);
   c.box = Box{lx, lz, ly, 0};
-  c.box.offset = dispx - lx * std::floor(dispx / lx);
+  c.box.setOffset(dispx);
   c.strain = dispx / lz;
   auto hx = Kokkos::create_mirror_view(c.x);
   auto ha = Kokkos::create_mirror_view(c.radius);

@@ -98,7 +98,7 @@ Configuration readLfDemConfiguration(const std::string& path) {
   const int N = static_cast<int>(np1 + np2);
   Configuration c = allocateConfiguration(N);
   c.box = Box{lx, lz, ly, 0};  // LF_DEM (flow x, vorticity y, gradient z) → ours (x, y=z, z=y)
-  c.box.offset = dispx - lx * std::floor(dispx / lx);
+  c.box.setOffset(dispx);
   c.strain = dispx / lz;
   auto hx = Kokkos::create_mirror_view(c.x);
   auto ha = Kokkos::create_mirror_view(c.radius);
