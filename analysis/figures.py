@@ -7,7 +7,8 @@
   figures.py fig2b SWEEP_DIR [...]   eta_r(phi) at imposed rate, phi_J fits per pair
   figures.py fig2c SWEEP_DIR [...]   N1/sigma and N2/sigma vs sigma/sigma0
   figures.py fig2d SWEEP_DIR [...]   phi_J(mu_s, mu_r): lines of phi_J vs mu_r, one per mu_s
-  figures.py fig3  SWEEP_DIR [...]   flow curves near phi = 0.56, vs sigma/sigma0 and sigma [Pa]
+  figures.py fig3  SWEEP_DIR [...]   flow curves near phi = 0.56, vs sigma/sigma0 and sigma [Pa];
+                                     --experiment CSV overlays measured (sigma_Pa, eta) on the Pa panel
   figures.py fig4  SWEEP_DIR [...]   force networks at the largest stress (a, b), c(r) (c), xi/2a (d)
   figures.py all   RUNS_DIR [--quick] every figure from RUNS_DIR/f1[_quick], f2a..., into --out
 
@@ -154,7 +155,41 @@ def phi_scan(table, out, name, title, z_panel, include_unsteady):
               keys + ["phi_J", "phi_J_err", "chi2_dof", "points", "left_out"])
 
 
-def flow_curves(table, out, name, y, ylabel, title, physical=False, dst_line=False):
+def experiment(path, table):
+    """A user's measured flow curve for the Pa panel: CSV columns sigma_Pa and eta_r, or sigma_Pa
+    and eta_Pas (divided by the points' units.viscosity_Pas, which must be one value)."""
+    try:
+        with open(path, newline="") as f:
+            rows = list(csv.DictReader(f))
+            cols = rows[0].keys() if rows else []
+    except OSError as e:
+        raise SystemExit(f"{path}: cannot read the experiment ({e.strerror})")
+    if "sigma_Pa" not in cols or not ({"eta_r", "eta_Pas"} & set(cols)):
+        raise SystemExit(f"{path}: an experiment needs the columns sigma_Pa and eta_r (or eta_Pas); "
+                         f"it has {', '.join(cols) or 'no rows'}")
+    scale = 1.0
+    if "eta_r" not in cols:
+        mu = {sweeps.input_value(r, "units.viscosity_Pas") for r in finished(table["rows"])}
+        mu.discard("")
+        if len(mu) != 1:
+            raise SystemExit(f"{path}: eta_Pas needs one solvent viscosity (units.viscosity_Pas) "
+                             f"in the points; they have {sorted(mu) or 'none'}")
+        scale = 1.0 / float(mu.pop())
+    out = []
+    for k, r in enumerate(rows, start=2):
+        try:
+            sigma = float(r["sigma_Pa"])
+            eta = float(r["eta_r"]) if "eta_r" in cols else float(r["eta_Pas"]) * scale
+        except (TypeError, ValueError):
+            raise SystemExit(f"{path}: line {k}: sigma_Pa and eta must be numbers")
+        if not (sigma > 0 and eta > 0):
+            raise SystemExit(f"{path}: line {k}: sigma_Pa and eta must be > 0 (log axes)")
+        out.append({"source": os.path.basename(path), "sigma_Pa": sigma, "eta_r": eta})
+    return out
+
+
+def flow_curves(table, out, name, y, ylabel, title, physical=False, dst_line=False,
+                experiments=()):
     fig, axes = plt.subplots(1, 2 if physical else 1, figsize=(10 if physical else 5.5, 4.5),
                              squeeze=False)
     for values, rows in sweeps.group(table, list(PAIRS)):
@@ -183,9 +218,17 @@ def flow_curves(table, out, name, y, ylabel, title, physical=False, dst_line=Fal
         titled(ax, table, title)
     if dst_line:
         plot_style.dst_line(axes[0][0])
+    measured = [row for path in experiments for row in experiment(path, table)]
+    for source in dict.fromkeys(r["source"] for r in measured):
+        pts = [r for r in measured if r["source"] == source]
+        axes[0][-1].plot([r["sigma_Pa"] for r in pts], [r["eta_r"] for r in pts], "k^:",
+                         ms=4, mfc="none", label=f"experiment: {source}")
     for ax in axes[0]:
         plot_style.finish(ax)
     save(fig, out, name)
+    if measured:
+        write_csv(os.path.join(out, name + "_experiment.csv"), measured,
+                  ["source", "sigma_Pa", "eta_r"])
     cols = ["eta_r", "eta_r_err", "shear_rate", "N1", "N1_err", "N2", "N2_err", "Z",
             "frictional_fraction", "xi_over_2a", "shear_stress_Pa", "strain_averaged", "steady"]
     write_csv(os.path.join(out, name + ".csv"), table_rows(table, cols),
@@ -271,10 +314,11 @@ def fig4(table, out):
               table["keys"] + ["status"] + cols)
 
 
-def make(fig, dirs, out, include_unsteady=False, title=None, leave_out=()):
+def make(fig, dirs, out, include_unsteady=False, title=None, leave_out=(), experiments=()):
     """Draws FIG from the sweeps in DIRS into OUT; TITLE replaces the default title (fig1-fig3).
     Points whose directory names contain a LEAVE_OUT string are drawn hollow and left out of the
-    fits, as unsteady ones are (e.g. a point shown not rigid by a run at another k_n)."""
+    fits, as unsteady ones are (e.g. a point shown not rigid by a run at another k_n).
+    EXPERIMENTS: CSV files of measured flow curves for fig3 (`experiment`)."""
     global PREVIEW
     quick = any(os.path.basename(os.path.normpath(d)).endswith("_quick") for d in dirs)
     PREVIEW = "quick preview (unconverged): " if quick else ""
@@ -300,7 +344,7 @@ def make(fig, dirs, out, include_unsteady=False, title=None, leave_out=()):
         fig2d(table, out, include_unsteady)
     elif fig == "fig3":
         flow_curves(table, out, "fig3", ["eta_r"], "eta_r", t("flow curves, sigma/sigma0 and Pa"),
-                    physical=True)
+                    physical=True, experiments=experiments)
     elif fig == "fig4":
         fig4(table, out)
     else:
@@ -322,9 +366,15 @@ def main():
     ap.add_argument("--title", help="one figure: its title instead of the default (fig1-fig3)")
     ap.add_argument("--leave-out", action="append", default=[], metavar="TEXT",
                     help="draw hollow and fit without the points whose names contain TEXT")
+    ap.add_argument("--experiment", action="append", default=[], metavar="CSV",
+                    help="fig3: overlay a measured flow curve (columns sigma_Pa and eta_r, or "
+                         "eta_Pas) on the Pa panel")
     a = ap.parse_args()
+    if a.experiment and a.figure != "fig3":
+        raise SystemExit("--experiment: only fig3 has a panel in Pa")
     if a.figure != "all":
-        make(a.figure, a.dirs, a.out or a.dirs[0], a.include_unsteady, a.title, a.leave_out)
+        make(a.figure, a.dirs, a.out or a.dirs[0], a.include_unsteady, a.title, a.leave_out,
+             a.experiment)
         return
     root, out = a.dirs[0], a.out or a.dirs[0]
     for fig, names in ALL.items():

@@ -67,5 +67,49 @@ class SetKeys(unittest.TestCase):
             self.assertAlmostEqual(float(fits[("inf", "inf")]["phi_J"]), 0.37, delta=1e-3)
 
 
+class Experiment(unittest.TestCase):
+    """fig3's overlay of a measured flow curve: eta in Pa s becomes eta_r through the points'
+    solvent viscosity; a file without the columns is refused, naming the file and the columns."""
+
+    def sweep(self, d):
+        with open(os.path.join(d, "sweep.csv"), "w", newline="") as f:
+            w = csv.writer(f)
+            w.writerow(["point", "shear.stress", "status", "steady", "eta_r", "eta_r_err",
+                        "shear_stress_Pa"])
+            for s in [1, 10]:
+                point = f"shear.stress={s}"
+                w.writerow([point, s, "finished", "1", 20 * s, 1, 53.05 * s])
+                os.makedirs(os.path.join(d, point))
+                with open(os.path.join(d, point, "summary.json"), "w") as g:
+                    json.dump({"input": {"physics": {"mu_s": 1, "mu_r": 0},
+                                         "units": {"viscosity_Pas": 0.002}}}, g)
+
+    def test_eta_in_pascal_seconds_becomes_eta_r(self):
+        with tempfile.TemporaryDirectory() as d:
+            self.sweep(d)
+            path = os.path.join(d, "measured.csv")
+            with open(path, "w") as f:
+                f.write("sigma_Pa,eta_Pas\n10,0.04\n100,1.0\n")
+            figures.make("fig3", [d], d, experiments=[path])
+            with open(os.path.join(d, "fig3_experiment.csv")) as f:
+                rows = list(csv.DictReader(f))
+            self.assertEqual([float(r["sigma_Pa"]) for r in rows], [10, 100])
+            self.assertAlmostEqual(float(rows[0]["eta_r"]), 20.0, places=12)
+            self.assertAlmostEqual(float(rows[1]["eta_r"]), 500.0, places=12)
+            self.assertTrue(os.path.getsize(os.path.join(d, "fig3.png")) > 0)
+
+    def test_a_file_without_the_columns_is_refused(self):
+        with tempfile.TemporaryDirectory() as d:
+            self.sweep(d)
+            path = os.path.join(d, "bad.csv")
+            with open(path, "w") as f:
+                f.write("stress,viscosity\n10,0.04\n")
+            with self.assertRaises(SystemExit) as e:
+                figures.make("fig3", [d], d, experiments=[path])
+            self.assertIn("bad.csv", str(e.exception))
+            self.assertIn("sigma_Pa", str(e.exception))
+            self.assertFalse(os.path.exists(os.path.join(d, "fig3_experiment.csv")))
+
+
 if __name__ == "__main__":
     unittest.main()
