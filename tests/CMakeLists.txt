@@ -66,8 +66,11 @@ if(EXISTS /usr/bin/python3)
     COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/analysis/test_paired.py)
   add_test(NAME analysis.plots
     COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/analysis/test_plots.py)
+  add_test(NAME analysis.correlation
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/analysis/test_correlation.py)
   # They import the scripts and the package as a user would: with analysis/ on the path.
   set_tests_properties(analysis.phij analysis.figures analysis.paired analysis.plots
+    analysis.correlation
     PROPERTIES ENVIRONMENT "PYTHONPATH=${PROJECT_SOURCE_DIR}/analysis")
 endif()
 
