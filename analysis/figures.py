@@ -235,6 +235,11 @@ def flow_curves(table, out, name, y, ylabel, title, physical=False, dst_line=Fal
               table["keys"] + ["status"] + cols)
 
 
+# (mu_r, phi_J) for mu_s = inf from the paper's text: Fig. 1's 0.5702 at mu_r = 0 (drawn at 1e-4),
+# and "the change in mu_r from 1e-3 to 10 decreases phi_J from 0.57 to 0.36".
+PAPER_PHIJ_MUS_INF = [(1e-4, 0.5702), (1e-3, 0.57), (10.0, 0.36)]
+
+
 def fig2d(table, out, include_unsteady):
     keys, fits = phij.fit_groups(table, list(PAIRS), include_unsteady)
     fig, ax = plt.subplots(figsize=(5.5, 4.5))
@@ -253,6 +258,8 @@ def fig2d(table, out, include_unsteady):
                     label=f"mu_s = {mus}")
     if not ax.lines:
         ax.text(0.5, 0.5, "no steady points to fit", transform=ax.transAxes, ha="center")
+    # The values the paper's text gives for mu_s = inf (mu_r = 0 at the left edge, as above).
+    ax.plot(*zip(*PAPER_PHIJ_MUS_INF), "k*", ms=9, mfc="none", label="paper's text, mu_s = inf")
     ax.set_xscale("log")
     titled(ax, table, "phi_J(mu_s, mu_r), steady points only", PAIRS + ("system.phi",))
     ax.set_xlabel("mu_r (0 drawn at 1e-4)")
