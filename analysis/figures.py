@@ -9,7 +9,8 @@
   figures.py fig2d SWEEP_DIR [...]   phi_J(mu_s, mu_r): lines of phi_J vs mu_r, one per mu_s
   figures.py fig3  SWEEP_DIR [...]   flow curves near phi = 0.56, vs sigma/sigma0 and sigma [Pa];
                                      --experiment CSV overlays measured (sigma_Pa, eta) on the Pa panel
-  figures.py fig4  SWEEP_DIR [...]   force networks at the largest stress (a, b), c(r) (c), xi/2a (d)
+  figures.py fig4  SWEEP_DIR [...]   force networks at the largest stress both pairs have (a, b), c(r) (c),
+                                     xi/2a (d; --xi CSV: with block errors from correlation.py)
   figures.py all   RUNS_DIR [--quick] every figure from RUNS_DIR/f1[_quick], f2a..., into --out
 
 Each writes FIG.csv (the plotted numbers) and FIG.png into --out (default: the first SWEEP_DIR).
@@ -270,46 +271,90 @@ def fig2d(table, out, include_unsteady):
               keys + ["phi_J", "phi_J_err", "chi2_dof", "points", "left_out"])
 
 
-def fig4(table, out):
+def network_stress(groups):
+    """The largest stress at which every pair has a finished point: the networks and c(r) of
+    panels (a-c) compare the pairs at one stress (the paper's 500)."""
+    common = None
+    for _, rows in groups:
+        have = {number(r, "shear.stress") for r in finished(rows)}
+        common = have if common is None else common & have
+    return max(common) if common else None
+
+
+def block_xi(path, table):
+    """correlation.py's rows (xi with block errors per averaging interval), keyed by the table's
+    point directories: {dir: [row, ...]}."""
+    by_dir = {os.path.realpath(r["dir"]): r["dir"] for r in table["rows"]}
+    out = {}
+    with open(path, newline="") as f:
+        for row in csv.DictReader(f):
+            d = by_dir.get(os.path.realpath(row["run"]))
+            if d is None:
+                raise SystemExit(f"{path}: run {row['run']} is not a point of the sweeps given")
+            out.setdefault(d, []).append(row)
+    return out
+
+
+def fig4(table, out, xi_csv=None):
     import plot_network  # the network panels (analysis/plot_network.py)
     from shearjam_analysis import runs
-    groups = sweeps.group(table, list(PAIRS))
-    top = max(number(r, "shear.stress") for r in table["rows"])
+    groups = sweeps.group(table, list(PAIRS))[:2]
+    top = network_stress(groups)
+    blocks = block_xi(xi_csv, table) if xi_csv else {}
     fig, axes = plt.subplots(2, 2, figsize=(10, 9))
     corr_rows = []
-    for k, (values, rows) in enumerate(groups[:2]):
+    for k, (values, rows) in enumerate(groups):
         ax = axes[0][k]
         snap = [r for r in finished(rows) if number(r, "shear.stress") == top]
-        if snap:
+        if snap and os.path.exists(os.path.join(snap[0]["dir"], "trajectory.h5")):
             run = runs.load(snap[0]["dir"])
             seg, force = plot_network.network(run, run.frames - 1)
             plot_network.draw(ax, run, seg, force)
             ax.set_title(f"{PREVIEW}{pair_label(values)} sigma/sigma0 = {top:g}: {len(force)} frictional "
                          f"contacts", fontsize=8)
-            path = os.path.join(snap[0]["dir"], "correlation.csv")
-            if os.path.exists(path):
-                c = np.genfromtxt(path, delimiter=",", names=True)
-                h = axes[1][0].plot(c["r_over_Lz"], c["c"], "o", ms=3, label=pair_label(values))
-                xi, alpha = number(snap[0], "correlation_length"), number(snap[0],
-                                                                         "correlation_alpha")
-                Lz = run.box[2]
-                r = c["r"]
-                axes[1][0].plot(r / Lz, alpha * np.exp(-r / xi), "-", color=h[0].get_color())
-                for row in c:
-                    corr_rows.append({"mu_s": values[0], "mu_r": values[1], "sigma": top,
-                                      "r": row["r"], "r_over_Lz": row["r_over_Lz"], "c": row["c"]})
+        else:
+            ax.text(0.5, 0.5, f"{pair_label(values)}: no trajectory at sigma/sigma0 = {top}\n"
+                    "(trajectories are not committed: rerun the point)", ha="center",
+                    transform=ax.transAxes, fontsize=8)
+        path = os.path.join(snap[0]["dir"], "correlation.csv") if snap else ""
+        if path and os.path.exists(path):
+            c = np.genfromtxt(path, delimiter=",", names=True)
+            # Divided by the fit's alpha: the pairs flow at different rates, so their c differ
+            # in scale (velocity squared); the shapes, exp(-r/xi), are what the panel compares.
+            xi, alpha = number(snap[0], "correlation_length"), number(snap[0], "correlation_alpha")
+            h = axes[1][0].plot(c["r_over_Lz"], c["c"] / alpha, "o", ms=3,
+                                label=f"{pair_label(values)}, sigma/sigma0 = {top:g}, "
+                                      f"xi/2a = {xi / 2:.2f}")
+            r = c["r"]
+            Lz = r[0] / c["r_over_Lz"][0]
+            axes[1][0].plot(r / Lz, np.exp(-r / xi), "-", color=h[0].get_color())
+            for row in c:
+                corr_rows.append({"mu_s": values[0], "mu_r": values[1], "sigma": top,
+                                  "r": row["r"], "r_over_Lz": row["r_over_Lz"], "c": row["c"]})
         ok = sorted(finished(rows), key=lambda r: number(r, "shear.stress"))
-        axes[1][1].errorbar([number(r, "shear.stress") for r in ok],
-                            [number(r, "xi_over_2a") for r in ok],
-                            yerr=[number(r, "correlation_length_err", 0) / 2 for r in ok],
-                            fmt="o-", label=pair_label(values))
+        if blocks:
+            by_interval = {}
+            for r in ok:
+                for b in blocks.get(r["dir"], []):
+                    by_interval.setdefault(float(b["interval_strain"]), []).append(
+                        (number(r, "shear.stress"), float(b["xi"]) / 2, float(b["xi_err"]) / 2))
+            for j, (iv, pts) in enumerate(sorted(by_interval.items())):
+                x, y, e = zip(*pts)
+                axes[1][1].errorbar(x, y, yerr=e, fmt="o" + ("-", "--", ":", "-.")[j % 4],
+                                    color=f"C{k}", label=f"{pair_label(values)}, interval {iv:g}")
+        else:
+            axes[1][1].errorbar([number(r, "shear.stress") for r in ok],
+                                [number(r, "xi_over_2a") for r in ok],
+                                yerr=[number(r, "correlation_length_err", 0) / 2 for r in ok],
+                                fmt="o-", label=pair_label(values))
     axes[1][0].set_xlabel("r/L_z")
-    axes[1][0].set_ylabel("c(r)")
+    axes[1][0].set_ylabel("c(r) / alpha")
     axes[1][0].set_yscale("log")
     axes[1][1].set_xscale("log")
     axes[1][1].set_xlabel("sigma/sigma0")
     axes[1][1].set_ylabel("xi/2a")
-    titled(axes[1][1], table, "xi/2a against stress")
+    titled(axes[1][1], table, "xi/2a against stress" +
+           (" (errors from blocks; interval in strain)" if blocks else ""))
     for ax in axes[1]:
         plot_style.finish(ax)
     save(fig, out, "fig4")
@@ -321,11 +366,13 @@ def fig4(table, out):
               table["keys"] + ["status"] + cols)
 
 
-def make(fig, dirs, out, include_unsteady=False, title=None, leave_out=(), experiments=()):
+def make(fig, dirs, out, include_unsteady=False, title=None, leave_out=(), experiments=(),
+         xi_csv=None):
     """Draws FIG from the sweeps in DIRS into OUT; TITLE replaces the default title (fig1-fig3).
     Points whose directory names contain a LEAVE_OUT string are drawn hollow and left out of the
     fits, as unsteady ones are (e.g. a point shown not rigid by a run at another k_n).
-    EXPERIMENTS: CSV files of measured flow curves for fig3 (`experiment`)."""
+    EXPERIMENTS: CSV files of measured flow curves for fig3 (`experiment`); XI_CSV: fig4's
+    xi with block errors from analysis/correlation.py (`block_xi`)."""
     global PREVIEW
     quick = any(os.path.basename(os.path.normpath(d)).endswith("_quick") for d in dirs)
     PREVIEW = "quick preview (unconverged): " if quick else ""
@@ -353,7 +400,7 @@ def make(fig, dirs, out, include_unsteady=False, title=None, leave_out=(), exper
         flow_curves(table, out, "fig3", ["eta_r"], "eta_r", t("flow curves, sigma/sigma0 and Pa"),
                     physical=True, experiments=experiments)
     elif fig == "fig4":
-        fig4(table, out)
+        fig4(table, out, xi_csv)
     else:
         raise SystemExit(f"unknown figure {fig}")
 
@@ -376,12 +423,17 @@ def main():
     ap.add_argument("--experiment", action="append", default=[], metavar="CSV",
                     help="fig3: overlay a measured flow curve (columns sigma_Pa and eta_r, or "
                          "eta_Pas) on the Pa panel")
+    ap.add_argument("--xi", metavar="CSV",
+                    help="fig4: xi/2a with block errors per averaging interval, from "
+                         "analysis/correlation.py --out CSV on the sweeps' points")
     a = ap.parse_args()
+    if a.xi and a.figure != "fig4":
+        raise SystemExit("--xi: only fig4 draws xi")
     if a.experiment and a.figure != "fig3":
         raise SystemExit("--experiment: only fig3 has a panel in Pa")
     if a.figure != "all":
         make(a.figure, a.dirs, a.out or a.dirs[0], a.include_unsteady, a.title, a.leave_out,
-             a.experiment)
+             a.experiment, a.xi)
         return
     root, out = a.dirs[0], a.out or a.dirs[0]
     for fig, names in ALL.items():

@@ -111,5 +111,52 @@ class Experiment(unittest.TestCase):
             self.assertFalse(os.path.exists(os.path.join(d, "fig3_experiment.csv")))
 
 
+class Fig4(unittest.TestCase):
+    """Fig. 4 compares the pairs at one stress: the largest both have finished (a pair that
+    jammed at 1000 does not move the panels off 500); --xi draws correlation.py's block errors
+    and refuses rows of runs outside the sweeps."""
+
+    def sweep(self, d, mur, stresses):
+        os.makedirs(d)
+        with open(os.path.join(d, "sweep.csv"), "w", newline="") as f:
+            w = csv.writer(f)
+            w.writerow(["point", "shear.stress", "status", "steady", "eta_r", "eta_r_err",
+                        "correlation_length", "correlation_alpha", "xi_over_2a"])
+            for s, status in stresses:
+                point = f"shear.stress={s}"
+                w.writerow([point, s, status, "1", 10, 1, 1.5, 2.0, 0.75])
+                os.makedirs(os.path.join(d, point))
+                with open(os.path.join(d, point, "summary.json"), "w") as g:
+                    json.dump({"input": {"physics": {"mu_s": 1, "mu_r": mur}}}, g)
+                with open(os.path.join(d, point, "correlation.csv"), "w") as g:
+                    g.write("r,r_over_Lz,c,pairs\n")
+                    for r in (1.875, 2.125, 2.375):
+                        g.write(f"{r},{r / 30},{2.0 * math.exp(-r / 1.5)},100\n")
+
+    def test_the_common_stress_and_block_errors(self):
+        with tempfile.TemporaryDirectory() as root:
+            roll, slide = os.path.join(root, "roll"), os.path.join(root, "slide")
+            self.sweep(roll, 0.5, [(1000, "jammed"), (500, "finished"), (10, "finished")])
+            self.sweep(slide, 0, [(500, "finished"), (10, "finished")])
+            table = sweeps.read([roll, slide])
+            self.assertEqual(figures.network_stress(sweeps.group(table, list(figures.PAIRS))), 500)
+            xi = os.path.join(root, "xi.csv")
+            with open(xi, "w") as f:
+                f.write("run,interval_strain,xi,xi_err\n")
+                for d in (roll, slide):
+                    for s in (10, 500):
+                        f.write(f"{d}/shear.stress={s},0.1,1.5,0.1\n")
+            figures.make("fig4", [roll, slide], root, xi_csv=xi)
+            with open(os.path.join(root, "fig4_correlation.csv")) as f:
+                rows = list(csv.DictReader(f))
+            self.assertEqual({r["sigma"] for r in rows}, {"500.0"})
+            self.assertEqual(len(rows), 6)
+            with open(xi, "a") as f:
+                f.write(f"{root}/elsewhere,0.1,1.5,0.1\n")
+            with self.assertRaises(SystemExit) as e:
+                figures.make("fig4", [roll, slide], root, xi_csv=xi)
+            self.assertIn("elsewhere", str(e.exception))
+
+
 if __name__ == "__main__":
     unittest.main()
