@@ -3,8 +3,9 @@
 """The force network of Fig. 4(a,b): frictional contacts of one frame projected on the
 flow-gradient (x-y) plane, line width and darkness proportional to the contact force.
 
-usage: plot_network.py RUN_DIR [RUN_DIR ...] [--frame K] [--out PNG] [--label NAME ...]
+usage: plot_network.py RUN_DIR [RUN_DIR ...] [--frame K] [--out PNG] [--label NAME ...] [--common-scale]
 One panel per run (e.g. mu_r = 0 and mu_r = 0.5 at the same stress); frame K (default: the last).
+--common-scale draws every panel against the largest force of all, so they compare.
 Lines go from each particle to the Lees-Edwards nearest image of its partner, so bonds across
 the boundary stick out of the box as in the paper's pictures. Needs numpy, h5py, matplotlib.
 """
@@ -33,10 +34,12 @@ def network(run, frame):
     return np.stack([start[:, :2], end[:, :2]], axis=1), force
 
 
-def draw(ax, run, seg, force):
-    """Draws one network into ax: width and darkness proportional to |F|/max|F|."""
-    scale = force.max() if len(force) else 1.0
-    w = force / scale
+def draw(ax, run, seg, force, scale=None):
+    """Draws one network into ax: width and darkness proportional to |F|/scale, scale the
+    network's largest force unless given (one scale for panels that are to be compared)."""
+    if scale is None:
+        scale = force.max() if len(force) else 1.0
+    w = np.minimum(force / scale, 1.0)
     ax.add_collection(LineCollection(seg, linewidths=0.3 + 3.0 * w,
                                      colors=plt.cm.Greys(0.25 + 0.75 * w)))
     L = run.box
@@ -55,18 +58,25 @@ def main():
     ap.add_argument("--frame", type=int, default=-1)
     ap.add_argument("--out", help="PNG (default: network.png in the first run directory)")
     ap.add_argument("--label", nargs="*", default=[])
+    ap.add_argument("--common-scale", action="store_true",
+                    help="one force scale for all panels (the largest force of them all), so "
+                         "that widths and darkness compare across runs")
     a = ap.parse_args()
     fig, axes = plt.subplots(1, len(a.runs), figsize=(5 * len(a.runs), 5), squeeze=False)
-    for k, (d, ax) in enumerate(zip(a.runs, axes[0])):
+    loaded = []
+    for d in a.runs:
         run = runs.load(d)
         if run.frames == 0:
             sys.exit(f"{d}: no trajectory frames")
         frame = a.frame % run.frames
-        seg, force = network(run, frame)
-        scale = draw(ax, run, seg, force)
+        loaded.append((d, run, frame) + network(run, frame))
+    common = max((f.max() for *_, f in loaded if len(f)), default=1.0) if a.common_scale else None
+    for k, ((d, run, frame, seg, force), ax) in enumerate(zip(loaded, axes[0])):
+        scale = draw(ax, run, seg, force, common)
         label = a.label[k] if k < len(a.label) else os.path.basename(os.path.normpath(d))
         ax.set_title(f"{label}\nstrain {run.strain[frame]:.3g}: {len(force)} frictional "
-                     f"contacts, max |F| {scale:.3g}", fontsize=9)
+                     f"contacts, max |F| {force.max() if len(force) else 0:.3g}"
+                     + (f" (scale {scale:.3g})" if common else ""), fontsize=9)
     out = a.out or os.path.join(a.runs[0], "network.png")
     fig.tight_layout()
     fig.savefig(out, dpi=150)

@@ -219,5 +219,29 @@ class Figures(unittest.TestCase):
             sweeps._inputs.clear()
 
 
+class NetworkScale(unittest.TestCase):
+    """plot_network.draw: widths and darkness follow |F|/scale, the network's own largest force
+    unless a common scale is given (forces above it are drawn at full width)."""
+
+    def test_widths_follow_the_given_scale(self):
+        import numpy as np
+        import plot_network
+        from shearjam_analysis.plot_style import plt
+
+        class Box:
+            box = np.array([10.0, 10.0, 10.0])
+
+        seg = np.zeros((3, 2, 2))
+        force = np.array([1.0, 2.0, 4.0])
+        for scale, expect in [(None, [0.25, 0.5, 1.0]), (8.0, [0.125, 0.25, 0.5]),
+                              (2.0, [0.5, 1.0, 1.0])]:
+            fig, ax = plt.subplots()
+            used = plot_network.draw(ax, Box(), seg, force, scale)
+            self.assertEqual(used, 4.0 if scale is None else scale)
+            widths = ax.collections[0].get_linewidths()
+            np.testing.assert_allclose(widths, 0.3 + 3.0 * np.array(expect))
+            plt.close(fig)
+
+
 if __name__ == "__main__":
     unittest.main()
