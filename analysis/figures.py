@@ -303,15 +303,23 @@ def fig4(table, out, xi_csv=None):
     blocks = block_xi(xi_csv, table) if xi_csv else {}
     fig, axes = plt.subplots(2, 2, figsize=(10, 9))
     corr_rows = []
+    # The networks first: the two panels share one force scale, so that they compare.
+    networks = {}
     for k, (values, rows) in enumerate(groups):
-        ax = axes[0][k]
         snap = [r for r in finished(rows) if number(r, "shear.stress") == top]
         if snap and os.path.exists(os.path.join(snap[0]["dir"], "trajectory.h5")):
             run = runs.load(snap[0]["dir"])
-            seg, force = plot_network.network(run, run.frames - 1)
-            plot_network.draw(ax, run, seg, force)
+            networks[k] = (run,) + plot_network.network(run, run.frames - 1)
+    scale = max((f.max() for _, _, f in networks.values() if len(f)), default=1.0)
+    for k, (values, rows) in enumerate(groups):
+        ax = axes[0][k]
+        snap = [r for r in finished(rows) if number(r, "shear.stress") == top]
+        if k in networks:
+            run, seg, force = networks[k]
+            plot_network.draw(ax, run, seg, force, scale)
             ax.set_title(f"{PREVIEW}{pair_label(values)} sigma/sigma0 = {top:g}: {len(force)} frictional "
-                         f"contacts", fontsize=8)
+                         f"contacts, max |F| {force.max() if len(force) else 0:.3g} "
+                         f"(scale {scale:.3g})", fontsize=8)
         else:
             ax.text(0.5, 0.5, f"{pair_label(values)}: no trajectory at sigma/sigma0 = {top}\n"
                     "(trajectories are not committed: rerun the point)", ha="center",
