@@ -281,17 +281,18 @@ def network_stress(groups):
     return max(common) if common else None
 
 
-def block_xi(path, table):
-    """correlation.py's rows (xi with block errors per averaging interval), keyed by the table's
-    point directories: {dir: [row, ...]}."""
+def block_xi(paths, table):
+    """correlation.py's rows (xi with block errors per averaging interval) from one CSV or
+    several, keyed by the table's point directories: {dir: [row, ...]}."""
     by_dir = {os.path.realpath(r["dir"]): r["dir"] for r in table["rows"]}
     out = {}
-    with open(path, newline="") as f:
-        for row in csv.DictReader(f):
-            d = by_dir.get(os.path.realpath(row["run"]))
-            if d is None:
-                raise SystemExit(f"{path}: run {row['run']} is not a point of the sweeps given")
-            out.setdefault(d, []).append(row)
+    for path in [paths] if isinstance(paths, str) else paths:
+        with open(path, newline="") as f:
+            for row in csv.DictReader(f):
+                d = by_dir.get(os.path.realpath(row["run"]))
+                if d is None:
+                    raise SystemExit(f"{path}: run {row['run']} is not a point of the sweeps given")
+                out.setdefault(d, []).append(row)
     return out
 
 
@@ -311,13 +312,18 @@ def fig4(table, out, xi_csv=None):
             run = runs.load(snap[0]["dir"])
             networks[k] = (run,) + plot_network.network(run, run.frames - 1)
     scale = max((f.max() for _, _, f in networks.values() if len(f)), default=1.0)
+    # Each pair's N in its labels: the two sweeps may differ in it (Fig. 4's provisional
+    # comparison does), and a title lists only what all points share.
+    label = {k: pair_label(values) + "".join(f", N = {n}" for n in
+                                             {sweeps.value(r, "system.N") for r in rows} if n)
+             for k, (values, rows) in enumerate(groups)}
     for k, (values, rows) in enumerate(groups):
         ax = axes[0][k]
         snap = [r for r in finished(rows) if number(r, "shear.stress") == top]
         if k in networks:
             run, seg, force = networks[k]
             plot_network.draw(ax, run, seg, force, scale)
-            ax.set_title(f"{PREVIEW}{pair_label(values)} sigma/sigma0 = {top:g}: {len(force)} frictional "
+            ax.set_title(f"{PREVIEW}{label[k]}, sigma/sigma0 = {top:g}\n{len(force)} frictional "
                          f"contacts, max |F| {force.max() if len(force) else 0:.3g} "
                          f"(scale {scale:.3g})", fontsize=8)
         else:
@@ -331,7 +337,7 @@ def fig4(table, out, xi_csv=None):
             # in scale (velocity squared); the shapes, exp(-r/xi), are what the panel compares.
             xi, alpha = number(snap[0], "correlation_length"), number(snap[0], "correlation_alpha")
             h = axes[1][0].plot(c["r_over_Lz"], c["c"] / alpha, "o", ms=3,
-                                label=f"{pair_label(values)}, sigma/sigma0 = {top:g}, "
+                                label=f"{label[k]}, sigma/sigma0 = {top:g}, "
                                       f"xi/2a = {xi / 2:.2f}")
             r = c["r"]
             Lz = r[0] / c["r_over_Lz"][0]
@@ -349,12 +355,12 @@ def fig4(table, out, xi_csv=None):
             for j, (iv, pts) in enumerate(sorted(by_interval.items())):
                 x, y, e = zip(*pts)
                 axes[1][1].errorbar(x, y, yerr=e, fmt="o" + ("-", "--", ":", "-.")[j % 4],
-                                    color=f"C{k}", label=f"{pair_label(values)}, interval {iv:g}")
+                                    color=f"C{k}", label=f"{label[k]}, interval {iv:g}")
         else:
             axes[1][1].errorbar([number(r, "shear.stress") for r in ok],
                                 [number(r, "xi_over_2a") for r in ok],
                                 yerr=[number(r, "correlation_length_err", 0) / 2 for r in ok],
-                                fmt="o-", label=pair_label(values))
+                                fmt="o-", label=label[k])
     axes[1][0].set_xlabel("r/L_z")
     axes[1][0].set_ylabel("c(r) / alpha")
     axes[1][0].set_yscale("log")
@@ -431,9 +437,9 @@ def main():
     ap.add_argument("--experiment", action="append", default=[], metavar="CSV",
                     help="fig3: overlay a measured flow curve (columns sigma_Pa and eta_r, or "
                          "eta_Pas) on the Pa panel")
-    ap.add_argument("--xi", metavar="CSV",
-                    help="fig4: xi/2a with block errors per averaging interval, from "
-                         "analysis/correlation.py --out CSV on the sweeps' points")
+    ap.add_argument("--xi", metavar="CSV", action="append", default=[],
+                    help="fig4 (repeatable): xi/2a with block errors per averaging interval, "
+                         "from analysis/correlation.py --out CSV on the sweeps' points")
     a = ap.parse_args()
     if a.xi and a.figure != "fig4":
         raise SystemExit("--xi: only fig4 draws xi")
