@@ -25,7 +25,7 @@ import os
 
 import numpy as np
 
-from shearjam_analysis import phij, plot_style, sweeps  # plot_style: matplotlib with Agg
+from shearjam_analysis import overlays, phij, plot_style, sweeps  # plot_style: matplotlib with Agg
 from shearjam_analysis.plot_style import plt
 from shearjam_analysis.sweeps import number
 
@@ -156,39 +156,6 @@ def phi_scan(table, out, name, title, z_panel, include_unsteady):
               keys + ["phi_J", "phi_J_err", "chi2_dof", "points", "left_out"])
 
 
-def experiment(path, table):
-    """A user's measured flow curve for the Pa panel: CSV columns sigma_Pa and eta_r, or sigma_Pa
-    and eta_Pas (divided by the points' units.viscosity_Pas, which must be one value)."""
-    try:
-        with open(path, newline="") as f:
-            rows = list(csv.DictReader(f))
-            cols = rows[0].keys() if rows else []
-    except OSError as e:
-        raise SystemExit(f"{path}: cannot read the experiment ({e.strerror})")
-    if "sigma_Pa" not in cols or not ({"eta_r", "eta_Pas"} & set(cols)):
-        raise SystemExit(f"{path}: an experiment needs the columns sigma_Pa and eta_r (or eta_Pas); "
-                         f"it has {', '.join(cols) or 'no rows'}")
-    scale = 1.0
-    if "eta_r" not in cols:
-        mu = {sweeps.input_value(r, "units.viscosity_Pas") for r in finished(table["rows"])}
-        mu.discard("")
-        if len(mu) != 1:
-            raise SystemExit(f"{path}: eta_Pas needs one solvent viscosity (units.viscosity_Pas) "
-                             f"in the points; they have {sorted(mu) or 'none'}")
-        scale = 1.0 / float(mu.pop())
-    out = []
-    for k, r in enumerate(rows, start=2):
-        try:
-            sigma = float(r["sigma_Pa"])
-            eta = float(r["eta_r"]) if "eta_r" in cols else float(r["eta_Pas"]) * scale
-        except (TypeError, ValueError):
-            raise SystemExit(f"{path}: line {k}: sigma_Pa and eta must be numbers")
-        if not (sigma > 0 and eta > 0):
-            raise SystemExit(f"{path}: line {k}: sigma_Pa and eta must be > 0 (log axes)")
-        out.append({"source": os.path.basename(path), "sigma_Pa": sigma, "eta_r": eta})
-    return out
-
-
 def flow_curves(table, out, name, y, ylabel, title, physical=False, dst_line=False,
                 experiments=()):
     fig, axes = plt.subplots(1, 2 if physical else 1, figsize=(10 if physical else 5.5, 4.5),
@@ -219,7 +186,7 @@ def flow_curves(table, out, name, y, ylabel, title, physical=False, dst_line=Fal
         titled(ax, table, title)
     if dst_line:
         plot_style.dst_line(axes[0][0])
-    measured = [row for path in experiments for row in experiment(path, table)]
+    measured = [row for path in experiments for row in overlays.experiment(path, table)]
     for source in dict.fromkeys(r["source"] for r in measured):
         pts = [r for r in measured if r["source"] == source]
         axes[0][-1].plot([r["sigma_Pa"] for r in pts], [r["eta_r"] for r in pts], "k^:",
@@ -281,45 +248,29 @@ def network_stress(groups):
     return max(common) if common else None
 
 
-def block_xi(paths, table):
-    """correlation.py's rows (xi with block errors per averaging interval) from one CSV or
-    several, keyed by the table's point directories: {dir: [row, ...]}."""
-    by_dir = {os.path.realpath(r["dir"]): r["dir"] for r in table["rows"]}
-    out = {}
-    for path in [paths] if isinstance(paths, str) else paths:
-        with open(path, newline="") as f:
-            for row in csv.DictReader(f):
-                d = by_dir.get(os.path.realpath(row["run"]))
-                if d is None:
-                    raise SystemExit(f"{path}: run {row['run']} is not a point of the sweeps given")
-                out.setdefault(d, []).append(row)
-    return out
-
-
 def fig4(table, out, xi_csv=None):
     import plot_network  # the network panels (analysis/plot_network.py)
     from shearjam_analysis import runs
     groups = sweeps.group(table, list(PAIRS))[:2]
     top = network_stress(groups)
-    blocks = block_xi(xi_csv, table) if xi_csv else {}
+    blocks = overlays.block_xi(xi_csv, table) if xi_csv else {}
     fig, axes = plt.subplots(2, 2, figsize=(10, 9))
     corr_rows = []
     # The networks first: the two panels share one force scale, so that they compare.
+    snaps = [[r for r in finished(rows) if number(r, "shear.stress") == top] for _, rows in groups]
     networks = {}
-    for k, (values, rows) in enumerate(groups):
-        snap = [r for r in finished(rows) if number(r, "shear.stress") == top]
+    for k, snap in enumerate(snaps):
         if snap and os.path.exists(os.path.join(snap[0]["dir"], "trajectory.h5")):
             run = runs.load(snap[0]["dir"])
             networks[k] = (run,) + plot_network.network(run, run.frames - 1)
-    scale = max((f.max() for _, _, f in networks.values() if len(f)), default=1.0)
+    scale = plot_network.common_scale([f for _, _, f in networks.values()])
     # Each pair's N in its labels: the two sweeps may differ in it (Fig. 4's provisional
     # comparison does), and a title lists only what all points share.
     label = {k: pair_label(values) + "".join(f", N = {n}" for n in
                                              {sweeps.value(r, "system.N") for r in rows} if n)
              for k, (values, rows) in enumerate(groups)}
-    for k, (values, rows) in enumerate(groups):
+    for k, ((values, rows), snap) in enumerate(zip(groups, snaps)):
         ax = axes[0][k]
-        snap = [r for r in finished(rows) if number(r, "shear.stress") == top]
         if k in networks:
             run, seg, force = networks[k]
             plot_network.draw(ax, run, seg, force, scale)
@@ -385,8 +336,8 @@ def make(fig, dirs, out, include_unsteady=False, title=None, leave_out=(), exper
     """Draws FIG from the sweeps in DIRS into OUT; TITLE replaces the default title (fig1-fig3).
     Points whose directory names contain a LEAVE_OUT string are drawn hollow and left out of the
     fits, as unsteady ones are (e.g. a point shown not rigid by a run at another k_n).
-    EXPERIMENTS: CSV files of measured flow curves for fig3 (`experiment`); XI_CSV: fig4's
-    xi with block errors from analysis/correlation.py (`block_xi`)."""
+    EXPERIMENTS: CSV files of measured flow curves for fig3; XI_CSV: CSV files of fig4's xi with
+    block errors from analysis/correlation.py (both read by shearjam_analysis.overlays)."""
     global PREVIEW
     quick = any(os.path.basename(os.path.normpath(d)).endswith("_quick") for d in dirs)
     PREVIEW = "quick preview (unconverged): " if quick else ""

@@ -34,6 +34,11 @@ def network(run, frame):
     return np.stack([start[:, :2], end[:, :2]], axis=1), force
 
 
+def common_scale(forces):
+    """One force scale for networks that are to be compared: the largest force of them all."""
+    return max((f.max() for f in forces if len(f)), default=1.0)
+
+
 def draw(ax, run, seg, force, scale=None):
     """Draws one network into ax: width and darkness proportional to |F|/scale, scale the
     network's largest force unless given (one scale for panels that are to be compared)."""
@@ -70,7 +75,7 @@ def main():
             sys.exit(f"{d}: no trajectory frames")
         frame = a.frame % run.frames
         loaded.append((d, run, frame) + network(run, frame))
-    common = max((f.max() for *_, f in loaded if len(f)), default=1.0) if a.common_scale else None
+    common = common_scale([f for *_, f in loaded]) if a.common_scale else None
     for k, ((d, run, frame, seg, force), ax) in enumerate(zip(loaded, axes[0])):
         scale = draw(ax, run, seg, force, common)
         label = a.label[k] if k < len(a.label) else os.path.basename(os.path.normpath(d))

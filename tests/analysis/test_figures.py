@@ -84,12 +84,16 @@ class Experiment(unittest.TestCase):
                     json.dump({"input": {"physics": {"mu_s": 1, "mu_r": 0},
                                          "units": {"viscosity_Pas": 0.002}}}, g)
 
+    def measured(self, d, name, text):
+        path = os.path.join(d, name)
+        with open(path, "w") as f:
+            f.write(text)
+        return path
+
     def test_eta_in_pascal_seconds_becomes_eta_r(self):
         with tempfile.TemporaryDirectory() as d:
             self.sweep(d)
-            path = os.path.join(d, "measured.csv")
-            with open(path, "w") as f:
-                f.write("sigma_Pa,eta_Pas\n10,0.04\n100,1.0\n")
+            path = self.measured(d, "measured.csv", "sigma_Pa,eta_Pas\n10,0.04\n100,1.0\n")
             figures.make("fig3", [d], d, experiments=[path])
             with open(os.path.join(d, "fig3_experiment.csv")) as f:
                 rows = list(csv.DictReader(f))
@@ -101,9 +105,7 @@ class Experiment(unittest.TestCase):
     def test_a_file_without_the_columns_is_refused(self):
         with tempfile.TemporaryDirectory() as d:
             self.sweep(d)
-            path = os.path.join(d, "bad.csv")
-            with open(path, "w") as f:
-                f.write("stress,viscosity\n10,0.04\n")
+            path = self.measured(d, "bad.csv", "stress,viscosity\n10,0.04\n")
             with self.assertRaises(SystemExit) as e:
                 figures.make("fig3", [d], d, experiments=[path])
             self.assertIn("bad.csv", str(e.exception))
@@ -146,7 +148,7 @@ class Fig4(unittest.TestCase):
                 for d in (roll, slide):
                     for s in (10, 500):
                         f.write(f"{d}/shear.stress={s},0.1,1.5,0.1\n")
-            figures.make("fig4", [roll, slide], root, xi_csv=xi)
+            figures.make("fig4", [roll, slide], root, xi_csv=[xi])
             with open(os.path.join(root, "fig4_correlation.csv")) as f:
                 rows = list(csv.DictReader(f))
             self.assertEqual({r["sigma"] for r in rows}, {"500.0"})
@@ -154,7 +156,7 @@ class Fig4(unittest.TestCase):
             with open(xi, "a") as f:
                 f.write(f"{root}/elsewhere,0.1,1.5,0.1\n")
             with self.assertRaises(SystemExit) as e:
-                figures.make("fig4", [roll, slide], root, xi_csv=xi)
+                figures.make("fig4", [roll, slide], root, xi_csv=[xi])
             self.assertIn("elsewhere", str(e.exception))
 
 
